@@ -1,0 +1,15 @@
+add_executable(granlab
+  main.cc
+  cmd_run.cc
+  cmd_wave.cc
+  cmd_table1.cc
+  cmd_griffith.cc
+  cmd_calibrate.cc
+  cmd_inverse.cc
+  cmd_continuum.cc
+  cmd_compare.cc
+  cmd_demo.cc
+  cmd_bench.cc)
+target_include_directories(granlab PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(granlab PRIVATE granlab_dem granlab_analysis granlab_plot granlab_calibrate
+  granlab_continuum CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,88 @@
+// granlab run SCENE [--set key=value]... [--out FILE.h5] [--json] [--plan]
+// Steps: load the scene, build the world, find the stable step, plan, run, write.
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.h"
+#include "dem/hdf5_io.h"
+#include "dem/scene.h"
+#include "dem/simulation.h"
+
+namespace granlab::app {
+
+namespace {
+
+struct RunArgs {
+  std::string scene;
+  std::vector<std::string> sets;
+  std::string out;
+  bool json = false;
+  bool plan_only = false;
+};
+
+nlohmann::json summary(const dem::Scene& sc, const dem::World& w, const dem::StableStep& st,
+                       const dem::RunOptions& o, const dem::RunResult& r) {
+  nlohmann::json j;
+  j["scene"] = sc.path;
+  j["n_particles"] = w.p.size();
+  j["n_bonds"] = w.bonds.count_intact();
+  j["porosity"] = w.porosity;
+  j["height_m"] = w.height_m;
+  j["dt_s"] = o.dt_s;
+  j["dt_fraction"] = sc.dt_fraction;
+  j["stable_step"] = {{"dt_s", st.dt_stable_s}, {"omega_max_rad_s", st.omega_max},
+                      {"omega_gershgorin_rad_s", st.omega_gershgorin}, {"method", st.method}};
+  j["steps"] = r.steps_done;
+  j["wall_s"] = r.wall_s;
+  j["bonds_broken"] = r.bonds_broken;
+  j["contact_builds"] = r.contact_builds;
+  const dem::Ledger& l = r.ledger;
+  if (!l.kinetic.empty()) {
+    const std::size_t k = l.kinetic.size() - 1;
+    j["energy_J_m"] = {{"kinetic", l.kinetic[k]}, {"bond", l.bond[k]}, {"contact", l.contact[k]},
+                       {"gravity", l.gravity[k]}, {"drive_work", l.drive_work[k]}, {"damping", l.damping[k]},
+                       {"contact_loss", l.contact_loss[k]}, {"released", l.released[k]},
+                       {"balance_error", l.balance_error(k)}};
+  }
+  return j;
+}
+
+void run_scene(const RunArgs& a) {
+  const dem::Scene sc = dem::load_scene(a.scene, a.sets);
+  dem::World w = dem::build_world(sc);
+  const dem::StableStep st = dem::stable_step(w.p, w.bonds, w.contacts ? &w.contact : nullptr);
+  dem::RunOptions o = dem::build_run_options(sc, w, st);
+  o.progress = !a.json && o.steps >= 100000;
+  const dem::RunPlan plan = dem::plan_run(w, o);
+  std::cerr << plan.describe();
+  std::cerr << "stable step " << st.dt_stable_s << " s (" << st.method << "), dt = " << o.dt_s << " s, "
+            << o.steps << " steps\n";
+  if (a.plan_only) return;
+  const dem::World initial = w;
+  const dem::RunResult r = dem::run(w, o, st);
+  if (!a.out.empty()) {
+    dem::H5Attributes attrs;
+    attrs.text = {{"scene", sc.path}, {"granlab_version", GRANLAB_VERSION}};
+    dem::write_run_h5(a.out, initial, w, r, attrs);
+    std::cerr << "wrote " << a.out << "\n";
+  }
+  const nlohmann::json j = summary(sc, w, st, o, r);
+  if (a.json) std::cout << j.dump(2) << "\n";
+  else std::cerr << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+void register_run(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run any scene file");
+  cmd->add_option("scene", args->scene, "scene file (TOML)")->required();
+  cmd->add_option("--set", args->sets, "override a scene key: dotted.key=value");
+  cmd->add_option("--out", args->out, "HDF5 output file");
+  cmd->add_flag("--json", args->json, "print one JSON object on stdout");
+  cmd->add_flag("--plan", args->plan_only, "print the run plan and stop");
+  cmd->callback([args] { run_scene(*args); });
+}
+
+}  // namespace granlab::app

@@ -1,0 +1,46 @@
+// granlab: the bonded-particle numerical laboratory, its calibration and its continuum check.
+// Exit codes (cli.md): 0 success, 1 other failure, 2 bad input, 3 unstable run.
+#include <iostream>
+
+#include "apps/commands.h"
+#include "dem/errors.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"granlab: a numerical laboratory for cemented granular solids"};
+  app.require_subcommand(1, 1);
+  app.set_version_flag("--version", GRANLAB_VERSION);
+
+  granlab::app::register_run(app);
+  granlab::app::register_wave(app);
+  granlab::app::register_table1(app);
+  granlab::app::register_griffith(app);
+  granlab::app::register_calibrate(app);
+  granlab::app::register_inverse(app);
+  granlab::app::register_continuum(app);
+  granlab::app::register_compare(app);
+  granlab::app::register_demo(app);
+  granlab::app::register_bench(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const granlab::InputError& e) {
+    std::cerr << "granlab: error: " << e.what() << "\n";
+    return 2;
+  } catch (const granlab::UnstableError& e) {
+    std::cerr << "granlab: unstable: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "granlab: failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

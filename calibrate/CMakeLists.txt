@@ -1,0 +1,16 @@
+# granlab_calibrate: Ceres fits of the DEM results into constitutive constants, and the law file.
+# SHA-256 for the provenance comes from OpenSSL's libcrypto (libssl-dev; libhdf5-dev depends on it).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+add_library(granlab_calibrate
+  csv.cc
+  elastic.cc
+  griffith.cc
+  lattice.cc
+  law.cc
+  sha256.cc
+  solve.cc)
+target_include_directories(granlab_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(granlab_calibrate
+  PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE OpenSSL::Crypto)

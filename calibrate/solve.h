@@ -1,0 +1,36 @@
+// Shared by the fits: solve a Ceres problem whose parameters are scalar blocks, then take
+// the standard errors from ceres::Covariance (DENSE_SVD).
+//
+// A weighted least-squares problem  min sum_i |r_i(p)|^2  has, at its solution, the
+// covariance  C = (J^T J)^-1  when each r_i is whitened by its measurement error. When the
+// errors are unknown the residuals carry unit weights and C is scaled by the reduced chi^2,
+// s^2 = sum_i r_i^2 / (n - p), the residual variance.
+//
+// Rank deficiency: the singular values of J decide it with Ceres's own threshold
+// (sigma_min / sigma_max < 1e-7, i.e. min_reciprocal_condition_number = 1e-14). A parameter
+// with weight in the null space is undetermined (its entry in `determined` is false); the
+// others get their standard errors from the pseudo-inverse (Covariance with null_space_rank).
+#pragma once
+#include <string>
+#include <vector>
+
+#include <ceres/ceres.h>
+
+#include "calibrate/estimate.h"
+
+namespace granlab::calibrate::detail {
+
+enum class SigmaScale { kFromWeights, kReducedChi2 };
+
+struct Solved {
+  FitSummary summary;
+  std::vector<bool> determined;      // per parameter block
+  std::vector<double> sigma;         // per block, in the solver's parameterisation; < 0 if none
+};
+
+// `blocks` are the scalar parameter blocks of `problem`, `names` their names for messages,
+// `what` names the fit in diagnostics.
+Solved solve(ceres::Problem& problem, const std::vector<double*>& blocks,
+             const std::vector<std::string>& names, SigmaScale scale, const std::string& what);
+
+}  // namespace granlab::calibrate::detail

@@ -1,0 +1,170 @@
+#include "continuum/explicit_dynamics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "dem/errors.h"
+
+namespace granlab::continuum {
+
+ElasticDynamics::ElasticDynamics(const ElasticOperator& elastic, Boundary boundary, Damping damping)
+    : elastic_(elastic), boundary_(std::move(boundary)), damping_(damping),
+      constrained_(elastic.num_dofs(), 0), f_int_(Vec::Zero(elastic.num_dofs())), f_damp_(Vec::Zero(elastic.num_dofs())) {
+  auto mark = [&](int d) {
+    if (d < 0 || d >= elastic_.num_dofs()) throw InputError("boundary: dof " + std::to_string(d) + " out of range");
+    constrained_[d] = 1;
+  };
+  for (int d : boundary_.fixed_dofs) mark(d);
+  for (const auto& drive : boundary_.drives)
+    for (int d : drive.dofs) {
+      mark(d);
+      driven_.push_back(d);
+    }
+  std::sort(driven_.begin(), driven_.end());
+  driven_.erase(std::unique(driven_.begin(), driven_.end()), driven_.end());
+}
+
+void ElasticDynamics::mult(const Vec& u, const Vec& v, double t, Vec& a) {
+  elastic_.internal_force(u, f_int_);
+  const Vec& m = elastic_.lumped_mass();
+  switch (damping_.kind) {
+    case Damping::Kind::kNone: f_damp_.setZero(); break;
+    case Damping::Kind::kViscous: f_damp_ = -damping_.coefficient * m.cwiseProduct(v); break;
+    case Damping::Kind::kLocal:
+      for (int d = 0; d < f_damp_.size(); ++d)
+        f_damp_[d] = v[d] == 0.0 ? 0.0 : -damping_.coefficient * std::abs(f_int_[d]) * (v[d] > 0 ? 1.0 : -1.0);
+      break;
+  }
+  for (int d = 0; d < f_damp_.size(); ++d)
+    if (constrained_[d]) f_damp_[d] = 0.0;
+  a = (f_int_ + f_damp_).cwiseQuotient(m);
+  for (int d = 0; d < a.size(); ++d)
+    if (constrained_[d]) a[d] = 0.0;
+}
+
+void ElasticDynamics::impose(double t, Vec& v) const {
+  for (int d : boundary_.fixed_dofs) v[d] = 0.0;
+  for (const auto& drive : boundary_.drives)
+    for (int d : drive.dofs) v[d] = drive.velocity(t);
+}
+
+void CentralDifference::init(SecondOrderOperator& op, const Vec& u, Vec& v, double t) {
+  op_ = &op;
+  op.impose(t, v);
+  op.mult(u, v, t, a_);
+}
+
+void CentralDifference::step(Vec& u, Vec& v, double& t, double dt) {
+  v += 0.5 * dt * a_;
+  op_->impose(t + 0.5 * dt, v);
+  u += dt * v;
+  op_->mult(u, v, t + dt, a_);
+  v += 0.5 * dt * a_;
+  t += dt;
+  op_->impose(t, v);
+}
+
+namespace {
+
+double region_velocity(const RegionProbe& p, const Vec& m, const Vec& v) {
+  double mv = 0.0, mm = 0.0;
+  for (int n : p.nodes) {
+    mv += m[2 * n + p.component] * v[2 * n + p.component];
+    mm += m[2 * n + p.component];
+  }
+  return mm > 0 ? mv / mm : 0.0;
+}
+
+double reaction_force(const ReactionProbe& p, const Vec& f_int) {
+  double r = 0.0;
+  for (int n : p.nodes) r -= f_int[2 * n + p.component];
+  return r;
+}
+
+}  // namespace
+
+History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, const RunOptions& opt,
+                 const std::vector<RegionProbe>& regions, const std::vector<ReactionProbe>& reactions) {
+  if (!(opt.dt_s > 0) || opt.steps < 0 || opt.sample_every < 1) throw InputError("simulate: need dt > 0, steps >= 0, sample_every >= 1");
+  const ElasticOperator& elastic = op.elastic();
+  const Vec& m = elastic.lumped_mass();
+  const std::vector<int>& driven = op.driven_dofs();
+  const double dt = opt.dt_s;
+  const int N = static_cast<int>(u.size());
+  History h;
+  h.sample_dt_s = dt * opt.sample_every;
+  h.region.resize(regions.size());
+  h.reaction.resize(reactions.size());
+
+  double t = 0.0;
+  stepper.init(op, u, v, t);
+  // Start of the leapfrog ledger: v_{-1/2} = v_0 - dt/2 a_0 on free dofs, u_{-1} = u_0 - dt v_{-1/2}.
+  Vec u_prev(N), u_next(N), f_int(N), f_damp(N), tmp(N);
+  for (int d = 0; d < N; ++d)
+    u_prev[d] = u[d] - dt * (v[d] - (op.constrained(d) ? 0.0 : 0.5 * dt * (op.internal_force()[d] + op.damping_force()[d]) / m[d]));
+  elastic.internal_force(u_prev, tmp);
+  auto half_kinetic = [&](const Vec& a, const Vec& b, bool driven_only) {
+    double T = 0.0;
+    if (driven_only)
+      for (int d : driven) T += 0.5 * m[d] * (b[d] - a[d]) * (b[d] - a[d]) / (dt * dt);
+    else
+      T = 0.5 * m.dot((b - a).cwiseAbs2()) / (dt * dt);
+    return T;
+  };
+  EnergySample e;
+  e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
+  e.strain_J = -0.5 * u.dot(op.internal_force());
+  e.shadow_J = half_kinetic(u_prev, u, false) - 0.5 * u.dot(tmp);
+  e.boundary_work_J = half_kinetic(u_prev, u, true);  // the velocity the drive imposes at t = 0
+  h.reference_energy_J = e.shadow_J - e.boundary_work_J;
+  const double E_ref = h.reference_energy_J;
+  double scale = 0.0;
+
+  auto sample = [&]() {
+    h.t_s.push_back(t);
+    for (std::size_t r = 0; r < regions.size(); ++r) h.region[r].push_back(region_velocity(regions[r], m, v));
+    for (std::size_t r = 0; r < reactions.size(); ++r) h.reaction[r].push_back(reaction_force(reactions[r], op.internal_force()));
+    h.energy.push_back(e);
+  };
+  sample();
+
+  for (long n = 1; n <= opt.steps; ++n) {
+    f_int = op.internal_force();
+    f_damp = op.damping_force();
+    u_next = u;
+    stepper.step(u_next, v, t, dt);  // ledger level k = n - 1: u_prev = u_{k-1}, u = u_k, u_next = u_{k+1}
+
+    for (int d : driven) {
+      const double R = m[d] * (u_next[d] - 2 * u[d] + u_prev[d]) / (dt * dt) - f_int[d];
+      e.boundary_work_J += 0.5 * R * (u_next[d] - u_prev[d]);
+    }
+    e.damping_J -= 0.5 * f_damp.dot(u_next - u_prev);
+    e.shadow_J = half_kinetic(u, u_next, false) - 0.5 * u_next.dot(f_int);
+    u_prev.swap(u);
+    u.swap(u_next);
+    e.t_s = t;
+    e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
+    e.strain_J = -0.5 * u.dot(op.internal_force());
+
+    const double E = e.kinetic_J + e.strain_J;
+    const double supplied = std::abs(E_ref) + std::abs(e.boundary_work_J) + std::abs(e.damping_J);
+    if (!std::isfinite(E) || E > opt.blowup_factor * supplied) {
+      std::ostringstream msg;
+      msg << "continuum explicit run at step " << n << " (t = " << t << " s): "
+          << (std::isfinite(E) ? "energy blow-up (" + std::to_string(E) + " J/m against " + std::to_string(supplied) + " J/m supplied)"
+                               : std::string("non-finite state"))
+          << "; likely cause: time step " << dt << " s above the stable step; element bound gives "
+          << elastic.stable_step() << " s (2/omega_max)";
+      throw UnstableError(msg.str());
+    }
+    scale = std::max(scale, supplied);
+    if (scale > 0)
+      h.max_ledger_error = std::max(h.max_ledger_error, std::abs(e.shadow_J - E_ref - e.boundary_work_J + e.damping_J) / scale);
+    if (n % opt.sample_every == 0) sample();
+  }
+  h.steps = opt.steps;
+  return h;
+}
+
+}  // namespace granlab::continuum

@@ -1,0 +1,73 @@
+#include "continuum/report.h"
+
+#include <cmath>
+
+namespace granlab::continuum {
+
+namespace {
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+template <class T>
+nlohmann::json optional(const std::optional<T>& x) { return x ? number_or_null(*x) : nlohmann::json(nullptr); }
+}  // namespace
+
+nlohmann::json to_json(const Law& law) {
+  nlohmann::json j{{"file", law.file}, {"rho_bulk_kg_m3", law.rho_bulk_kg_m3}, {"convention", law.convention}};
+  if (law.C_Pa) j["C_Pa"] = {{"C11", (*law.C_Pa)[0]}, {"C22", (*law.C_Pa)[1]}, {"C12", (*law.C_Pa)[2]}, {"C66", (*law.C_Pa)[3]}};
+  else j["E_Pa"] = *law.E_Pa, j["nu"] = *law.nu;
+  if (law.K_Ic_Pa_sqrt_m) j["K_Ic_Pa_sqrt_m"] = *law.K_Ic_Pa_sqrt_m;
+  return j;
+}
+
+nlohmann::json to_json(const Scene& s, const WaveRun& w) {
+  nlohmann::json regions{{"height_m", w.record.region_height_m}, {"sample_dt_s", w.record.dt_s},
+                         {"component", w.component == 1 ? "v_y" : "v_x"}, {"velocity_m_s", w.record.velocity}};
+  nlohmann::json arrivals = nlohmann::json::array();
+  for (double t : w.front_arrival_s) arrivals.push_back(number_or_null(t));
+  const auto& e = w.final_energy;
+  return {{"experiment", to_string(s.experiment)},
+          {"scene", s.file},
+          {"plane", s.plane == Plane::kStrain ? "strain" : "stress"},
+          {"material", w.info.material},
+          {"nodes", w.info.nodes},
+          {"elements", w.info.elements},
+          {"width_m", s.width_m},
+          {"height_m", s.height_m},
+          {"dt_s", w.dt_s},
+          {"stable_dt_s", w.stable_dt_s},
+          {"stable_dt_power_estimate_s", w.omega_power_dt_s},
+          {"steps", w.steps},
+          {"plane_wave_m_s", w.expected_m_s},
+          {"front_arrival_m_s", number_or_null(w.front_m_s)},
+          {"front_arrival_time_s", arrivals},
+          {"energy_J_per_m", {{"kinetic", e.kinetic_J}, {"strain", e.strain_J}, {"shadow", e.shadow_J},
+                              {"boundary_work", e.boundary_work_J}, {"damping", e.damping_J},
+                              {"max_ledger_error", w.max_ledger_error}}},
+          {"regions", regions}};
+}
+
+nlohmann::json to_json(const Scene& s, const StaticRun& r) {
+  nlohmann::json j{{"experiment", to_string(s.experiment)},
+                   {"scene", s.file},
+                   {"plane", s.plane == Plane::kStrain ? "strain" : "stress"},
+                   {"material", r.info.material},
+                   {"nodes", r.info.nodes},
+                   {"elements", r.info.elements},
+                   {"width_m", s.width_m},
+                   {"height_m", s.height_m},
+                   {"load", s.grip ? "grip" : "traction"},
+                   {"applied_stress_Pa", r.applied_stress_Pa}};
+  if (s.grip) j["applied_strain"] = r.applied_strain, j["stiffness_Pa"] = r.stiffness_Pa;
+  if (r.half_length_m > 0) {
+    j["half_length_m"] = r.half_length_m;
+    j["E_prime_Pa"] = r.E_prime_Pa;
+    j["J_J_m2"] = {{"right", r.J_right}, {"left", r.J_left}};
+    j["K_I_J_Pa_sqrt_m"] = r.K_J;
+    j["K_I_dc_Pa_sqrt_m"] = optional(r.K_dc);
+    j["K_I_feddersen_Pa_sqrt_m"] = r.feddersen_K;
+    j["strength_Pa"] = optional(r.strength_Pa);
+    j["strength_dc_Pa"] = optional(r.strength_dc_Pa);
+  }
+  return j;
+}
+
+}  // namespace granlab::continuum

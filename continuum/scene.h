@@ -1,0 +1,64 @@
+// Plain data read once from files and validated: the fitted law (JSON, cli.md) and the
+// continuum scene (TOML, data/continuum/*.toml). Bad input throws InputError naming the file,
+// the key, the value and what is allowed.
+#pragma once
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "continuum/explicit_dynamics.h"
+#include "continuum/material.h"
+#include "continuum/mesh.h"
+
+namespace granlab::continuum {
+
+struct Law {
+  std::string file;
+  std::optional<double> E_Pa, nu;       // isotropic (3D constants, read as plane strain)
+  std::optional<Eigen::Vector4d> C_Pa;  // orthotropic plane stiffness C11, C22, C12, C66
+  double rho_bulk_kg_m3 = 0.0;
+  std::optional<double> K_Ic_Pa_sqrt_m, a0_m;
+  std::string convention = "plane_strain";
+  bool orthotropic() const { return C_Pa.has_value(); }
+  PlaneElasticity material(Plane plane) const;  // plane is ignored for an orthotropic law
+};
+Law read_law(const std::string& path);
+
+enum class Experiment { kWaveP, kWaveS, kTension, kStaticUniaxial };
+const char* to_string(Experiment e);
+
+struct Scene {
+  std::string file;
+  // [geometry]
+  double width_m = 0.0, height_m = 0.0;
+  int nx = 0, ny = 0;  // from nx/ny or element_size_m
+  Pattern pattern = Pattern::kUnionJack;
+  std::vector<Eigen::Vector2d> top_outline_m;  // always filled (flat top if not given)
+  // [experiment]
+  Experiment experiment = Experiment::kWaveP;
+  Plane plane = Plane::kStrain;
+  // [drive] (waves): the base moves at velocity_m_s (down for P, +x for S) for duration_s, then stops.
+  double drive_velocity_m_s = 10.0, drive_duration_s = 0.0;
+  bool lateral_rollers = false;  // "free" (DEM) or "roller" (uniaxial strain)
+  // [regions]: `count` equal horizontal bands between the base and the top.
+  int region_count = 6;
+  // [time]
+  double duration_s = 0.0, dt_fraction = 0.5;
+  int sample_every = 1;
+  // [damping]
+  Damping damping;
+  // [crack] (tension): centred at mid-height and mid-width, snapped to the mesh.
+  double crack_half_length_m = 0.0;
+  double j_inner_elements = 2.0, j_outer_elements = 5.0;
+  // [load] (tension, static_uniaxial): "grip" (base fixed, top displaced rigidly) or
+  // "traction" (uniform stress on top and base, rigid motion held minimally).
+  bool grip = true;
+  double stress_Pa = 1e6;
+};
+
+// `overrides` are "dotted.key=value" strings applied to the file before validation (the value
+// is read as TOML: 1e10, true, "text" or bare text).
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace granlab::continuum

@@ -1,0 +1,16 @@
+add_library(granlab_dem
+  state.cc
+  bond_stiffness.cc
+  bond_kernel.cc
+  contact.cc
+  stable_step.cc
+  world.cc
+  simulation.cc
+  scene.cc
+  deposit.cc
+  hdf5_io.cc)
+target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(granlab_dem PUBLIC Eigen3::Eigen GSL::gsl PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
+if(GRANLAB_OPENMP)
+  target_link_libraries(granlab_dem PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -1,0 +1,226 @@
+#include "dem/hdf5_io.h"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace granlab::dem {
+
+namespace {
+
+struct H5File {
+  hid_t id;
+  ~H5File() {
+    if (id >= 0) H5Fclose(id);
+  }
+};
+struct H5Group {
+  hid_t id;
+  ~H5Group() {
+    if (id >= 0) H5Gclose(id);
+  }
+};
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
+}
+
+template <typename T>
+void write_dataset(hid_t loc, const std::string& name, const T* data, hsize_t rows, hsize_t cols, hid_t type) {
+  const hsize_t dims[2] = {rows, cols};
+  const hid_t space = H5Screate_simple(cols ? 2 : 1, dims, nullptr);
+  const hid_t set = H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) {
+    H5Sclose(space);
+    throw std::runtime_error("HDF5: cannot create dataset " + name);
+  }
+  const herr_t st = (rows == 0) ? 0 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  H5Dclose(set);
+  H5Sclose(space);
+  check(st, "writing " + name);
+}
+
+void write_vec(hid_t loc, const std::string& name, const std::vector<double>& v) {
+  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_DOUBLE);
+}
+void write_ivec(hid_t loc, const std::string& name, const std::vector<std::int32_t>& v) {
+  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_INT32);
+}
+
+void write_attr(hid_t loc, const std::string& name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, value.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+void write_attr(hid_t loc, const std::string& name, double value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
+void write_particles(hid_t loc, const Particles& p) {
+  write_vec(loc, "x", p.x);
+  write_vec(loc, "y", p.y);
+  write_vec(loc, "vx", p.vx);
+  write_vec(loc, "vy", p.vy);
+  write_vec(loc, "phi", p.phi);
+  write_vec(loc, "w", p.w);
+  write_vec(loc, "r", p.r);
+  write_vec(loc, "m", p.m);
+  write_ivec(loc, "group", p.group);
+}
+
+void write_bonds(hid_t loc, const Bonds& b) {
+  write_ivec(loc, "i", b.i);
+  write_ivec(loc, "j", b.j);
+  write_vec(loc, "d0", b.d0);
+  write_vec(loc, "half_width", b.b);
+  write_vec(loc, "crack_half_width", b.c);
+  write_vec(loc, "kn", b.kn);
+  write_vec(loc, "ks", b.ks);
+  write_vec(loc, "kr", b.kr);
+  std::vector<std::int32_t> broken(b.broken.begin(), b.broken.end());
+  write_ivec(loc, "broken", broken);
+}
+
+hid_t make_group(hid_t loc, const char* name) {
+  const hid_t g = H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) throw std::runtime_error(std::string("HDF5: cannot create group ") + name);
+  return g;
+}
+
+// Writes through `body` into path.tmp, then renames; removes the temporary on failure.
+template <typename F>
+void atomic_h5(const std::string& path, F body) {
+  const std::string tmp = path + ".tmp";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  try {
+    {
+      H5File f{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)};
+      if (f.id < 0) throw std::runtime_error("cannot create " + tmp);
+      body(f.id);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+}
+
+}  // namespace
+
+void write_run_h5(const std::string& path, const World& initial, const World& final, const RunResult& r,
+                  const H5Attributes& attributes) {
+  atomic_h5(path, [&](hid_t f) {
+    for (const auto& [k, v] : attributes.text) write_attr(f, k, v);
+    for (const auto& [k, v] : attributes.numbers) write_attr(f, k, v);
+    write_attr(f, "dt_s", r.dt_s);
+    write_attr(f, "steps", double(r.steps_done));
+    write_attr(f, "plan", r.plan.describe());
+    {
+      H5Group g{make_group(f, "probes")};
+      write_vec(g.id, "time_s", r.time_s);
+      std::vector<double> flat;
+      for (const auto& reg : r.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
+      if (!r.region_velocity.empty())
+        write_dataset(g.id, "region_velocity_m_s", flat.data(), r.region_velocity.size(), r.time_s.size(),
+                      H5T_NATIVE_DOUBLE);
+      if (!r.reaction_x_N_m.empty()) {
+        write_vec(g.id, "reaction_x_N_m", r.reaction_x_N_m);
+        write_vec(g.id, "reaction_y_N_m", r.reaction_y_N_m);
+      }
+    }
+    {
+      H5Group g{make_group(f, "energy")};
+      const Ledger& l = r.ledger;
+      write_vec(g.id, "kinetic", l.kinetic);
+      write_vec(g.id, "bond", l.bond);
+      write_vec(g.id, "contact", l.contact);
+      write_vec(g.id, "gravity", l.gravity);
+      write_vec(g.id, "drive_work", l.drive_work);
+      write_vec(g.id, "damping", l.damping);
+      write_vec(g.id, "contact_loss", l.contact_loss);
+      write_vec(g.id, "released", l.released);
+      write_vec(g.id, "shadow", l.shadow);
+    }
+    for (const auto& [name, w] : {std::pair<const char*, const World*>{"initial", &initial}, {"final", &final}}) {
+      H5Group g{make_group(f, name)};
+      H5Group gp{make_group(g.id, "particles")};
+      write_particles(gp.id, w->p);
+      H5Group gb{make_group(g.id, "bonds")};
+      write_bonds(gb.id, w->bonds);
+    }
+  });
+}
+
+std::vector<double> read_h5_vector(const std::string& path, const std::string& dataset) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
+  if (f.id < 0) throw std::runtime_error("cannot open " + path);
+  const hid_t set = H5Dopen2(f.id, dataset.c_str(), H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error(path + ": no dataset " + dataset);
+  const hid_t space = H5Dget_space(set);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<double> out(std::size_t(n > 0 ? n : 0));
+  herr_t st = n > 0 ? H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
+  H5Sclose(space);
+  H5Dclose(set);
+  check(st, "reading " + dataset);
+  return out;
+}
+
+void write_sample_h5(const std::string& path, const Particles& p, const std::string& key, double width_m) {
+  atomic_h5(path, [&](hid_t f) {
+    write_attr(f, "key", key);
+    write_attr(f, "width_m", width_m);
+    write_vec(f, "x", p.x);
+    write_vec(f, "y", p.y);
+    write_vec(f, "r", p.r);
+    write_vec(f, "m", p.m);
+  });
+}
+
+bool read_sample_h5(const std::string& path, const std::string& key, Particles& p, double& width_m) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::string stored;
+  {
+    H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
+    if (f.id < 0) return false;
+    const hid_t a = H5Aopen(f.id, "key", H5P_DEFAULT);
+    if (a < 0) return false;
+    const hid_t type = H5Aget_type(a);
+    stored.resize(H5Tget_size(type));
+    H5Aread(a, type, stored.data());
+    H5Tclose(type);
+    H5Aclose(a);
+    const hid_t wa = H5Aopen(f.id, "width_m", H5P_DEFAULT);
+    if (wa < 0) return false;
+    H5Aread(wa, H5T_NATIVE_DOUBLE, &width_m);
+    H5Aclose(wa);
+  }
+  if (stored.c_str() != key) return false;
+  const auto x = read_h5_vector(path, "x"), y = read_h5_vector(path, "y"), r = read_h5_vector(path, "r"),
+             m = read_h5_vector(path, "m");
+  p = Particles{};
+  p.resize(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    p.x[k] = x[k];
+    p.y[k] = y[k];
+    p.r[k] = r[k];
+    p.m[k] = m[k];
+    p.I[k] = 0.5 * m[k] * r[k] * r[k];
+    p.inv_m[k] = 1.0 / m[k];
+    p.inv_I[k] = 1.0 / p.I[k];
+  }
+  return true;
+}
+
+}  // namespace granlab::dem

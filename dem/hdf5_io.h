@@ -1,0 +1,28 @@
+// HDF5 output of a run: probe time series, the energy ledger, and the initial and final
+// particle and bond state. Written to a temporary file and renamed, so a failed run leaves
+// no partial file.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "dem/simulation.h"
+#include "dem/world.h"
+
+namespace granlab::dem {
+
+struct H5Attributes {
+  std::vector<std::pair<std::string, std::string>> text;
+  std::vector<std::pair<std::string, double>> numbers;
+};
+
+void write_run_h5(const std::string& path, const World& initial, const World& final, const RunResult& result,
+                  const H5Attributes& attributes);
+
+// Reads one 1D double dataset (tests and caches).
+std::vector<double> read_h5_vector(const std::string& path, const std::string& dataset);
+
+// Sample cache: the particles of a generated sample, keyed by the caller's key string.
+void write_sample_h5(const std::string& path, const Particles& p, const std::string& key, double width_m);
+bool read_sample_h5(const std::string& path, const std::string& key, Particles& p, double& width_m);
+
+}  // namespace granlab::dem

@@ -1,0 +1,471 @@
+#include "dem/scene.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "dem/deposit.h"
+#include "dem/errors.h"
+
+namespace granlab::dem {
+
+namespace {
+
+// Reads one table, remembering which keys were read so that unknown ones are reported.
+class Reader {
+ public:
+  Reader(const std::string& file, const toml::table* t, std::string prefix)
+      : file_(file), t_(t), prefix_(std::move(prefix)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(file_ + ": key '" + full(key) + "': " + what);
+  }
+  std::string full(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  bool has(const std::string& key) {
+    seen_.insert(key);
+    return t_ && t_->contains(key);
+  }
+  const toml::node* node(const std::string& key) {
+    seen_.insert(key);
+    return t_ ? t_->get(key) : nullptr;
+  }
+
+  // A real number in [lo, hi] (open at an end when the flag says so).
+  double real(const std::string& key, double def, double lo, double hi, bool lo_open = false, bool hi_open = false) {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    double v;
+    if (auto d = n->value_exact<double>()) v = *d;
+    else if (auto i = n->value_exact<int64_t>()) v = double(*i);
+    else fail(key, "expected a number, got " + describe(*n));
+    const bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi) && std::isfinite(v);
+    if (!ok) {
+      std::ostringstream s;
+      s << "value " << v << " is out of range; allowed: " << (lo_open ? "(" : "[") << lo << ", " << hi
+        << (hi_open ? ")" : "]");
+      fail(key, s.str());
+    }
+    return v;
+  }
+  int64_t integer(const std::string& key, int64_t def, int64_t lo, int64_t hi) {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    auto i = n->value_exact<int64_t>();
+    if (!i) fail(key, "expected an integer, got " + describe(*n));
+    if (*i < lo || *i > hi)
+      fail(key, "value " + std::to_string(*i) + " is out of range; allowed: [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+    return *i;
+  }
+  bool boolean(const std::string& key, bool def) {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    auto b = n->value_exact<bool>();
+    if (!b) fail(key, "expected true or false, got " + describe(*n));
+    return *b;
+  }
+  std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed) {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    auto s = n->value_exact<std::string>();
+    if (!s) fail(key, "expected a string, got " + describe(*n));
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), *s) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(key, "value '" + *s + "' is not allowed; allowed: " + list);
+    }
+    return *s;
+  }
+  template <std::size_t N>
+  std::array<double, N> reals(const std::string& key, std::array<double, N> def) {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != N) fail(key, "expected an array of " + std::to_string(N) + " numbers");
+    std::array<double, N> out{};
+    for (std::size_t k = 0; k < N; ++k) {
+      const toml::node& e = *a->get(k);
+      if (auto d = e.value_exact<double>()) out[k] = *d;
+      else if (auto i = e.value_exact<int64_t>()) out[k] = double(*i);
+      else fail(key, "expected numbers in the array, got " + describe(e));
+      if (!std::isfinite(out[k])) fail(key, "non-finite value");
+    }
+    return out;
+  }
+  const toml::table* table(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(key, "expected a table ([" + full(key) + "]), got " + describe(*n));
+    return n->as_table();
+  }
+  const toml::array* array_of_tables(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return nullptr;
+    if (!n->is_array_of_tables()) fail(key, "expected an array of tables ([[" + full(key) + "]])");
+    return n->as_array();
+  }
+  // Reports the first key of this table that nothing read.
+  void finish() const {
+    if (!t_) return;
+    for (auto&& [k, v] : *t_) {
+      const std::string key(k.str());
+      if (!seen_.count(key)) {
+        std::string list;
+        for (const auto& s : seen_) list += (list.empty() ? "" : ", ") + s;
+        throw InputError(file_ + ": unknown key '" + full(key) + "'; allowed here: " + list);
+      }
+    }
+  }
+  static std::string describe(const toml::node& n) {
+    std::ostringstream s;
+    s << n.type();
+    if (n.is_value()) {
+      s << " ";
+      n.visit([&](auto&& v) { s << v; });
+    }
+    return s.str();
+  }
+
+ private:
+  std::string file_;
+  const toml::table* t_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+// Applies "a.b.c=value": the value is read as TOML (1e10, true, "text", [0, 1]); anything
+// that does not parse as a TOML value is taken as a bare string.
+void apply_set(toml::table& root, const std::string& file, const std::string& set) {
+  const auto eq = set.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(file + ": --set '" + set + "': expected key=value (e.g. bond.E_Pa=1e10)");
+  const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + text);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", text}};
+  }
+  toml::table* t = &root;
+  std::size_t start = 0;
+  for (;;) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw InputError(file + ": --set '" + set + "': empty key component");
+    if (dot == std::string::npos) {
+      t->insert_or_assign(part, *parsed.get("v"));
+      return;
+    }
+    if (!t->contains(part)) t->insert(part, toml::table{});
+    t = t->get(part)->as_table();
+    if (!t) throw InputError(file + ": --set '" + set + "': '" + part + "' is not a table");
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& sets) {
+  {
+    std::ifstream probe(path);
+    if (!probe) throw InputError(path + ": cannot open the scene file (missing or unreadable)");
+  }
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": malformed TOML: "
+      << e.description();
+    throw InputError(s.str());
+  }
+  for (const auto& s : sets) apply_set(root, path, s);
+
+  Scene sc;
+  sc.path = path;
+  Reader top(path, &root, "");
+  sc.title = top.choice("title", "", {});
+
+  {
+    Reader r(path, top.table("sample"), "sample");
+    sc.source = r.choice("source", "lattice", {"lattice", "deposit"});
+    sc.radius_m = r.real("radius_m", 1e-3, 0, 1, true);
+    sc.density_kg_m3 = r.real("density_kg_m3", 2650, 0, 1e6, true);
+    if (const toml::table* lt = r.table("lattice")) {
+      Reader l(path, lt, "sample.lattice");
+      sc.lattice.kind = l.choice("kind", "square", {"square", "hexagonal"});
+      sc.lattice.rows = int(l.integer("rows", 2, 1, 100000));
+      sc.lattice.columns = int(l.integer("columns", 2, 1, 100000));
+      sc.lattice.gap_m = l.real("gap_m", 0.1 * sc.radius_m, 0, sc.radius_m, true);
+      l.finish();
+    } else if (sc.source == "lattice") {
+      r.fail("lattice", "source = \"lattice\" needs a [sample.lattice] table (kind, rows, columns, gap_m)");
+    }
+    if (const toml::table* dt = r.table("deposit")) {
+      Reader d(path, dt, "sample.deposit");
+      sc.deposit.count = int(d.integer("count", 270, 1, 10000000));
+      sc.deposit.width_m = d.real("width_m", 0.042, 0, 1e3, true);
+      sc.deposit.radius_spread = d.real("radius_spread", 0.0, 0.0, 0.9);
+      sc.deposit.seed = std::uint64_t(d.integer("seed", 1, 0, INT64_MAX));
+      sc.deposit.inflate_m = d.real("inflate_m", 0.05e-3, 0, sc.radius_m);
+      sc.deposit.friction = d.real("friction", 0.3, 0, 10);
+      sc.deposit.settle_time_s = d.real("settle_time_s", 0.0, 0, 1e3);
+      d.finish();
+    } else if (sc.source == "deposit") {
+      r.fail("deposit", "source = \"deposit\" needs a [sample.deposit] table (count, width_m, seed, ...)");
+    }
+    r.finish();
+  }
+  {
+    Reader r(path, top.table("bond"), "bond");
+    sc.bond.E_Pa = r.real("E_Pa", 20e9, 0, 1e15, true);
+    sc.bond.nu = r.real("nu", 0.18, -1, 0.5, true, true);
+    sc.bond.alpha = r.real("alpha", 0.5, 0, 1, true);
+    sc.bond.beta = r.real("beta", 0.0125, 0, 1, false, true);
+    if (!(sc.bond.beta < sc.bond.alpha)) {
+      std::ostringstream s;
+      s << "value " << sc.bond.beta << " must be below bond.alpha = " << sc.bond.alpha
+        << " (the crack lies inside the bond); allowed: [0, alpha)";
+      r.fail("beta", s.str());
+    }
+    sc.bond.K_Ic_Pa_sqrt_m = r.real("K_Ic_Pa_sqrt_m", 1e6, 0, 1e12, true);
+    sc.bonding_gap_m = r.real("bonding_gap_m", 0.25e-3, 0, 1, true);
+    sc.crack_growth = r.boolean("crack_growth", false);
+    if (const toml::node* n = r.node("sever")) {
+      const toml::array* a = n->as_array();
+      if (!a) r.fail("sever", "expected an array of [i, j] particle pairs");
+      for (const auto& e : *a) {
+        const toml::array* pr = e.as_array();
+        if (!pr || pr->size() != 2 || !pr->get(0)->is_integer() || !pr->get(1)->is_integer())
+          r.fail("sever", "expected [i, j] integer pairs");
+        sc.sever.push_back({int(*pr->get(0)->value<int64_t>()), int(*pr->get(1)->value<int64_t>())});
+      }
+    }
+    r.finish();
+  }
+  {
+    Reader r(path, top.table("time"), "time");
+    sc.dt_fraction = r.real("dt_fraction", 0.5, 0, 10, true);
+    sc.duration_s = r.real("duration_s", 0.0, 0, 1e6);
+    sc.steps = std::size_t(r.integer("steps", 0, 0, int64_t(1) << 40));
+    sc.sample_every = std::size_t(r.integer("sample_every", 1, 1, int64_t(1) << 40));
+    if (sc.steps == 0 && sc.duration_s == 0) r.fail("steps", "give time.steps or time.duration_s (> 0)");
+    if (sc.steps != 0 && sc.duration_s != 0) r.fail("steps", "give either time.steps or time.duration_s, not both");
+    r.finish();
+  }
+  if (const toml::table* gt = top.table("gravity")) {
+    Reader r(path, gt, "gravity");
+    sc.gravity = true;
+    sc.g_m_s2 = r.reals<2>("g_m_s2", {0, -9.81});
+    r.finish();
+  }
+  if (const toml::table* dt = top.table("damping")) {
+    Reader r(path, dt, "damping");
+    sc.local_damping = r.real("local", 0.0, 0, 1, false, true);
+    r.finish();
+  }
+  if (const toml::table* ct = top.table("contacts")) {
+    Reader r(path, ct, "contacts");
+    sc.contacts = r.boolean("enabled", true);
+    sc.contact.kn_N_m = r.real("kn_N_m", 1e9, 0, 1e16, true);
+    sc.contact.kt_N_m = r.real("kt_N_m", 0.5 * sc.contact.kn_N_m, 0, 1e16, true);
+    sc.contact.damping_ratio = r.real("damping_ratio", 0.1, 0, 1);
+    sc.contact.friction = r.real("friction", 0.5, 0, 10);
+    sc.contact.skin_m = r.real("skin_m", 0.2 * sc.radius_m, 0, 1, true);
+    r.finish();
+  }
+  if (const toml::array* ga = top.array_of_tables("group")) {
+    for (std::size_t k = 0; k < ga->size(); ++k) {
+      Reader r(path, ga->get(k)->as_table(), "group[" + std::to_string(k) + "]");
+      GroupSpec g;
+      g.name = r.choice("name", "", {});
+      if (g.name.empty()) r.fail("name", "every group needs a name");
+      g.select = r.choice("select", "", {"lowest", "highest", "bottom_row", "top_row", "box", "all"});
+      if (g.select.empty()) r.fail("select", "missing; allowed: lowest, highest, bottom_row, top_row, box, all");
+      g.count = int(r.integer("count", 0, 0, 100000000));
+      if ((g.select == "lowest" || g.select == "highest") && g.count == 0) r.fail("count", "needed (> 0) for select = " + g.select);
+      g.box_m = r.reals<4>("box_m", {0, 0, 0, 0});
+      r.finish();
+      sc.groups.push_back(g);
+    }
+  }
+  if (const toml::array* da = top.array_of_tables("drive")) {
+    for (std::size_t k = 0; k < da->size(); ++k) {
+      Reader r(path, da->get(k)->as_table(), "drive[" + std::to_string(k) + "]");
+      DriveSpec d;
+      d.group = r.choice("group", "", {});
+      auto known = std::find_if(sc.groups.begin(), sc.groups.end(), [&](const GroupSpec& g) { return g.name == d.group; });
+      if (known == sc.groups.end()) r.fail("group", "'" + d.group + "' is not a group defined by [[group]]");
+      const auto v = r.reals<2>("velocity_m_s", {0, 0});
+      d.vx_m_s = v[0];
+      d.vy_m_s = v[1];
+      d.until_s = r.real("until_s", -1, -1, 1e6);
+      r.finish();
+      sc.drives.push_back(d);
+    }
+  }
+  if (const toml::table* pt = top.table("probes")) {
+    Reader r(path, pt, "probes");
+    sc.regions = int(r.integer("regions", 0, 0, 1000));
+    sc.region_component = r.choice("component", "y", {"x", "y"});
+    sc.reaction_group = r.choice("reaction_group", "", {});
+    if (!sc.reaction_group.empty() &&
+        std::none_of(sc.groups.begin(), sc.groups.end(), [&](const GroupSpec& g) { return g.name == sc.reaction_group; }))
+      r.fail("reaction_group", "'" + sc.reaction_group + "' is not a group defined by [[group]]");
+    r.finish();
+  }
+  if (const toml::table* it = top.table("initial")) {
+    Reader r(path, it, "initial");
+    sc.random_velocity_m_s = r.real("random_velocity_m_s", 0, 0, 1e6);
+    sc.random_spin_rad_s = r.real("random_spin_rad_s", 0, 0, 1e9);
+    sc.initial_seed = std::uint64_t(r.integer("seed", 1, 0, INT64_MAX));
+    r.finish();
+  }
+  top.finish();
+  return sc;
+}
+
+void build_lattice(World& w, const LatticeSpec& spec, double R, double rho) {
+  const double s = 2.0 * R + spec.gap_m;  // centre spacing
+  if (spec.kind == "square") {
+    for (int r = 0; r < spec.rows; ++r)
+      for (int c = 0; c < spec.columns; ++c) w.p.add(R + c * s, R + r * s, R, rho);
+  } else {
+    const double h = s * std::sqrt(3.0) / 2.0;
+    for (int r = 0; r < spec.rows; ++r)
+      for (int c = 0; c < spec.columns; ++c) w.p.add(R + c * s + (r % 2 ? 0.5 * s : 0.0), R + r * h, R, rho);
+  }
+}
+
+namespace {
+
+std::vector<std::int32_t> select_group(const World& w, const GroupSpec& g, const std::string& file) {
+  const Particles& p = w.p;
+  const std::size_t n = p.size();
+  std::vector<std::int32_t> idx(n);
+  for (std::size_t k = 0; k < n; ++k) idx[k] = std::int32_t(k);
+  if (g.select == "all") return idx;
+  if (g.select == "lowest" || g.select == "highest") {
+    if (std::size_t(g.count) > n)
+      throw InputError(file + ": group '" + g.name + "': count " + std::to_string(g.count) + " exceeds the " +
+                       std::to_string(n) + " particles");
+    const bool low = g.select == "lowest";
+    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return low ? p.y[a] < p.y[b] : p.y[a] > p.y[b]; });
+    idx.resize(std::size_t(g.count));
+    std::sort(idx.begin(), idx.end());
+    return idx;
+  }
+  std::vector<std::int32_t> out;
+  if (g.select == "bottom_row" || g.select == "top_row") {
+    const auto [lo, hi] = std::minmax_element(p.y.begin(), p.y.end());
+    double rmin = *std::min_element(p.r.begin(), p.r.end());
+    const double ref = g.select == "bottom_row" ? *lo : *hi;
+    for (std::size_t k = 0; k < n; ++k)
+      if (std::abs(p.y[k] - ref) < 0.5 * rmin) out.push_back(std::int32_t(k));
+    return out;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (p.x[k] >= g.box_m[0] && p.y[k] >= g.box_m[1] && p.x[k] <= g.box_m[2] && p.y[k] <= g.box_m[3])
+      out.push_back(std::int32_t(k));
+  if (out.empty()) throw InputError(file + ": group '" + g.name + "': the box selects no particle");
+  return out;
+}
+
+}  // namespace
+
+World build_world(const Scene& sc) {
+  World w;
+  w.material = sc.bond;
+  if (sc.source == "lattice") {
+    build_lattice(w, sc.lattice, sc.radius_m, sc.density_kg_m3);
+    double xmax = 0;
+    for (std::size_t k = 0; k < w.p.size(); ++k) xmax = std::max(xmax, w.p.x[k] + w.p.r[k]);
+    w.box_width_m = xmax;
+    measure_packing(w.p, xmax, w.height_m, w.porosity);
+    // Nearest neighbours only: bond pairs whose gap is at most the lattice gap (with slack).
+    bond_pairs_within(w, sc.lattice.gap_m * 1.5 + 1e-12);
+  } else {
+    const DepositReport rep = deposit_sample(w, sc.deposit, sc.radius_m, sc.density_kg_m3);
+    w.box_width_m = sc.deposit.width_m;
+    w.height_m = rep.height_m;
+    w.porosity = rep.porosity;
+    bond_pairs_within(w, sc.bonding_gap_m);
+  }
+  for (const auto& pr : sc.sever) {
+    bool found = false;
+    for (std::size_t k = 0; k < w.bonds.size(); ++k)
+      if ((w.bonds.i[k] == pr[0] && w.bonds.j[k] == pr[1]) || (w.bonds.i[k] == pr[1] && w.bonds.j[k] == pr[0])) {
+        w.bonds.broken[k] = 1;
+        found = true;
+      }
+    if (!found)
+      throw InputError(sc.path + ": key 'bond.sever': particles " + std::to_string(pr[0]) + " and " +
+                       std::to_string(pr[1]) + " are not bonded");
+  }
+  w.gravity = sc.gravity;
+  w.gx_m_s2 = sc.g_m_s2[0];
+  w.gy_m_s2 = sc.g_m_s2[1];
+  w.local_damping = sc.local_damping;
+  w.contacts = sc.contacts;
+  w.contact = sc.contact;
+  for (const auto& g : sc.groups) {
+    w.groups.push_back({g.name, select_group(w, g, sc.path)});
+    for (int k : w.groups.back().members) w.p.group[k] = int(w.groups.size() - 1);
+  }
+  for (const auto& d : sc.drives)
+    w.drives.push_back({w.group_index(d.group), d.vx_m_s, d.vy_m_s,
+                        d.until_s < 0 ? std::numeric_limits<double>::infinity() : d.until_s});
+  apply_kinematics(w);
+  if (sc.random_velocity_m_s > 0 || sc.random_spin_rad_s > 0) {
+    std::mt19937_64 rng(sc.initial_seed);
+    std::normal_distribution<double> nd;
+    for (std::size_t k = 0; k < w.p.size(); ++k) {
+      if (w.p.inv_m[k] == 0) continue;
+      w.p.vx[k] = sc.random_velocity_m_s * nd(rng);
+      w.p.vy[k] = sc.random_velocity_m_s * nd(rng);
+      w.p.w[k] = sc.random_spin_rad_s * nd(rng);
+    }
+  }
+  return w;
+}
+
+RegionProbe horizontal_regions(const World& w, int count, int component) {
+  RegionProbe probe;
+  probe.component = component;
+  if (count <= 0) return probe;
+  double ylo = HUGE_VAL, yhi = -HUGE_VAL, base = HUGE_VAL;
+  for (std::size_t k = 0; k < w.p.size(); ++k) {
+    base = std::min(base, w.p.y[k]);
+    if (w.p.inv_m[k] == 0) continue;
+    ylo = std::min(ylo, w.p.y[k]);
+    yhi = std::max(yhi, w.p.y[k]);
+  }
+  probe.regions.assign(std::size_t(count), {});
+  const double h = (yhi - ylo) / count;
+  for (std::size_t k = 0; k < w.p.size(); ++k) {
+    if (w.p.inv_m[k] == 0) continue;
+    const int r = std::min(count - 1, int((w.p.y[k] - ylo) / h));
+    probe.regions[std::size_t(r)].push_back(std::int32_t(k));
+  }
+  for (int r = 0; r < count; ++r) probe.region_height_m.push_back(ylo + (r + 0.5) * h - base);
+  return probe;
+}
+
+RunOptions build_run_options(const Scene& sc, const World& w, const StableStep& stable) {
+  RunOptions o;
+  o.dt_s = sc.dt_fraction * stable.dt_stable_s;
+  if (!std::isfinite(o.dt_s) || o.dt_s <= 0)
+    throw InputError(sc.path + ": the scene has no stiffness to set a time step (no bonds and no contacts)");
+  o.steps = sc.steps ? sc.steps : std::size_t(std::ceil(sc.duration_s / o.dt_s));
+  o.sample_every = sc.sample_every;
+  o.region_probe = horizontal_regions(w, sc.regions, sc.region_component == "x" ? 0 : 1);
+  o.reaction_group = sc.reaction_group.empty() ? -1 : w.group_index(sc.reaction_group);
+  return o;
+}
+
+}  // namespace granlab::dem

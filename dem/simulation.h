@@ -1,0 +1,82 @@
+// One run of a world: velocity Verlet over a plan of force stages decided once from the
+// scene, with probes and an energy ledger.
+//
+// Velocity Verlet (kick-drift-kick), for the free particles:
+//     v_{n+1/2} = v_n + dt/2 F_n / m,   x_{n+1} = x_n + dt v_{n+1/2},
+//     v_{n+1}   = v_{n+1/2} + dt/2 F_{n+1} / m          (and the same for phi, w, T, I)
+// Kinematic particles (driven or fixed) take their velocity from their drive.
+#pragma once
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dem/stable_step.h"
+#include "dem/world.h"
+
+namespace granlab::dem {
+
+// Region-averaged velocity: the mean of one velocity component over a particle set.
+struct RegionProbe {
+  std::vector<std::vector<std::int32_t>> regions;
+  std::vector<double> region_height_m;  // centre of each region
+  int component = 1;                    // 0: vx, 1: vy
+};
+
+// Crack growth and breakage, run after the forces of each step when the scene asks for it.
+// Returns the bonds it broke in this step; released_J is the strain energy it released.
+struct BondEvolution {
+  std::function<std::size_t(World&, double time_s, double& released_J)> update;
+  bool stop_on_break = false;
+};
+
+struct RunOptions {
+  double dt_s = 0;            // the step; see RunPlan::dt_fraction for how it was chosen
+  std::size_t steps = 0;
+  std::size_t sample_every = 1;
+  RegionProbe region_probe;   // empty: off
+  int reaction_group = -1;    // group whose reaction force is recorded, -1: off
+  BondEvolution evolution;    // empty update: off
+  bool progress = false;      // progress lines on stderr
+  std::size_t energy_check_every = 64;
+};
+
+// What a run computes, decided once from the world and the options.
+struct RunPlan {
+  bool bonds = false, contacts = false, gravity = false, damping = false;
+  bool kinematics = false, evolution = false, region_probe = false, reaction_probe = false;
+  std::string describe() const;
+};
+RunPlan plan_run(const World& w, const RunOptions& o);
+
+// The energy ledger, sampled with the probes. With E = kinetic + bond + contact + gravity
+// (potential, -m g . x), its balance is E(t) - E(0) = drive_work - damping - contact_loss
+// - released, where released is the strain energy lost to crack growth and breaks.
+struct Ledger {
+  std::vector<double> kinetic, bond, contact, gravity, drive_work, damping, contact_loss,
+      released, shadow;
+  double balance_error(std::size_t k) const;  // (E_k - E_0) - (inputs - losses)
+};
+
+struct RunResult {
+  RunPlan plan;
+  std::size_t steps_done = 0;
+  double dt_s = 0;
+  std::vector<double> time_s;
+  std::vector<std::vector<double>> region_velocity;  // [region][sample]
+  std::vector<double> reaction_x_N_m, reaction_y_N_m;
+  Ledger ledger;
+  std::size_t bonds_broken = 0;
+  bool stopped_on_break = false;
+  std::size_t contact_builds = 0;
+  double wall_s = 0;
+};
+
+// Runs the world forward; throws UnstableError when the run blows up. `stable` is only used
+// to word that message.
+RunResult run(World& w, const RunOptions& o, const StableStep& stable);
+
+// Total kinetic energy of the free particles (translation and rotation).
+double kinetic_energy(const Particles& p);
+
+}  // namespace granlab::dem

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what is missing (Debian 12, as root), then configures and builds granlab.
+# Idempotent: a second run only rebuilds what changed.
+#   BUILD_DIR (default build), GRANLAB_CMAKE_ARGS (extra configure arguments).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${BUILD_DIR:-$here/build}
+
+packages=(build-essential cmake pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev
+  libnlopt-dev libgsl-dev libhdf5-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev fonts-dejavu-core)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq >&2
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${GRANLAB_CMAKE_ARGS:-} >&2
+fi
+cmake --build "$build" -j"$(nproc)" >&2

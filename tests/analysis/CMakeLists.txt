@@ -1,0 +1,4 @@
+add_executable(test_analysis
+  wave_estimators_test.cc)
+target_link_libraries(test_analysis PRIVATE granlab_analysis GTest::gtest_main)
+gtest_discover_tests(test_analysis)

@@ -1,0 +1,10 @@
+add_executable(test_dem
+  bond_stiffness_test.cc
+  two_disk_test.cc
+  conservation_test.cc
+  lattice_wave_test.cc
+  scene_test.cc)
+target_link_libraries(test_dem PRIVATE granlab_dem GTest::gtest_main)
+target_compile_definitions(test_dem PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
+add_dependencies(test_dem granlab)
+gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,152 @@
+// Scene validation: malformed scenes are rejected once, with a message naming the problem,
+// and the command line maps them to exit code 2 (an unstable run to exit code 3).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "dem/errors.h"
+#include "dem/scene.h"
+
+using namespace granlab::dem;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kValid = R"(
+title = "test lattice"
+[sample]
+source = "lattice"
+radius_m = 1e-3
+[sample.lattice]
+kind = "square"
+rows = 4
+columns = 5
+gap_m = 1e-4
+[bond]
+E_Pa = 2e10
+alpha = 0.5
+beta = 0.0125
+[time]
+dt_fraction = 0.5
+steps = 100
+)";
+
+std::string write_scene(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "granlab_scene_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+// Loads a scene expecting InputError; returns its message.
+std::string error_of(const std::string& path, const std::vector<std::string>& sets = {}) {
+  try {
+    load_scene(path, sets);
+  } catch (const granlab::InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError for " << path;
+  return "";
+}
+
+int exit_code(const std::string& args) {
+  const int status = std::system((std::string(GRANLAB_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST(Scene, ValidSceneLoadsAndBuildsTheLattice) {
+  const Scene sc = load_scene(write_scene("valid.toml", kValid));
+  const World w = build_world(sc);
+  EXPECT_EQ(w.p.size(), 20u);
+  EXPECT_EQ(w.bonds.size(), 4u * 4 + 3u * 5);  // rows (cols-1) + (rows-1) cols
+}
+
+TEST(Scene, UnknownKeyIsNamed) {
+  const std::string msg = error_of(write_scene("unknown.toml", replace(kValid, "alpha = 0.5", "alpah = 0.5")));
+  EXPECT_NE(msg.find("bond.alpah"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key"), std::string::npos) << msg;
+}
+
+TEST(Scene, NegativeRadiusIsOutOfRange) {
+  const std::string msg = error_of(write_scene("radius.toml", replace(kValid, "radius_m = 1e-3", "radius_m = -1e-3")));
+  EXPECT_NE(msg.find("sample.radius_m"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("-0.001"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("allowed"), std::string::npos) << msg;
+}
+
+TEST(Scene, AlphaAboveOneIsRejected) {
+  const std::string msg = error_of(write_scene("alpha.toml", replace(kValid, "alpha = 0.5", "alpha = 1.2")));
+  EXPECT_NE(msg.find("bond.alpha"), std::string::npos) << msg;
+}
+
+TEST(Scene, BetaNotBelowAlphaIsRejected) {
+  const std::string msg = error_of(write_scene("beta.toml", replace(kValid, "beta = 0.0125", "beta = 0.5")));
+  EXPECT_NE(msg.find("bond.beta"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("alpha"), std::string::npos) << msg;
+}
+
+TEST(Scene, WrongTypeIsNamed) {
+  const std::string msg = error_of(write_scene("type.toml", replace(kValid, "rows = 4", "rows = \"four\"")));
+  EXPECT_NE(msg.find("sample.lattice.rows"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("integer"), std::string::npos) << msg;
+}
+
+TEST(Scene, MissingFileIsNamed) {
+  const std::string msg = error_of("/nonexistent/granlab/scene.toml");
+  EXPECT_NE(msg.find("/nonexistent/granlab/scene.toml"), std::string::npos) << msg;
+}
+
+TEST(Scene, MalformedTomlGivesLineAndColumn) {
+  const std::string msg = error_of(write_scene("syntax.toml", replace(kValid, "rows = 4", "rows = = 4")));
+  EXPECT_NE(msg.find("malformed TOML"), std::string::npos) << msg;
+}
+
+TEST(Scene, SetOverridesAreValidatedLikeTheFile) {
+  const std::string path = write_scene("set.toml", kValid);
+  EXPECT_DOUBLE_EQ(load_scene(path, {"bond.E_Pa=1e10"}).bond.E_Pa, 1e10);
+  EXPECT_NE(error_of(path, {"bond.alpha=2"}).find("bond.alpha"), std::string::npos);
+  EXPECT_NE(error_of(path, {"bond.colour=3"}).find("bond.colour"), std::string::npos);
+}
+
+TEST(Cli, BadInputExitsWith2AndWritesNoOutput) {
+  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "bad.h5").string();
+  std::remove(out.c_str());
+  EXPECT_EQ(exit_code("run /nonexistent.toml"), 2);
+  EXPECT_EQ(exit_code("run " + write_scene("cli_unknown.toml", replace(kValid, "alpha = 0.5", "alpah = 0.5")) +
+                      " --out " + out),
+            2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(exit_code("run --no-such-flag x"), 2);
+}
+
+TEST(Cli, UnstableRunExitsWith3AndWritesNoOutput) {
+  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "unstable.h5").string();
+  std::remove(out.c_str());
+  const std::string scene = write_scene(
+      "unstable.toml", replace(replace(kValid, "dt_fraction = 0.5", "dt_fraction = 1.05"), "steps = 100", "steps = 20000") +
+                           "[initial]\nrandom_velocity_m_s = 1e-3\nrandom_spin_rad_s = 1.0\n");
+  EXPECT_EQ(exit_code("run " + scene + " --out " + out), 3);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out + ".tmp"));
+}
+
+TEST(Cli, RunWritesHdf5WithProbesAndLedger) {
+  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "ok.h5").string();
+  std::remove(out.c_str());
+  const std::string scene = write_scene("ok.toml", std::string(kValid) + "[initial]\nrandom_velocity_m_s = 1e-3\n");
+  ASSERT_EQ(exit_code("run " + scene + " --out " + out), 0);
+  EXPECT_TRUE(fs::exists(out));
+}
