@@ -286,7 +286,25 @@ WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& o
   //    peaks and the free-end doubling makes the ringing largest: c_paper = 2 L n / t.
   const std::size_t top = static_cast<std::size_t>(
       std::max_element(rec.region_height_m.begin(), rec.region_height_m.end()) - rec.region_height_m.begin());
-  const CycleCount cc = enough ? count_cycles(ringing[top], rec.dt_s, opt.hysteresis_fraction) : CycleCount{};
+  //    The paper counted the dominant ringing by eye; a granular record carries higher modes
+  //    whose extra zero crossings an eye ignores. A centred moving average over a third of
+  //    the spectral period (first null at 3 f0, gain 0.83 at f0) does the same before the
+  //    count; without a spectral period the raw record is counted.
+  std::vector<double> counted = enough ? ringing[top] : std::vector<double>{};
+  if (enough && out.spectrum_valid) {
+    const std::size_t half = static_cast<std::size_t>(out.period_s / (6.0 * rec.dt_s));
+    if (half > 0) {
+      std::vector<double> prefix(counted.size() + 1, 0.0);
+      for (std::size_t k = 0; k < counted.size(); ++k) prefix[k + 1] = prefix[k] + counted[k];
+      std::vector<double> smooth(counted.size());
+      for (std::size_t k = 0; k < counted.size(); ++k) {
+        const std::size_t lo = k >= half ? k - half : 0, hi = std::min(counted.size(), k + half + 1);
+        smooth[k] = (prefix[hi] - prefix[lo]) / double(hi - lo);
+      }
+      counted.swap(smooth);
+    }
+  }
+  const CycleCount cc = enough ? count_cycles(counted, rec.dt_s, opt.hysteresis_fraction) : CycleCount{};
   out.paper_cycles_valid = std::isfinite(cc.cycles) && cc.time_s > 0.0;
   if (out.paper_cycles_valid) {
     out.cycles = cc.cycles;

@@ -1,14 +1,52 @@
-// granlab wave: not built yet; see the open issues.
-#include <stdexcept>
+// granlab wave SCENE [--set key=value]... [--out DIR] [--json]
+// Steps: load the scene, build the sample, run the P and S tests, report.
+#include <iostream>
 
 #include "apps/commands.h"
+#include "apps/wave_report.h"
+#include "dem/scene.h"
 
 namespace granlab::app {
 
+namespace {
+struct WaveArgs {
+  std::string scene, out;
+  std::vector<std::string> sets;
+  bool json = false;
+};
+
+void run_wave(const WaveArgs& a) {
+  const dem::Scene sc = dem::load_scene(a.scene, a.sets);
+  std::cerr << "wave test on " << a.scene << "\n";
+  const dem::WaveLabResult r = dem::run_wave_lab(sc, true);
+  const nlohmann::json j = wave_json(r);
+  if (!a.out.empty()) {
+    write_wave_figures(r, a.out, "");
+    std::cerr << "figures in " << a.out << "\n";
+  }
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::fprintf(stderr,
+               "%zu disks, %zu bonds, porosity %.3f, height %.2f mm\n"
+               "physical (arrival):   c_l %.0f m/s  c_s %.0f m/s  nu %.3f  E/rho %.3g m2/s2  E %.3g Pa\n"
+               "spectrum (4L/T):      c_l %.0f m/s  c_s %.0f m/s\n"
+               "paper convention:     c_l %.0f m/s  c_s %.0f m/s  nu %.3f  E/rho %.3g m2/s2\n",
+               r.n_particles, r.n_bonds, r.porosity, r.height_m * 1e3, r.physical.c_l_m_s, r.physical.c_s_m_s,
+               r.physical.nu, r.physical.E_over_rho_m2_s2, r.E_Pa, r.spectral.c_l_m_s, r.spectral.c_s_m_s,
+               r.paper.c_l_m_s, r.paper.c_s_m_s, r.paper.nu, r.paper.E_over_rho_m2_s2);
+}
+}  // namespace
+
 void register_wave(CLI::App& app) {
-  auto* cmd = app.add_subcommand("wave", "(not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'granlab wave' is not built yet"); });
+  auto a = std::make_shared<WaveArgs>();
+  auto* cmd = app.add_subcommand("wave", "P and S tests on one sample: wave speeds and macroscopic constants");
+  cmd->add_option("scene", a->scene, "scene file (TOML)")->required();
+  cmd->add_option("--set", a->sets, "override a scene key: dotted.key=value");
+  cmd->add_option("--out", a->out, "directory for the figures (PNG)");
+  cmd->add_flag("--json", a->json, "print one JSON object on stdout");
+  cmd->callback([a] { run_wave(*a); });
 }
 
 }  // namespace granlab::app

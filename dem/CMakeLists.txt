@@ -8,9 +8,13 @@ add_library(granlab_dem
   simulation.cc
   scene.cc
   deposit.cc
-  hdf5_io.cc)
+  hdf5_io.cc
+  wave_lab.cc
+  crack_growth.cc
+  static_network.cc
+  griffith.cc)
 target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_dem PUBLIC Eigen3::Eigen GSL::gsl PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
+target_link_libraries(granlab_dem PUBLIC granlab_analysis Eigen3::Eigen GSL::gsl PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_dem PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -1,0 +1,13 @@
+// The paper's Table 1, run on a baseline scene (used by `table1` and `demo`).
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace granlab::app {
+
+nlohmann::json load_paper_table1();
+// Runs the six cases; writes Figs. 2-4 of test 1 into out_dir when it is not empty.
+nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, bool progress);
+
+}  // namespace granlab::app

@@ -1,0 +1,172 @@
+#include "dem/static_network.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace granlab::dem {
+
+namespace {
+
+struct Gradients {
+  int dof[6];
+  double gn[6], gs[6], gr[6];
+};
+
+Gradients bond_gradients(const Particles& p, const Bonds& b, std::size_t k) {
+  const int i = b.i[k], j = b.j[k];
+  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
+  const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx, rs = p.r[i] + p.r[j];
+  return {{3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2},
+          {-nx, -ny, 0, nx, ny, 0},
+          {-rs / d * tx, -rs / d * ty, -p.r[i], rs / d * tx, rs / d * ty, -p.r[j]},
+          {0, 0, -1, 0, 0, 1}};
+}
+
+double dot6(const double* g, const int* dof, const Eigen::VectorXd& u) {
+  double s = 0;
+  for (int a = 0; a < 6; ++a) s += g[a] * u[dof[a]];
+  return s;
+}
+
+}  // namespace
+
+BondStrain linear_bond_strain(const Particles& p, const Bonds& b, std::size_t k, const Eigen::VectorXd& u) {
+  const Gradients G = bond_gradients(p, b, k);
+  return {dot6(G.gn, G.dof, u), dot6(G.gs, G.dof, u), dot6(G.gr, G.dof, u)};
+}
+
+LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoading& load) {
+  const int n = int(p.size()), ndof = 3 * n;
+  LinearSolution sol;
+  sol.u = Eigen::VectorXd::Zero(ndof);
+  // Dirichlet dofs carry their prescribed value; the others are numbered for the solve.
+  std::vector<char> dirichlet(std::size_t(ndof), 0);
+  for (int k : load.fixed) dirichlet[3 * k] = dirichlet[3 * k + 1] = dirichlet[3 * k + 2] = 1;
+  for (int k : load.driven) {
+    dirichlet[3 * k] = dirichlet[3 * k + 1] = dirichlet[3 * k + 2] = 1;
+    sol.u[3 * k] = load.ux_m;
+    sol.u[3 * k + 1] = load.uy_m;
+  }
+  // Particles without an intact bond carry no stiffness: leave them out.
+  std::vector<char> bonded(std::size_t(n), 0);
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (!b.broken[k]) bonded[b.i[k]] = bonded[b.j[k]] = 1;
+  std::vector<int> index(std::size_t(ndof), -1);
+  int nfree = 0;
+  for (int d = 0; d < ndof; ++d)
+    if (!dirichlet[d] && bonded[d / 3]) index[d] = nfree++;
+
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(b.size() * 3 * 36);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nfree);
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (b.broken[k]) continue;
+    const Gradients G = bond_gradients(p, b, k);
+    for (int a = 0; a < 6; ++a) {
+      const int ra = index[G.dof[a]];
+      if (ra < 0) continue;
+      for (int c = 0; c < 6; ++c) {
+        const double v = b.kn[k] * G.gn[a] * G.gn[c] + b.ks[k] * G.gs[a] * G.gs[c] + b.kr[k] * G.gr[a] * G.gr[c];
+        if (v == 0.0) continue;
+        const int rc = index[G.dof[c]];
+        if (rc >= 0) trip.emplace_back(ra, rc, v);
+        else rhs[ra] -= v * sol.u[G.dof[c]];
+      }
+    }
+  }
+  if (nfree > 0) {
+    Eigen::SparseMatrix<double> K(nfree, nfree);
+    K.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+    if (ldlt.info() != Eigen::Success) return sol;
+    // A loose cluster makes K singular: LDL^T then has a (near) zero pivot.
+    const Eigen::VectorXd D = ldlt.vectorD();
+    if (D.minCoeff() <= 1e-12 * D.cwiseAbs().maxCoeff()) return sol;
+    const Eigen::VectorXd uf = ldlt.solve(rhs);
+    for (int d = 0; d < ndof; ++d)
+      if (index[d] >= 0) sol.u[d] = uf[index[d]];
+  }
+  // Reaction: the force the loading applies to the driven particles, (K u) on their dofs.
+  std::vector<char> is_driven(std::size_t(n), 0);
+  for (int k : load.driven) is_driven[k] = 1;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (b.broken[k]) continue;
+    const bool di = is_driven[b.i[k]], dj = is_driven[b.j[k]];
+    if (!di && !dj) continue;
+    const Gradients G = bond_gradients(p, b, k);
+    const double fn = b.kn[k] * dot6(G.gn, G.dof, sol.u), fs = b.ks[k] * dot6(G.gs, G.dof, sol.u),
+                 fr = b.kr[k] * dot6(G.gr, G.dof, sol.u);
+    for (int a : {0, 3}) {
+      if ((a == 0 && !di) || (a == 3 && !dj)) continue;
+      sol.reaction_x_N_m += fn * G.gn[a] + fs * G.gs[a] + fr * G.gr[a];
+      sol.reaction_y_N_m += fn * G.gn[a + 1] + fs * G.gs[a + 1] + fr * G.gr[a + 1];
+    }
+  }
+  sol.ok = true;
+  return sol;
+}
+
+StaticResult run_static_events(World& w, const StaticLoading& load, const CrackLaw& law, const StaticOptions& opt) {
+  StaticResult res;
+  const double K_Ic = w.material.K_Ic_Pa_sqrt_m;
+  double lambda = 0;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> lam(w.bonds.size());
+  while (res.events.size() < opt.max_events) {
+    const LinearSolution sol = solve_linear(w.p, w.bonds, load);
+    ++res.solves;
+    if (!sol.ok) {
+      res.failed = true;
+      break;
+    }
+    if (res.solves == 1) res.intact_reaction_per_load = sol.reaction_y_N_m;
+    double lam_min = inf;
+    for (std::size_t k = 0; k < w.bonds.size(); ++k) {
+      lam[k] = inf;
+      if (w.bonds.broken[k]) continue;
+      const TipState t = tip_state(bond_geometry(w, k), w.material, linear_bond_strain(w.p, w.bonds, k, sol.u), law);
+      if (t.K_eff > 0) lam[k] = K_Ic / t.K_eff;
+      lam_min = std::min(lam_min, lam[k]);
+    }
+    if (!std::isfinite(lam_min)) {
+      res.failed = true;
+      break;
+    }
+    lambda = std::max(lambda, lam_min);
+    const double reaction = lambda * sol.reaction_y_N_m;
+    res.peak_reaction_N_m = std::max(res.peak_reaction_N_m, reaction);
+    if (!opt.stop_at_first_break && reaction < opt.failure_fraction * res.peak_reaction_N_m) {
+      res.failed = true;
+      break;
+    }
+    // Every bond that meets the criterion at this load is updated at this deformation.
+    bool broke = false;
+    for (std::size_t k = 0; k < w.bonds.size(); ++k) {
+      if (!(lam[k] <= lambda * (1 + 1e-9))) continue;
+      // A hair above lambda_k, so that rounding cannot leave the critical bond unchanged.
+      const double scale = std::max(lambda, lam[k]) * (1 + 1e-10);
+      BondStrain s = linear_bond_strain(w.p, w.bonds, k, sol.u);
+      s.u_n *= scale;
+      s.u_s *= scale;
+      s.dpsi *= scale;
+      double released = 0;
+      const GrowthOutcome g = evolve_bond(w, k, s, law, lambda, released, &res.log);
+      if (g.kind == GrowthKind::None) continue;
+      res.events.push_back({lambda, reaction, k, g.kind});
+      if (g.kind == GrowthKind::Broke && !broke) {
+        broke = true;
+        if (res.first_break_load == 0) {
+          res.first_break_load = lambda;
+          res.first_break_reaction_N_m = reaction;
+        }
+      }
+    }
+    if (broke && opt.stop_at_first_break) break;
+  }
+  return res;
+}
+
+}  // namespace granlab::dem

@@ -1,0 +1,119 @@
+#include "dem/wave_lab.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "dem/errors.h"
+
+namespace granlab::dem {
+
+ElasticFromSpeeds elastic_from_speeds(double c_l, double c_s) {
+  ElasticFromSpeeds e;
+  e.c_l_m_s = c_l;
+  e.c_s_m_s = c_s;
+  const double l2 = c_l * c_l, s2 = c_s * c_s;
+  e.nu = (l2 - 2.0 * s2) / (2.0 * (l2 - s2));
+  e.E_over_rho_m2_s2 = s2 * (2.0 + (l2 - 2.0 * s2) / (l2 - s2));
+  return e;
+}
+
+namespace {
+
+WaveTest run_one(const World& sample, const Scene& sc, int component, const StableStep& st, double base_y,
+                 double length, bool progress) {
+  World w = sample;
+  const Drive& d0 = w.drives.front();
+  const double speed = std::hypot(d0.vx_m_s, d0.vy_m_s);
+  for (Drive& d : w.drives) {
+    d.vx_m_s = component == 0 ? speed : 0.0;
+    d.vy_m_s = component == 0 ? 0.0 : -speed;
+  }
+  RunOptions o = build_run_options(sc, w, st);
+  o.region_probe = horizontal_regions(w, 6, component);
+  o.progress = progress;
+  WaveTest t;
+  t.run = run(w, o, st);
+  analysis::WaveRecord& rec = t.record;
+  rec.dt_s = o.dt_s * double(o.sample_every);
+  rec.length_m = length;
+  rec.drive_end_s = d0.until_s;
+  for (double h : o.region_probe.region_height_m) rec.region_height_m.push_back(h - (base_y - 0.0));
+  rec.velocity = t.run.region_velocity;
+  // A P drive moves down: flip so that the arrival front is positive, as for S.
+  if (component == 1)
+    for (auto& v : rec.velocity)
+      for (double& x : v) x = -x;
+  t.speeds = analysis::estimate_wave_speeds(rec);
+  const auto& sh = t.run.ledger.shadow;
+  double ref = 0, dev = 0;
+  bool have = false;
+  for (std::size_t k = 0; k < sh.size(); ++k) {
+    if (t.run.time_s[k] <= d0.until_s + 2 * o.dt_s) continue;
+    if (!have) {
+      ref = sh[k];
+      have = true;
+    }
+    dev = std::max(dev, std::abs(sh[k] - ref));
+  }
+  t.shadow_drift = have && ref != 0 ? dev / std::abs(ref) : 0.0;
+  return t;
+}
+
+}  // namespace
+
+WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Scene sc = scene_in;
+  sc.contacts = false;
+  sc.local_damping = 0;
+  sc.gravity = false;
+  sc.crack_growth = false;
+  sc.random_velocity_m_s = sc.random_spin_rad_s = 0;
+  if (sc.drives.empty())
+    throw InputError(sc.path + ": a wave test needs a [[drive]] on the base group (speed and until_s)");
+  if (sc.drives.front().until_s <= 0)
+    throw InputError(sc.path + ": key 'drive[0].until_s': a wave test drives the base for a short time; give until_s > 0");
+  WaveLabResult res;
+  if (progress) std::fprintf(stderr, "  building the sample (%s)\n", sc.source.c_str());
+  World w = build_world(sc);
+  const StableStep st = stable_step(w.p, w.bonds);
+  res.n_particles = w.p.size();
+  res.n_bonds = w.bonds.count_intact();
+  res.porosity = w.porosity;
+  res.height_m = w.height_m;
+  res.width_m = w.box_width_m;
+  res.coordination = 2.0 * double(res.n_bonds) / double(res.n_particles);
+  res.rho_bulk_kg_m3 = sc.density_kg_m3 * (1.0 - w.porosity);
+  res.dt_stable_s = st.dt_stable_s;
+  res.stable_method = st.method;
+  // The column: from the mean height of the driven particles to the top surface.
+  double base_y = 0;
+  const auto& members = w.groups.at(w.drives.front().group).members;
+  for (int k : members) base_y += w.p.y[k];
+  base_y /= double(members.size());
+  double top = 0;
+  for (std::size_t k = 0; k < w.p.size(); ++k) top = std::max(top, w.p.y[k] + w.p.r[k]);
+  res.length_m = top - base_y;
+  double ground = HUGE_VAL;
+  for (std::size_t k = 0; k < w.p.size(); ++k) ground = std::min(ground, w.p.y[k]);
+  // horizontal_regions measures heights from the lowest particle centre; shift to base_y.
+  const double shift = base_y - ground;
+  if (progress) std::fprintf(stderr, "  P test\n");
+  res.p = run_one(w, sc, 1, st, shift, res.length_m, false);
+  if (progress) std::fprintf(stderr, "  S test\n");
+  res.s = run_one(w, sc, 0, st, shift, res.length_m, false);
+  res.dt_s = res.p.run.dt_s;
+  res.steps = res.p.run.steps_done;
+  res.physical = elastic_from_speeds(res.p.speeds.arrival_m_s, res.s.speeds.arrival_m_s);
+  res.spectral = elastic_from_speeds(res.p.speeds.spectrum_m_s, res.s.speeds.spectrum_m_s);
+  res.paper = elastic_from_speeds(res.p.speeds.paper_cycles_m_s, res.s.speeds.paper_cycles_m_s);
+  res.E_Pa = res.physical.E_over_rho_m2_s2 * res.rho_bulk_kg_m3;
+  res.regions = horizontal_regions(w, 6, 1);
+  res.world = std::move(w);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace granlab::dem

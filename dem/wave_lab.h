@@ -1,0 +1,55 @@
+// The wave-speed laboratory (physics.md section 6.1; the paper's Figs. 2-4 and Table 1).
+// P test: the driven group moves down for a short time, then stops; S test: the same,
+// sideways. Six horizontal regions record their mean vertical (P) or horizontal (S)
+// velocity; the shared estimators (analysis/) turn the records into speeds.
+//
+// Conventions: the physical speeds c_l, c_s are the arrival-time regressions (the speed at
+// which a pulse crosses the sample); the spectrum estimator 4L/T and the paper's cycle
+// count 2 L cycles / time are reported beside them. Macroscopic constants (paper Eqs. 2-3,
+// isotropic, read as plane strain):
+//     nu    = (c_l^2 - 2 c_s^2) / (2 (c_l^2 - c_s^2)),   E / rho = 2 c_s^2 (1 + nu),
+// with rho_bulk = rho (1 - porosity_2d) and E = (E / rho) rho_bulk.
+#pragma once
+#include <string>
+
+#include "analysis/wave_estimators.h"
+#include "dem/scene.h"
+#include "dem/simulation.h"
+
+namespace granlab::dem {
+
+struct WaveTest {
+  RunResult run;
+  analysis::WaveRecord record;
+  analysis::WaveSpeeds speeds;
+  double shadow_drift = 0;  // max relative change of the shadow energy after the drive stops
+};
+
+struct ElasticFromSpeeds {
+  double c_l_m_s = 0, c_s_m_s = 0, nu = 0, E_over_rho_m2_s2 = 0;
+};
+ElasticFromSpeeds elastic_from_speeds(double c_l, double c_s);
+
+struct WaveLabResult {
+  std::size_t n_particles = 0, n_bonds = 0;
+  double porosity = 0, height_m = 0, width_m = 0, length_m = 0, coordination = 0;
+  double rho_bulk_kg_m3 = 0;
+  double dt_s = 0, dt_stable_s = 0;
+  std::string stable_method;
+  std::size_t steps = 0;
+  WaveTest p, s;
+  ElasticFromSpeeds physical;  // from the arrival speeds
+  ElasticFromSpeeds spectral;  // from 4L/T
+  ElasticFromSpeeds paper;     // the paper's convention (cycle counts)
+  double E_Pa = 0;             // physical E/rho times rho_bulk
+  double wall_s = 0;
+  World world;                 // the sample as tested (for figures)
+  RegionProbe regions;
+};
+
+// Builds the sample from the scene and runs both tests on it. The scene's drive gives the
+// speed and duration; its direction is set by the test. Contacts, damping, gravity and
+// crack growth are switched off whatever the scene says (a wave test needs none of them).
+WaveLabResult run_wave_lab(const Scene& scene, bool progress = false);
+
+}  // namespace granlab::dem

@@ -1,0 +1,124 @@
+// The Griffith laboratory: the paper's sample, its cracks, the static event-driven path
+// against the explicit dynamic path, the energy ledger, and Griffith's law on a large sample.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/griffith.h"
+#include "dem/stable_step.h"
+
+using namespace granlab::dem;
+
+namespace {
+
+// The top-row speed that brings the sample to `load_m` after `steps` steps.
+double pull_for(const GriffithSpec& s, double load_m, double steps, double dt_fraction) {
+  World w = build_tensile_sample(s);
+  const StableStep st = stable_step(w.p, w.bonds);
+  return load_m / (steps * dt_fraction * st.dt_stable_s);
+}
+
+}  // namespace
+
+TEST(Griffith, PaperSampleHas472ParticlesAnd877Bonds) {
+  const GriffithSpec s = paper_spec();
+  const World w = build_tensile_sample(s);
+  EXPECT_EQ(w.p.size(), 472u);
+  EXPECT_EQ(w.bonds.size(), 877u);
+  EXPECT_EQ(w.groups[0].members.size(), 59u);
+  EXPECT_EQ(w.groups[1].members.size(), 59u);
+}
+
+TEST(Griffith, CrackSetsHaveTheDocumentedGeometry) {
+  const GriffithSpec s = paper_spec();
+  const World w = build_tensile_sample(s);
+  // Flat, N = 7: vertical bonds between rows 3 and 4, columns 26..32.
+  const auto flat = crack_bonds(w, s, CrackSet::Flat, 7);
+  ASSERT_EQ(flat.size(), 7u);
+  for (std::size_t q = 0; q < 7; ++q) {
+    EXPECT_EQ(w.bonds.i[flat[q]], 3 * 59 + 26 + int(q));
+    EXPECT_EQ(w.bonds.j[flat[q]], 4 * 59 + 26 + int(q));
+  }
+  // Irregular, N = 7: segments of 3, 3, 1 on planes 3|4, 4|5, 3|4.
+  const auto irr = crack_bonds(w, s, CrackSet::Irregular, 7);
+  ASSERT_EQ(irr.size(), 7u);
+  EXPECT_EQ(w.bonds.i[irr[3]], 4 * 59 + 29);
+  EXPECT_EQ(w.bonds.j[irr[3]], 5 * 59 + 29);
+  EXPECT_EQ(w.bonds.i[irr[6]], 3 * 59 + 32);
+  // Connected: plus the two horizontal bonds in row 4 joining the segment ends.
+  const auto con = crack_bonds(w, s, CrackSet::Connected, 7);
+  ASSERT_EQ(con.size(), 9u);
+  EXPECT_EQ(w.bonds.i[con[3]], 4 * 59 + 28);
+  EXPECT_EQ(w.bonds.j[con[3]], 4 * 59 + 29);
+}
+
+TEST(Griffith, IntactSampleStrengthIsTheSingleBondOnset) {
+  // Uniform tension: every vertical bond carries sigma s; the strength is where one
+  // reaches K_I = K_Ic, i.e. at the bond stretch u* = K_Ic L(c0) / (E sqrt(pi c0)), with
+  // the 7 bond rows in series: sigma = K_n u* / s.
+  const GriffithSpec s = paper_spec();
+  const StrengthResult r = static_strength(s, CrackSet::Flat, 0, CrackLaw{});
+  const World w = build_tensile_sample(s);
+  const BondGeometry g = bond_geometry(w, 0);
+  const double u = w.material.K_Ic_Pa_sqrt_m * strip_length(g, g.c) / (w.material.E_Pa * std::sqrt(M_PI * g.c));
+  EXPECT_NEAR(r.strength_Pa, w.bonds.kn[0] * u / spacing_m(s), 1e-6 * r.strength_Pa);
+  EXPECT_NEAR(r.load_m, 7 * u, 1e-6 * r.load_m);
+}
+
+TEST(Griffith, StaticAndDynamicStrengthAgree) {
+  const GriffithSpec s = paper_spec();
+  const CrackLaw law;
+  const StrengthResult st = static_strength(s, CrackSet::Flat, 5, law);
+  ASSERT_GT(st.strength_Pa, 0);
+  DynamicOptions o;
+  o.damping = 0.7;
+  o.pull_m_s = pull_for(s, st.load_m, 20000, o.dt_fraction);
+  o.duration_s = 1.5 * st.load_m / o.pull_m_s;
+  const DynamicResult dy = dynamic_strength(s, CrackSet::Flat, 5, law, o);
+  ASSERT_GT(dy.strength_Pa, 0);
+  EXPECT_NEAR(dy.strength_Pa, st.strength_Pa, 0.01 * st.strength_Pa);
+  // Same first bond (or its mirror image across the centre line).
+  ASSERT_FALSE(dy.log.breaks.empty());
+  EXPECT_NEAR(std::abs(dy.log.breaks[0].x_m - 0.5 * (59 - 1) * spacing_m(s) - 1e-3),
+              std::abs(st.first_x_m - 0.5 * (59 - 1) * spacing_m(s) - 1e-3), 1e-6);
+  std::printf("static %.6g Pa, dynamic %.6g Pa (rel %.2e), %zu steps\n", st.strength_Pa, dy.strength_Pa,
+              dy.strength_Pa / st.strength_Pa - 1, dy.run.steps_done);
+}
+
+TEST(Griffith, EnergyLedgerBalancesThroughBreaks) {
+  // Work of the loading = stored + kinetic + damping + released, through crack growth and
+  // the breaks that follow the first one.
+  const GriffithSpec s = paper_spec();
+  const CrackLaw law;
+  const StrengthResult st = static_strength(s, CrackSet::Flat, 5, law);
+  DynamicOptions o;
+  o.damping = 0.7;
+  o.pull_m_s = pull_for(s, st.load_m, 10000, o.dt_fraction);
+  o.duration_s = 1.3 * st.load_m / o.pull_m_s;
+  o.stop_on_break = false;
+  const DynamicResult dy = dynamic_strength(s, CrackSet::Flat, 5, law, o);
+  ASSERT_GT(dy.log.breaks.size(), 1u);
+  const Ledger& L = dy.run.ledger;
+  const std::size_t k = L.kinetic.size() - 1;
+  ASSERT_GT(L.released[k], 0);
+  EXPECT_LT(std::abs(L.balance_error(k)), 0.01 * L.drive_work[k]);
+  std::printf("work %.6g J/m, stored %.6g, damping %.6g, released %.6g, error %.2e (relative), %zu breaks\n",
+              L.drive_work[k], L.bond[k] + L.kinetic[k], L.damping[k], L.released[k],
+              L.balance_error(k) / L.drive_work[k], dy.log.breaks.size());
+}
+
+TEST(Griffith, FlatCracksInALargeSampleFollowGriffith) {
+  // sigma_c = A (a + a0)^-m over N >= 4 on the large sample: m near 1/2.
+  const GriffithSpec s = large_spec(1);
+  std::vector<double> a, sigma;
+  for (int n : {4, 6, 9, 13, 18, 25}) {
+    const StrengthResult r = static_strength(s, CrackSet::Flat, n, CrackLaw{});
+    a.push_back(half_length_m(s, n));
+    sigma.push_back(r.strength_Pa);
+  }
+  const OffsetPowerFit f = offset_power_fit(a, sigma, 0);
+  const LogLogFit p = loglog_fit(a, sigma, half_length_m(s, 6));
+  std::printf("large sample: m = %.4f (a0 = %.3g m, rms %.2e), plain slope N >= 6: %.4f\n", f.m, f.a0_m, f.rms_log,
+              p.slope);
+  EXPECT_NEAR(f.m, 0.5, 0.05);
+}

@@ -1,0 +1,96 @@
+// The wave laboratory (physics.md section 6.1): dimensional scaling, conservation of the
+// ringing, reproducible samples, and the estimators on a lattice with known speeds.
+#include "dem/wave_lab.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace granlab::dem;
+
+namespace {
+const std::string kPaper = std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml";
+const std::string kLattice = std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_wave.toml";
+}  // namespace
+
+TEST(WaveLab, HalvingTheBondModulusDividesTheResonantSpeedsBySqrt2) {
+  // In a linear undamped model, halving E_b stretches time by sqrt 2: the resonant period
+  // (spectrum) follows exactly up to the record's sampling; the arrival estimate drifts
+  // because the drive lasts a fixed time (reported, bounded loosely).
+  const WaveLabResult a = run_wave_lab(load_scene(kPaper));
+  const WaveLabResult b = run_wave_lab(load_scene(kPaper, {"bond.E_Pa=10e9"}));
+  EXPECT_NEAR(a.p.speeds.spectrum_m_s / b.p.speeds.spectrum_m_s / std::sqrt(2.0), 1.0, 5e-3);
+  EXPECT_NEAR(a.s.speeds.spectrum_m_s / b.s.speeds.spectrum_m_s / std::sqrt(2.0), 1.0, 5e-3);
+  EXPECT_NEAR(a.spectral.E_over_rho_m2_s2 / 20e9 / (b.spectral.E_over_rho_m2_s2 / 10e9), 1.0, 1e-2);
+  EXPECT_NEAR(a.physical.c_l_m_s / b.physical.c_l_m_s / std::sqrt(2.0), 1.0, 0.03);
+  EXPECT_NEAR(a.physical.c_s_m_s / b.physical.c_s_m_s / std::sqrt(2.0), 1.0, 0.03);
+  EXPECT_EQ(a.n_bonds, b.n_bonds);  // the same sample
+}
+
+TEST(WaveLab, RingingDoesNotDecay) {
+  // No damping: after the drive stops, the shadow energy of velocity Verlet is conserved.
+  const WaveLabResult r = run_wave_lab(load_scene(kPaper));
+  EXPECT_LT(r.p.shadow_drift, 1e-5);
+  EXPECT_LT(r.s.shadow_drift, 1e-5);
+}
+
+TEST(WaveLab, TheSameSceneGivesTheSameSampleBitForBit) {
+  const WaveLabResult a = run_wave_lab(load_scene(kPaper));
+  const WaveLabResult b = run_wave_lab(load_scene(kPaper));
+  ASSERT_EQ(a.world.p.size(), b.world.p.size());
+  for (std::size_t k = 0; k < a.world.p.size(); ++k) {
+    EXPECT_EQ(a.world.p.x[k], b.world.p.x[k]);
+    EXPECT_EQ(a.world.p.y[k], b.world.p.y[k]);
+  }
+  EXPECT_EQ(a.physical.c_l_m_s, b.physical.c_l_m_s);
+  // A different seed gives a different packing.
+  const WaveLabResult c = run_wave_lab(load_scene(kPaper, {"sample.deposit.seed=2"}));
+  EXPECT_NE(a.world.p.x[100], c.world.p.x[100]);
+}
+
+TEST(WaveLab, NoTwoDisksTouchInTheDepositedSample) {
+  const WaveLabResult r = run_wave_lab(load_scene(kPaper));
+  double min_gap = HUGE_VAL;
+  const Particles& p = r.world.p;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      min_gap = std::min(min_gap, std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) - p.r[i] - p.r[j]);
+  EXPECT_GT(min_gap, 0.0);
+  EXPECT_GT(r.porosity, 0.1);
+  EXPECT_LT(r.porosity, 0.6);
+}
+
+TEST(WaveLab, EstimatorsRecoverTheLatticeSpeeds) {
+  const WaveLabResult r = run_wave_lab(load_scene(kLattice));
+  const Bonds& b = r.world.bonds;
+  const double s = b.d0[0], m = r.world.p.m[0], R = r.world.p.r[0];
+  const double c_p = s * std::sqrt(b.kn[0] / m), c_s = R * std::sqrt(2.0 * b.ks[0] / m);
+  // Long-wave speeds of the square lattice (derived in lattice_wave_test.cc). The resonant
+  // period (spectrum, 4L/T) recovers them within 2 % (the free sides of a 300 x 30 block and
+  // the record length). The arrival regression lags by about 4 % on a lattice: a dispersed
+  // front overshoots, so the half-height of its first peak falls ever further behind the
+  // front's midpoint (the lag grows as distance^(1/3)); 5 % bounds that known bias.
+  EXPECT_NEAR(r.p.speeds.spectrum_m_s / c_p, 1.0, 0.02);
+  EXPECT_NEAR(r.s.speeds.spectrum_m_s / c_s, 1.0, 0.02);
+  EXPECT_NEAR(r.p.speeds.arrival_m_s / c_p, 1.0, 0.05);
+  EXPECT_NEAR(r.s.speeds.arrival_m_s / c_s, 1.0, 0.05);
+}
+
+TEST(WaveLab, Table1DirectionsOfChangeAreThePapers) {
+  // Test 3 against 2: more bonds stiffen; 4 against 3: a larger initial crack softens;
+  // 5 and 6 (bond Poisson's ratio 0.05 and 0.45) within 5 % of test 1. Physical speeds.
+  auto lab = [&](std::vector<std::string> sets) { return run_wave_lab(load_scene(kPaper, sets)); };
+  const WaveLabResult t1 = lab({}), t2 = lab({"bond.E_Pa=10e9"});
+  const WaveLabResult t3 = lab({"bond.E_Pa=10e9", "bond.bonding_gap_m=0.5e-3"});
+  const WaveLabResult t4 = lab({"bond.E_Pa=10e9", "bond.bonding_gap_m=0.5e-3", "bond.beta=0.1"});
+  const WaveLabResult t5 = lab({"bond.nu=0.05"}), t6 = lab({"bond.nu=0.45"});
+  EXPECT_GT(t3.n_bonds, t2.n_bonds);
+  EXPECT_GT(t3.physical.c_l_m_s, t2.physical.c_l_m_s);
+  EXPECT_GT(t3.physical.c_s_m_s, t2.physical.c_s_m_s);
+  EXPECT_LT(t4.physical.c_l_m_s, t3.physical.c_l_m_s);
+  EXPECT_LT(t4.physical.c_s_m_s, t3.physical.c_s_m_s);
+  for (const WaveLabResult* t : {&t5, &t6}) {
+    EXPECT_NEAR(t->physical.c_l_m_s / t1.physical.c_l_m_s, 1.0, 0.05);
+    EXPECT_NEAR(t->physical.c_s_m_s / t1.physical.c_s_m_s, 1.0, 0.05);
+  }
+}
