@@ -21,7 +21,7 @@ namespace {
 
 struct GriffithArgs {
   std::string geometry = "paper", set = "all", cracks = "1:25", out, method = "static", law = "stress_intensity";
-  int large_scale = 1;
+  int large_scale = 2;
   double gap_m = 1e-4, m_II = 0, steps_to_break = 20000;
   bool json = false;
 };
@@ -125,7 +125,8 @@ nlohmann::json fits_json(const std::vector<Sweep>& sweeps, const dem::GriffithSp
     j["loglog_slope_N_ge_6"] = {{"slope", ll.slope}, {"intercept_log_Pa", ll.intercept}, {"points", ll.points}};
     if (op.points >= 3)
       j["offset_power_N_ge_4"] = {{"m", op.m}, {"A", op.A}, {"a0_m", op.a0_m}, {"rms_log", op.rms_log},
-                                  {"points", op.points}, {"model", "sigma = A (a + a0)^-m"}};
+                                  {"points", op.points}, {"a0_at_bound", op.a0_at_bound},
+                                  {"model", "sigma = A (a + a0)^-m"}};
     f[dem::to_string(sw.set)] = j;
   }
   return f;
@@ -219,7 +220,7 @@ void write_crack_sets(const std::string& path, const dem::GriffithSpec& s, int n
     add_window(w, s, initial, 2, n / 2 + 4, dy, disks, segs);
     dy += 7 * dem::spacing_m(s);
   }
-  plot::scene_plot(path, "crack sets, N = " + std::to_string(n) + " (bottom: flat, middle: irregular, top: connected)",
+  plot::scene_plot(path, "crack sets, N = " + std::to_string(n) + " (bottom: connected, middle: irregular, top: flat)",
                    disks, segs);
 }
 
@@ -286,7 +287,7 @@ void register_griffith(CLI::App& app) {
   cmd->add_option("--mII", a->m_II, "mode-II weight of the stress-intensity law")->default_val(0.0);
   cmd->add_option("--gap", a->gap_m, "lattice surface gap (m)")->default_val(1e-4);
   cmd->add_option("--large-scale", a->large_scale, "size of the large geometry: 50+50k rows x 101+100k columns")
-      ->default_val(1)->check(CLI::Range(1, 4));
+      ->default_val(2)->check(CLI::Range(1, 4));
   cmd->add_option("--steps-to-break", a->steps_to_break, "dynamic path: steps to reach the static strength")
       ->default_val(20000.0);
   cmd->callback([a] { run_griffith(*a); });

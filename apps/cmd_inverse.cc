@@ -1,14 +1,194 @@
-// granlab inverse: not built yet; see the open issues.
-#include <stdexcept>
+// granlab inverse STUDY [--json] [--log FILE.h5] [--fresh] [--predict-table1]
+// An NLopt inverse study (calibrate/inverse.h): free scene parameters, targets on the wave
+// laboratory's outputs, every evaluation logged to HDF5 so an interrupted study resumes.
+// With --predict-table1 (or predict_table1 = true in the study) the best parameters then
+// run the paper's Table 1 tests 2-6 as predictions, each changing only what the paper
+// changes relative to test 1 (a bond modulus is scaled by the fitted E_b / 20 GPa).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
 
 #include "apps/commands.h"
+#include "apps/table1.h"
+#include "calibrate/inverse.h"
+#include "calibrate/study.h"
+#include "dem/errors.h"
 
 namespace granlab::app {
 
+namespace {
+
+namespace cal = granlab::calibrate;
+
+constexpr double kPaperBondModulusPa = 20e9;  // physics.md 6.1: 2920 MPa is 14.6 % of E_b
+
+struct InverseArgs {
+  std::string study;
+  std::string log;
+  bool json = false, fresh = false, predict_table1 = false;
+};
+
+// Steps: load, resume, optimise, predict, report.
+nlohmann::json outputs_json(const cal::Outputs& y) {
+  nlohmann::json j;
+  for (int i = 0; i < cal::kNumOutputs; ++i) j[cal::output_names()[i]] = y[i];
+  j["E_over_rho_paper_m2_s2"] = y[cal::kEPaper] / y[cal::kRhoBulk];
+  j["E_over_rho_physical_m2_s2"] = y[cal::kEPhysical] / y[cal::kRhoBulk];
+  return j;
+}
+
+nlohmann::json result_json(const cal::Study& s, const cal::StudyResult& r, const std::string& log) {
+  nlohmann::json params = nlohmann::json::object();
+  for (std::size_t i = 0; i < s.parameters.size(); ++i) params[s.parameters[i].key] = r.best.x[i];
+  nlohmann::json targets = nlohmann::json::array();
+  for (const auto& t : s.targets) {
+    nlohmann::json j = {{"quantity", cal::quantity_name(t.quantity)},
+                        {"target", t.value},
+                        {"achieved", cal::output_for(t, r.best.y)},
+                        {"relative_error", cal::relative_error(t, r.best.y)},
+                        {"weight", t.weight}};
+    if (cal::has_convention(t.quantity)) j["convention"] = t.paper_convention ? "paper" : "physical";
+    if (t.tolerance >= 0) {
+      j["tolerance"] = t.tolerance;
+      j["reached"] = std::abs(cal::relative_error(t, r.best.y)) <= t.tolerance;
+    }
+    targets.push_back(j);
+  }
+  return {{"study", s.path},      {"title", s.title},
+          {"scene", s.scene},     {"algorithm", cal::algorithm_name(s.algorithm)},
+          {"packings", s.packings}, {"fixed", s.fixed},
+          {"parameters", params}, {"objective", r.best.objective},
+          {"targets", targets},   {"outputs", outputs_json(r.best.y)},
+          {"reached", r.reached}, {"stop_reason", r.stop_reason},
+          {"evaluations", r.calls}, {"runs", r.runs},
+          {"from_cache", r.cache_hits}, {"resumed_from_log", r.resumed},
+          {"log", log},           {"wall_s", r.wall_s}};
+}
+
+// Table 1 tests 1-6 from the fitted parameters. Test 1 is the fit itself. A case that sets
+// a key the study fitted (E_b; the bonding gap when free) keeps the paper's ratio to its
+// test-1 value: "1/2 E_b" is half the fitted E_b, not 10 GPa.
+nlohmann::json predict_table1(const cal::Study& s, const cal::Evaluation& best) {
+  const std::map<std::string, double> paper_test1 = {{"bond.E_Pa", kPaperBondModulusPa},
+                                                     {"bond.bonding_gap_m", 0.25e-3}};
+  std::map<std::string, double> fitted;
+  for (std::size_t i = 0; i < s.parameters.size(); ++i) fitted[s.parameters[i].key] = best.x[i];
+  const double E_fit = fitted.count("bond.E_Pa") ? fitted["bond.E_Pa"] : -1;
+  const double scale = E_fit > 0 ? E_fit / kPaperBondModulusPa : 1.0;
+  const nlohmann::json paper = load_paper_table1();
+  nlohmann::json cases = nlohmann::json::array();
+  for (const auto& pc : paper["cases"]) {
+    std::vector<std::string> changes;
+    for (const auto& set : pc["set"]) {
+      std::string e = set.get<std::string>();
+      const std::string key = e.substr(0, e.find('='));
+      if (fitted.count(key) && paper_test1.count(key)) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s=%.17g", key.c_str(),
+                      std::stod(e.substr(key.size() + 1)) / paper_test1.at(key) * fitted[key]);
+        e = buf;
+      }
+      changes.push_back(e);
+    }
+    cal::Outputs y = best.y;
+    if (!changes.empty()) {
+      std::cerr << "inverse: predicting Table 1 test " << pc["test"].get<int>() << " ("
+                << pc["description"].get<std::string>() << ")\n";
+      std::vector<std::string> sets = cal::overrides_for(s, best.x);
+      sets.insert(sets.end(), changes.begin(), changes.end());
+      y = cal::evaluate_wave_lab(s.scene, sets, s.packings);
+    }
+    cases.push_back({{"test", pc["test"]},
+                     {"description", pc["description"]},
+                     {"changes", changes},
+                     {"c_l_m_s", y[cal::kClPaper]},
+                     {"c_s_m_s", y[cal::kCsPaper]},
+                     {"nu", y[cal::kNuPaper]},
+                     {"E_over_rho_m2_s2", y[cal::kEPaper] / y[cal::kRhoBulk]},
+                     {"n_bonds", y[cal::kNBonds]},
+                     {"porosity", y[cal::kPorosity]},
+                     {"physical", {{"c_l_m_s", y[cal::kClPhysical]}, {"c_s_m_s", y[cal::kCsPhysical]},
+                                   {"nu", y[cal::kNuPhysical]}, {"E_Pa", y[cal::kEPhysical]}}},
+                     {"paper", {{"c_l_m_s", pc["c_l_m_s"]}, {"c_s_m_s", pc["c_s_m_s"]}, {"nu", pc["nu"]},
+                                {"E_over_rho_m2_s2", pc["E_over_rho_m2_s2"]}, {"n_bonds", pc["n_bonds"]}}}});
+  }
+  nlohmann::json out = {{"convention", "paper (c = 2 L cycles / time)"}, {"cases", cases}};
+  if (E_fit > 0)
+    out["bond_modulus"] = {{"fitted_Pa", E_fit},
+                           {"paper_Pa", kPaperBondModulusPa},
+                           {"fitted_over_paper", scale},
+                           {"relative_difference", scale - 1}};
+  return out;
+}
+
+void print_result(const nlohmann::json& j) {
+  std::fprintf(stderr, "\n%s (%s, %d packing(s))\n", j["title"].get<std::string>().c_str(),
+               j["algorithm"].get<std::string>().c_str(), j["packings"].get<int>());
+  std::fprintf(stderr, "best parameters (objective %.3e):\n", j["objective"].get<double>());
+  for (const auto& [k, v] : j["parameters"].items()) std::fprintf(stderr, "  %-28s %.6g\n", k.c_str(), v.get<double>());
+  std::fprintf(stderr, "targets:\n");
+  for (const auto& t : j["targets"]) {
+    const std::string name = t["quantity"].get<std::string>() + (t.contains("convention") ? " (" + t["convention"].get<std::string>() + ")" : "");
+    std::fprintf(stderr, "  %-20s target %-10.5g achieved %-10.5g error %+7.2f %%", name.c_str(),
+                 t["target"].get<double>(), t["achieved"].get<double>(), 100 * t["relative_error"].get<double>());
+    if (t.contains("tolerance"))
+      std::fprintf(stderr, "  (tolerance %.2g %%: %s)", 100 * t["tolerance"].get<double>(),
+                   t["reached"].get<bool>() ? "reached" : "NOT reached");
+    std::fprintf(stderr, "\n");
+  }
+  std::fprintf(stderr, "%s; %d evaluations: %d run, %d from the cache (%d read back from %s); %.1f s\n",
+               j["stop_reason"].get<std::string>().c_str(), j["evaluations"].get<int>(), j["runs"].get<int>(),
+               j["from_cache"].get<int>(), j["resumed_from_log"].get<int>(), j["log"].get<std::string>().c_str(),
+               j["wall_s"].get<double>());
+  if (!j.contains("table1")) return;
+  const auto& t1 = j["table1"];
+  std::fprintf(stderr, "\nTable 1 from the fitted parameters (paper convention), model | paper:\n");
+  std::fprintf(stderr, "%-4s %-40s %7s %7s %6s %9s %6s | %7s %7s %6s %9s %6s\n", "test", "", "c_l", "c_s", "nu",
+               "E/rho", "bonds", "c_l", "c_s", "nu", "E/rho", "bonds");
+  for (const auto& c : t1["cases"]) {
+    const auto& p = c["paper"];
+    std::fprintf(stderr, "%-4d %-40s %7.0f %7.0f %6.3f %9.3g %6.0f | %7.0f %7.0f %6.3f %9.3g %6d\n", c["test"].get<int>(),
+                 c["description"].get<std::string>().c_str(), c["c_l_m_s"].get<double>(), c["c_s_m_s"].get<double>(),
+                 c["nu"].get<double>(), c["E_over_rho_m2_s2"].get<double>(), c["n_bonds"].get<double>(),
+                 p["c_l_m_s"].get<double>(), p["c_s_m_s"].get<double>(), p["nu"].get<double>(),
+                 p["E_over_rho_m2_s2"].get<double>(), p["n_bonds"].get<int>());
+  }
+  if (t1.contains("bond_modulus")) {
+    const auto& b = t1["bond_modulus"];
+    std::fprintf(stderr, "fitted bond modulus %.4g GPa: %.1f %% of the paper's 20 GPa (%+.1f %%)\n",
+                 b["fitted_Pa"].get<double>() / 1e9, 100 * b["fitted_over_paper"].get<double>(),
+                 100 * b["relative_difference"].get<double>());
+  }
+}
+
+}  // namespace
+
 void register_inverse(CLI::App& app) {
-  auto* cmd = app.add_subcommand("inverse", "(not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'granlab inverse' is not built yet"); });
+  auto a = std::make_shared<InverseArgs>();
+  auto* cmd = app.add_subcommand("inverse", "An NLopt inverse study: micro parameters for target macroscopic behaviour");
+  cmd->add_option("STUDY", a->study, "study file (TOML, e.g. data/studies/paper_table1.toml)")->required();
+  cmd->add_option("--log", a->log, "HDF5 log of every evaluation; resumed when it exists (default: ./STEM.inverse.h5)");
+  cmd->add_flag("--fresh", a->fresh, "ignore and overwrite an existing log");
+  cmd->add_flag("--predict-table1", a->predict_table1, "then run Table 1 tests 1-6 from the fitted parameters");
+  cmd->add_flag("--json", a->json, "print one JSON object on stdout");
+  cmd->callback([a] {
+    const cal::Study study = cal::load_study(a->study);
+    const std::string log =
+        a->log.empty() ? std::filesystem::path(a->study).stem().string() + ".inverse.h5" : a->log;
+    cal::Objective objective(study, cal::wave_lab_model(study), log, a->fresh, true);
+    const cal::StudyResult r = cal::run_study(objective, true);
+    nlohmann::json j = result_json(study, r, log);
+    if (a->predict_table1 || study.predict_table1) {
+      const auto t0 = std::chrono::steady_clock::now();
+      j["table1"] = predict_table1(study, r.best);
+      j["table1"]["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (a->json) std::cout << j.dump(2) << "\n";
+    print_result(j);
+  });
 }
 
 }  // namespace granlab::app

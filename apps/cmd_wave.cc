@@ -19,6 +19,7 @@ void run_wave(const WaveArgs& a) {
   const dem::Scene sc = dem::load_scene(a.scene, a.sets);
   std::cerr << "wave test on " << a.scene << "\n";
   const dem::WaveLabResult r = dem::run_wave_lab(sc, true);
+  std::cerr << r.p.run.plan.describe();
   const nlohmann::json j = wave_json(r);
   if (!a.out.empty()) {
     write_wave_figures(r, a.out, "");

@@ -6,11 +6,14 @@ add_library(granlab_calibrate
   csv.cc
   elastic.cc
   griffith.cc
+  inverse.cc
+  inverse_log.cc
   lattice.cc
   law.cc
   sha256.cc
-  solve.cc)
+  solve.cc
+  study.cc)
 target_include_directories(granlab_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_calibrate
-  PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto)
+  PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_dem
+  PRIVATE OpenSSL::Crypto NLopt::nlopt hdf5::hdf5 tomlplusplus::tomlplusplus)

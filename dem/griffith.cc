@@ -190,7 +190,8 @@ OffsetPowerFit offset_power_fit(const std::vector<double>& a_all, const std::vec
   out.points = int(a.size());
   if (a.size() < 3) return out;
   const double amin = *std::min_element(a.begin(), a.end()), amax = *std::max_element(a.begin(), a.end());
-  double lo = -0.9 * amin, hi = 20 * amax, logA = 0, m = 0;
+  double lo = -0.9 * amin, hi = 2 * amax, logA = 0, m = 0;
+  const double lo0 = lo, hi0 = hi;
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   double f1 = fit_given_a0(a, y, x1, logA, m), f2 = fit_given_a0(a, y, x2, logA, m);
@@ -206,6 +207,7 @@ OffsetPowerFit offset_power_fit(const std::vector<double>& a_all, const std::vec
   out.A = std::exp(logA);
   out.m = m;
   out.rms_log = std::sqrt(ssr / double(a.size()));
+  out.a0_at_bound = std::min(out.a0_m - lo0, hi0 - out.a0_m) < 1e-6 * (hi0 - lo0);
   return out;
 }
 

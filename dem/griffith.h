@@ -42,7 +42,9 @@ struct GriffithSpec {
   int segment_bonds = 3;  // irregular sets
 };
 GriffithSpec paper_spec();                 // 8 x 59
-GriffithSpec large_spec(int scale = 1);    // 100 x 201 (scale 1); scale 2: 150 x 301; scale 3: 200 x 401
+// 50 + 50 k rows x 101 + 100 k columns; the default k = 2 (150 x 301) is the smallest whose
+// strength at N = 25 changes by under 2 % when grown to k = 3 (measured: 1.6 %).
+GriffithSpec large_spec(int scale = 2);
 
 double spacing_m(const GriffithSpec& s);
 double width_m(const GriffithSpec& s);
@@ -96,10 +98,12 @@ struct LogLogFit {
 LogLogFit loglog_fit(const std::vector<double>& a, const std::vector<double>& sigma, double a_min);
 
 // sigma = A (a + a0)^-m: least squares in log sigma; for each a0 the problem is linear in
-// (log A, m), and a0 is found by golden-section search on (-0.9 a_min, 20 a_max).
+// (log A, m), and a0 is found by golden-section search on (-0.9 a_min, 2 a_max); a0_at_bound
+// flags a fit that ran to the end of that range (the model does not describe the data).
 struct OffsetPowerFit {
   double A = 0, a0_m = 0, m = 0, rms_log = 0;
   int points = 0;
+  bool a0_at_bound = false;
 };
 OffsetPowerFit offset_power_fit(const std::vector<double>& a, const std::vector<double>& sigma, double a_min);
 

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <set>
@@ -11,6 +14,7 @@
 
 #include "dem/deposit.h"
 #include "dem/errors.h"
+#include "dem/hdf5_io.h"
 
 namespace granlab::dem {
 
@@ -376,6 +380,41 @@ std::vector<std::int32_t> select_group(const World& w, const GroupSpec& g, const
   return out;
 }
 
+// Deposition is the costly part of building a sample, and studies rebuild the same sample
+// many times: keep it in an HDF5 cache keyed by every generator parameter and the seed.
+// GRANLAB_CACHE_DIR chooses the folder ("off" disables); default $HOME/.cache/granlab.
+void deposit_cached(World& w, const DepositSpec& d, double R, double rho) {
+  std::ostringstream key;
+  key.precision(17);
+  key << "deposit-v1 count=" << d.count << " width=" << d.width_m << " spread=" << d.radius_spread
+      << " seed=" << d.seed << " inflate=" << d.inflate_m << " friction=" << d.friction
+      << " settle=" << d.settle_time_s << " R=" << R << " rho=" << rho;
+  const char* env = std::getenv("GRANLAB_CACHE_DIR");
+  std::string dir = env ? env : "";
+  if (dir.empty()) {
+    const char* home = std::getenv("HOME");
+    dir = std::string(home ? home : "/tmp") + "/.cache/granlab";
+  }
+  if (dir == "off") {
+    deposit_sample(w, d, R, rho);
+    return;
+  }
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64 of the key names the file
+  for (unsigned char ch : key.str()) h = (h ^ ch) * 1099511628211ull;
+  char name[40];
+  std::snprintf(name, sizeof name, "/sample-%016llx.h5", static_cast<unsigned long long>(h));
+  const std::string path = dir + name;
+  double width = 0;
+  if (read_sample_h5(path, key.str(), w.p, width)) return;
+  deposit_sample(w, d, R, rho);
+  try {
+    std::filesystem::create_directories(dir);
+    write_sample_h5(path, w.p, key.str(), d.width_m);
+  } catch (const std::exception&) {
+    // An unwritable cache only costs time.
+  }
+}
+
 }  // namespace
 
 World build_world(const Scene& sc) {
@@ -390,10 +429,9 @@ World build_world(const Scene& sc) {
     // Nearest neighbours only: bond pairs whose gap is at most the lattice gap (with slack).
     bond_pairs_within(w, sc.lattice.gap_m * 1.5 + 1e-12);
   } else {
-    const DepositReport rep = deposit_sample(w, sc.deposit, sc.radius_m, sc.density_kg_m3);
+    deposit_cached(w, sc.deposit, sc.radius_m, sc.density_kg_m3);
     w.box_width_m = sc.deposit.width_m;
-    w.height_m = rep.height_m;
-    w.porosity = rep.porosity;
+    measure_packing(w.p, w.box_width_m, w.height_m, w.porosity);
     bond_pairs_within(w, sc.bonding_gap_m);
   }
   for (const auto& pr : sc.sever) {

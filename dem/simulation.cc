@@ -42,8 +42,10 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
 }
 
 double Ledger::balance_error(std::size_t k) const {
-  auto E = [&](std::size_t s) { return kinetic[s] + bond[s] + contact[s] + gravity[s]; };
-  return (E(k) - E(0)) - (drive_work[k] - damping[k] - contact_loss[k] - released[k]);
+  // The shadow energy closes the balance exactly for a linear network: over one Verlet
+  // step, T + U changes by the trapezoid work of the non-conservative forces plus
+  // dt^2/8 sum(|F_{n+1}|^2 - |F_n|^2)/m, which the shadow term cancels.
+  return (shadow[k] - shadow[0]) - (drive_work[k] - damping[k] - contact_loss[k] - released[k]);
 }
 
 double kinetic_energy(const Particles& p) {

@@ -50,8 +50,10 @@ struct RunPlan {
 RunPlan plan_run(const World& w, const RunOptions& o);
 
 // The energy ledger, sampled with the probes. With E = kinetic + bond + contact + gravity
-// (potential, -m g . x), its balance is E(t) - E(0) = drive_work - damping - contact_loss
-// - released, where released is the strain energy lost to crack growth and breaks.
+// (potential, -m g . x) and its shadow H = E - dt^2/8 sum(|F|^2/m + T^2/I) over the free
+// particles, the balance is H(t) - H(0) = drive_work - damping - contact_loss - released,
+// where released is the strain energy lost to crack growth and breaks. The plain E obeys it
+// up to Verlet's bounded O(dt^2) swing.
 struct Ledger {
   std::vector<double> kinetic, bond, contact, gravity, drive_work, damping, contact_loss,
       released, shadow;

@@ -4,10 +4,12 @@ add_executable(test_calibrate
   csv_test.cc
   elastic_test.cc
   griffith_test.cc
+  inverse_test.cc
   lattice_test.cc
   law_test.cc
   sha256_test.cc)
 target_link_libraries(test_calibrate PRIVATE granlab_calibrate GTest::gtest_main)
 target_compile_definitions(test_calibrate PRIVATE
-  GRANLAB_CALIBRATE_DATA_DIR="${CMAKE_SOURCE_DIR}/data/calibrate")
+  GRANLAB_CALIBRATE_DATA_DIR="${CMAKE_SOURCE_DIR}/data/calibrate"
+  GRANLAB_STUDY_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 gtest_discover_tests(test_calibrate DISCOVERY_TIMEOUT 60)

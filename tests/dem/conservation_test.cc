@@ -130,3 +130,31 @@ TEST(Stability, DenseAndLanczosStepsAgree) {
   EXPECT_GE(lz.omega_max, lz.omega_lower);
   EXPECT_LE(lz.omega_max, lz.omega_gershgorin * (1 + 1e-12));
 }
+
+TEST(Conservation, EnergyLedgerBalancesWithDriveDampingAndGravity) {
+  // A lattice under gravity, its bottom row fixed, its top row pulled up, local damping on:
+  // the shadow-energy balance closes to the co-rotational bond's small nonlinearity.
+  World w = square_lattice(10, 12);
+  Group bottom{"bottom", {}}, top{"top", {}};
+  for (std::size_t k = 0; k < w.p.size(); ++k) {
+    if (w.p.y[k] < 1.5e-3) bottom.members.push_back(int(k));
+    if (w.p.y[k] > w.p.y.back() - 0.5e-3) top.members.push_back(int(k));
+  }
+  w.groups = {bottom, top};
+  w.drives = {{0, 0.0, 0.0}, {1, 0.0, 0.05, 2e-5}};
+  w.gravity = true;
+  w.gy_m_s2 = -9.81e3;  // strong enough to matter against the bonds over this short run
+  w.local_damping = 0.3;
+  const StableStep st = stable_step(w.p, w.bonds);
+  RunOptions o;
+  o.dt_s = 0.5 * st.dt_stable_s;
+  o.steps = 4000;
+  o.sample_every = 100;
+  const RunResult r = run(w, o, st);
+  const Ledger& l = r.ledger;
+  const std::size_t k = l.kinetic.size() - 1;
+  ASSERT_GT(l.drive_work[k], 0.0);
+  ASSERT_GT(l.damping[k], 0.0);
+  // Every term is of the order of the drive's work; the balance must close to 1e-6 of it.
+  for (std::size_t s = 0; s <= k; ++s) EXPECT_LT(std::abs(l.balance_error(s)), 1e-6 * l.drive_work[k]) << s;
+}

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 using namespace granlab::dem;
 
@@ -93,4 +95,27 @@ TEST(WaveLab, Table1DirectionsOfChangeAreThePapers) {
     EXPECT_NEAR(t->physical.c_l_m_s / t1.physical.c_l_m_s, 1.0, 0.05);
     EXPECT_NEAR(t->physical.c_s_m_s / t1.physical.c_s_m_s, 1.0, 0.05);
   }
+}
+
+TEST(WaveLab, CachedSampleIsTheFreshSampleBitForBit) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "granlab_cache_test";
+  fs::remove_all(dir);
+  const Scene sc = load_scene(kPaper);
+  setenv("GRANLAB_CACHE_DIR", "off", 1);
+  const World fresh = build_world(sc);
+  setenv("GRANLAB_CACHE_DIR", dir.c_str(), 1);
+  const World first = build_world(sc);  // deposits and writes the cache
+  ASSERT_FALSE(fs::is_empty(dir));
+  const World cached = build_world(sc);  // reads it
+  unsetenv("GRANLAB_CACHE_DIR");
+  ASSERT_EQ(fresh.p.size(), cached.p.size());
+  for (std::size_t k = 0; k < fresh.p.size(); ++k) {
+    EXPECT_EQ(fresh.p.x[k], cached.p.x[k]);
+    EXPECT_EQ(fresh.p.y[k], cached.p.y[k]);
+    EXPECT_EQ(fresh.p.m[k], cached.p.m[k]);
+  }
+  EXPECT_EQ(fresh.bonds.size(), cached.bonds.size());
+  EXPECT_EQ(fresh.porosity, cached.porosity);
+  fs::remove_all(dir);
 }

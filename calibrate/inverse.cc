@@ -1,0 +1,264 @@
+#include "calibrate/inverse.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlopt.hpp>
+
+#include "calibrate/inverse_log.h"
+#include "calibrate/sha256.h"
+#include "dem/errors.h"
+#include "dem/scene.h"
+#include "dem/wave_lab.h"
+
+namespace granlab::calibrate {
+
+const std::array<const char*, kNumOutputs>& output_names() {
+  static const std::array<const char*, kNumOutputs> names = {
+      "c_l_paper_m_s", "c_s_paper_m_s", "nu_paper", "E_paper_Pa",
+      "c_l_physical_m_s", "c_s_physical_m_s", "nu_physical", "E_physical_Pa",
+      "n_bonds", "porosity", "rho_bulk_kg_m3"};
+  return names;
+}
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Outputs outputs_of(const dem::WaveLabResult& r) {
+  Outputs y{};
+  y[kClPaper] = r.paper.c_l_m_s;
+  y[kCsPaper] = r.paper.c_s_m_s;
+  y[kNuPaper] = r.paper.nu;
+  y[kEPaper] = r.paper.E_over_rho_m2_s2 * r.rho_bulk_kg_m3;
+  y[kClPhysical] = r.physical.c_l_m_s;
+  y[kCsPhysical] = r.physical.c_s_m_s;
+  y[kNuPhysical] = r.physical.nu;
+  y[kEPhysical] = r.E_Pa;
+  y[kNBonds] = double(r.n_bonds);
+  y[kPorosity] = r.porosity;
+  y[kRhoBulk] = r.rho_bulk_kg_m3;
+  return y;
+}
+
+}  // namespace
+
+Outputs evaluate_wave_lab(const std::string& scene, const std::vector<std::string>& sets, int packings) {
+  Outputs mean{};
+  for (int seed = 1; seed <= packings; ++seed) {
+    std::vector<std::string> s = sets;
+    if (packings > 1) s.push_back("sample.deposit.seed=" + std::to_string(seed));
+    const Outputs y = outputs_of(dem::run_wave_lab(dem::load_scene(scene, s)));
+    for (int j = 0; j < kNumOutputs; ++j) mean[j] += y[j] / packings;
+  }
+  return mean;
+}
+
+std::vector<std::string> overrides_for(const Study& s, const std::vector<double>& x) {
+  std::vector<std::string> sets = s.fixed;
+  for (std::size_t i = 0; i < s.parameters.size(); ++i) sets.push_back(s.parameters[i].key + "=" + num(x[i]));
+  return sets;
+}
+
+Model wave_lab_model(const Study& s) {
+  return [s](const std::vector<double>& x) { return evaluate_wave_lab(s.scene, overrides_for(s, x), s.packings); };
+}
+
+double output_for(const Target& t, const Outputs& y) {
+  const bool p = t.paper_convention;
+  switch (t.quantity) {
+    case Quantity::kCl: return y[p ? kClPaper : kClPhysical];
+    case Quantity::kCs: return y[p ? kCsPaper : kCsPhysical];
+    case Quantity::kNu: return y[p ? kNuPaper : kNuPhysical];
+    case Quantity::kE: return y[p ? kEPaper : kEPhysical];
+    case Quantity::kNBonds: return y[kNBonds];
+    case Quantity::kPorosity: return y[kPorosity];
+  }
+  return 0;
+}
+
+double relative_error(const Target& t, const Outputs& y) { return (output_for(t, y) - t.value) / t.value; }
+
+// f = sum_i w_i ((y_i - t_i) / t_i)^2
+double objective_of(const Study& s, const Outputs& y) {
+  double f = 0;
+  for (const auto& t : s.targets) {
+    const double e = relative_error(t, y);
+    f += t.weight * e * e;
+  }
+  return std::isfinite(f) ? f : 1e30;
+}
+
+bool targets_reached(const Study& s, const Outputs& y) {
+  bool any = false;
+  for (const auto& t : s.targets) {
+    if (t.tolerance < 0) continue;
+    any = true;
+    if (!(std::abs(relative_error(t, y)) <= t.tolerance)) return false;
+  }
+  return any;
+}
+
+std::string study_fingerprint(const Study& s) {
+  std::ostringstream f;
+  f << "scene " << std::filesystem::weakly_canonical(s.scene).string() << " sha256 " << sha256_file(s.scene)
+    << "\npackings " << s.packings << "\nfixed";
+  for (const auto& e : s.fixed) f << " " << e;
+  f << "\nfree";
+  for (const auto& p : s.parameters) f << " " << p.key;
+  return f.str();
+}
+
+Objective::Objective(const Study& study, Model model, std::string log_path, bool fresh, bool progress)
+    : study_(study), model_(std::move(model)), log_path_(std::move(log_path)), progress_(progress) {
+  if (log_path_.empty()) return;
+  fingerprint_ = study_fingerprint(study_);
+  if (fresh || !std::filesystem::exists(log_path_)) return;
+  InverseLog log = read_inverse_log(log_path_);
+  if (log.fingerprint != fingerprint_)
+    throw InputError(log_path_ + ": this log belongs to another study (its fingerprint:\n" + log.fingerprint +
+                     "\nthis study's:\n" + fingerprint_ +
+                     ")\nallowed: a log of the same scene, fixed overrides, packings and free keys; remove it, pass "
+                     "another --log, or --fresh");
+  for (auto& e : log.evaluations) {
+    e.objective = objective_of(study_, e.y);  // the weights may have changed since
+    cache_.emplace(e.x, evals_.size());
+    evals_.push_back(std::move(e));
+  }
+  resumed_ = int(evals_.size());
+  if (progress_ && resumed_)
+    std::cerr << "inverse: resuming from " << log_path_ << " (" << resumed_ << " evaluations in the cache)\n";
+}
+
+double Objective::operator()(const std::vector<double>& x) {
+  ++calls_;
+  std::size_t index;
+  bool cached = false;
+  if (auto it = cache_.find(x); it != cache_.end()) {
+    index = it->second;
+    ++cache_hits_;
+    cached = true;
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    Evaluation e;
+    e.x = x;
+    e.y = model_(x);
+    e.wall_s = seconds_since(t0);
+    e.objective = objective_of(study_, e.y);
+    index = evals_.size();
+    cache_.emplace(x, index);
+    evals_.push_back(std::move(e));
+    ++runs_;
+    if (!log_path_.empty()) write_inverse_log(log_path_, {fingerprint_, study_.path, [&] {
+                                                            std::vector<std::string> k;
+                                                            for (const auto& p : study_.parameters) k.push_back(p.key);
+                                                            return k;
+                                                          }(), evals_});
+  }
+  const Evaluation& e = evals_[index];
+  if (best_ < 0 || e.objective < evals_[best_].objective) best_ = std::ptrdiff_t(index);
+  if (progress_) {
+    std::fprintf(stderr, "inverse: %4d %-5s", calls_, cached ? "cache" : "run");
+    for (std::size_t i = 0; i < x.size(); ++i)
+      std::fprintf(stderr, " %s=%.5g", study_.parameters[i].key.c_str(), x[i]);
+    std::fprintf(stderr, " |");
+    for (const auto& t : study_.targets) std::fprintf(stderr, " %s=%.4g", quantity_name(t.quantity), output_for(t, e.y));
+    if (cached) std::fprintf(stderr, " | f=%.3e\n", e.objective);
+    else std::fprintf(stderr, " | f=%.3e (%.2f s)\n", e.objective, e.wall_s);
+  }
+  return e.objective;
+}
+
+const Evaluation& Objective::best() const {
+  if (best_ < 0) throw std::logic_error("inverse: no evaluation yet");
+  return evals_[best_];
+}
+
+StudyResult run_study(Objective& objective, bool progress) {
+  const Study& s = objective.study();
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = s.parameters.size();
+  const nlopt::algorithm alg = s.algorithm == Algorithm::kBobyqa   ? nlopt::LN_BOBYQA
+                               : s.algorithm == Algorithm::kCobyla ? nlopt::LN_COBYLA
+                                                                   : nlopt::LN_SBPLX;
+  nlopt::srand(1);  // the local algorithms are deterministic; this pins any tie-breaking
+  nlopt::opt opt(alg, unsigned(n));
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_maxeval(s.max_evaluations);
+  opt.set_initial_step(std::vector<double>(n, s.initial_step));
+  opt.set_xtol_abs(1e-6);
+
+  struct Context {
+    Objective* objective;
+    nlopt::opt* opt;
+    std::exception_ptr error;
+    bool reached = false;
+  } ctx{&objective, &opt, nullptr};
+  auto f = [](unsigned m, const double* u, double*, void* data) -> double {
+    auto* c = static_cast<Context*>(data);
+    const Study& st = c->objective->study();
+    std::vector<double> x(m);
+    for (unsigned i = 0; i < m; ++i) x[i] = st.parameters[i].to_value(std::min(1.0, std::max(0.0, u[i])));
+    try {
+      const double v = (*c->objective)(x);
+      if (st.stop_when_reached && targets_reached(st, c->objective->best().y)) {
+        c->reached = true;
+        c->opt->force_stop();
+      }
+      return v;
+    } catch (...) {
+      c->error = std::current_exception();
+      c->opt->force_stop();
+      return HUGE_VAL;
+    }
+  };
+  opt.set_min_objective(f, &ctx);
+
+  std::vector<double> u(n);
+  for (std::size_t i = 0; i < n; ++i) u[i] = s.parameters[i].to_unit(s.parameters[i].start);
+  double fmin = 0;
+  StudyResult out;
+  try {
+    const nlopt::result r = opt.optimize(u, fmin);
+    out.stop_reason = r == nlopt::MAXEVAL_REACHED   ? "evaluation budget reached"
+                      : r == nlopt::XTOL_REACHED    ? "parameter tolerance reached"
+                      : r == nlopt::FTOL_REACHED    ? "objective tolerance reached"
+                      : r == nlopt::STOPVAL_REACHED ? "objective stop value reached"
+                                                    : "converged (nlopt code " + std::to_string(int(r)) + ")";
+  } catch (const nlopt::forced_stop&) {
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    out.stop_reason = "every target within its tolerance";
+  } catch (const nlopt::roundoff_limited&) {
+    out.stop_reason = "round-off limited";
+  }
+  if (ctx.error) std::rethrow_exception(ctx.error);
+  out.best = objective.best();
+  out.reached = targets_reached(s, out.best.y);
+  out.calls = objective.calls();
+  out.runs = objective.runs();
+  out.cache_hits = objective.cache_hits();
+  out.resumed = objective.resumed();
+  out.wall_s = seconds_since(t0);
+  if (progress)
+    std::cerr << "inverse: " << out.stop_reason << "; " << out.calls << " evaluations (" << out.runs << " run, "
+              << out.cache_hits << " from the cache), " << out.wall_s << " s\n";
+  return out;
+}
+
+}  // namespace granlab::calibrate

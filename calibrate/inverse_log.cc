@@ -1,0 +1,157 @@
+#include "calibrate/inverse_log.h"
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "dem/errors.h"
+
+namespace granlab::calibrate {
+
+namespace {
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
+}
+
+void write_matrix(hid_t file, const std::string& name, const std::vector<double>& data, hsize_t rows, hsize_t cols) {
+  const hsize_t dims[2] = {rows, cols};
+  const hid_t space = H5Screate_simple(cols ? 2 : 1, dims, nullptr);
+  const hid_t set = H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Sclose(space);
+  if (set < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
+  const herr_t st = rows ? H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) : 0;
+  H5Dclose(set);
+  check(st, "writing " + name);
+}
+
+void write_attr(hid_t loc, const std::string& name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t st = H5Awrite(a, type, value.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+  check(st, "writing attribute " + name);
+}
+
+std::string read_attr(hid_t loc, const std::string& obj, const std::string& name) {
+  if (H5Aexists_by_name(loc, obj.c_str(), name.c_str(), H5P_DEFAULT) <= 0) return "";
+  const hid_t a = H5Aopen_by_name(loc, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t type = H5Aget_type(a);
+  std::string s(H5Tget_size(type), '\0');
+  const hid_t mem = H5Tcopy(H5T_C_S1);
+  H5Tset_size(mem, s.size());
+  H5Aread(a, mem, s.data());
+  H5Tclose(mem);
+  H5Tclose(type);
+  H5Aclose(a);
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+std::vector<double> read_matrix(hid_t file, const std::string& name, hsize_t& rows, hsize_t& cols) {
+  const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error("missing dataset /" + name);
+  const hid_t space = H5Dget_space(set);
+  hsize_t dims[2] = {0, 1};
+  const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+  H5Sclose(space);
+  rows = dims[0];
+  cols = rank == 2 ? dims[1] : 1;
+  std::vector<double> v(rows * cols);
+  const herr_t st = v.empty() ? 0 : H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(set);
+  check(st, "reading " + name);
+  return v;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& e : v) s += (s.empty() ? "" : "\n") + e;
+  return s;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+}  // namespace
+
+void write_inverse_log(const std::string& path, const InverseLog& log) {
+  const std::string tmp = path + ".tmp";
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0) throw InputError(path + ": cannot create the inverse-study log");
+  try {
+    const hsize_t n = log.evaluations.size(), p = log.keys.size();
+    std::vector<double> x, y, f, wall;
+    for (const auto& e : log.evaluations) {
+      x.insert(x.end(), e.x.begin(), e.x.end());
+      y.insert(y.end(), e.y.begin(), e.y.end());
+      f.push_back(e.objective);
+      wall.push_back(e.wall_s);
+    }
+    write_matrix(file, "parameters", x, n, p);
+    write_matrix(file, "outputs", y, n, kNumOutputs);
+    write_matrix(file, "objective", f, n, 0);
+    write_matrix(file, "wall_s", wall, n, 0);
+    write_attr(file, "fingerprint", log.fingerprint);
+    write_attr(file, "study", log.study);
+    const hid_t px = H5Dopen2(file, "parameters", H5P_DEFAULT);
+    write_attr(px, "keys", join(log.keys));
+    H5Dclose(px);
+    const hid_t py = H5Dopen2(file, "outputs", H5P_DEFAULT);
+    write_attr(py, "names", join({output_names().begin(), output_names().end()}));
+    H5Dclose(py);
+  } catch (...) {
+    H5Fclose(file);
+    std::remove(tmp.c_str());
+    throw;
+  }
+  check(H5Fclose(file), "closing " + tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+InverseLog read_inverse_log(const std::string& path) {
+  H5E_BEGIN_TRY {
+    if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file (expected an inverse-study log)");
+  }
+  H5E_END_TRY;
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw InputError(path + ": cannot open the inverse-study log");
+  InverseLog log;
+  try {
+    log.fingerprint = read_attr(file, ".", "fingerprint");
+    log.study = read_attr(file, ".", "study");
+    log.keys = split(read_attr(file, "parameters", "keys"));
+    hsize_t n = 0, p = 0, m = 0, mc = 0, k = 0, kc = 0;
+    const auto x = read_matrix(file, "parameters", n, p);
+    const auto y = read_matrix(file, "outputs", m, mc);
+    const auto f = read_matrix(file, "objective", k, kc);
+    const auto w = read_matrix(file, "wall_s", k, kc);
+    if (m != n || k != n || mc != kNumOutputs || (n && p != log.keys.size()))
+      throw std::runtime_error("inconsistent dataset shapes");
+    for (hsize_t i = 0; i < n; ++i) {
+      Evaluation e;
+      e.x.assign(x.begin() + i * p, x.begin() + (i + 1) * p);
+      for (int j = 0; j < kNumOutputs; ++j) e.y[j] = y[i * kNumOutputs + j];
+      e.objective = f[i];
+      e.wall_s = w[i];
+      log.evaluations.push_back(std::move(e));
+    }
+  } catch (const std::runtime_error& e) {
+    H5Fclose(file);
+    throw InputError(path + ": not an inverse-study log (" + e.what() + ")");
+  }
+  H5Fclose(file);
+  return log;
+}
+
+}  // namespace granlab::calibrate

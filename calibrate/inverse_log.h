@@ -1,0 +1,26 @@
+// The HDF5 log of an inverse study: one row per evaluation that ran.
+//   /parameters [n x p]  scene values, attribute "keys" (newline-separated)
+//   /outputs    [n x m]  attribute "names" (calibrate::output_names())
+//   /objective  [n], /wall_s [n]
+//   root attributes "fingerprint" (study_fingerprint) and "study" (the study file).
+// Written to FILE.tmp and renamed over FILE, so an interruption leaves the previous
+// complete log, never a torn one.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "calibrate/inverse.h"
+
+namespace granlab::calibrate {
+
+struct InverseLog {
+  std::string fingerprint, study;
+  std::vector<std::string> keys;
+  std::vector<Evaluation> evaluations;
+};
+
+void write_inverse_log(const std::string& path, const InverseLog& log);
+// Throws InputError when the file is not an inverse log.
+InverseLog read_inverse_log(const std::string& path);
+
+}  // namespace granlab::calibrate

@@ -1,0 +1,74 @@
+// An inverse study (issue 5, "Inverse studies"): which scene keys are free, within which
+// bounds, which wave-laboratory outputs should reach which values, and how NLopt searches.
+// A study is plain data read from a TOML file under data/studies/, validated once; every
+// error names the file, the key, the value and what is allowed (InputError, exit code 2).
+//
+// File layout (all keys but `scene`, `[[parameter]]` and `[[target]]` are optional):
+//
+//     title = "..."
+//     scene = "../scenes/paper_wave.toml"   # relative to the study file
+//     algorithm = "SBPLX"                    # SBPLX | BOBYQA | COBYLA
+//     max_evaluations = 300
+//     packings = 1                           # seeds 1..packings, outputs averaged
+//     fixed = ["bond.nu=0.18"]               # overrides applied to every evaluation
+//     stop_when_reached = true               # stop once every target is within its tolerance
+//     initial_step = 0.1                     # in the unit box the optimiser sees
+//     predict_table1 = false                 # afterwards, run Table 1 tests 2-6 as predictions
+//     [[parameter]]  key = "bond.E_Pa"  min = 2e9  max = 2e10  start = 8e9  log = true
+//     [[target]]     quantity = "c_l"  convention = "paper"  value = 1480  weight = 1  tolerance = 0.01
+#pragma once
+#include <string>
+#include <vector>
+
+namespace granlab::calibrate {
+
+enum class Algorithm { kSbplx, kBobyqa, kCobyla };
+const char* algorithm_name(Algorithm a);
+
+// A free scene key; the optimiser sees u in [0, 1], mapped linearly or logarithmically.
+struct FreeParameter {
+  std::string key;             // dotted scene key, e.g. bond.E_Pa
+  double min = 0, max = 0;
+  double start = 0;            // default: the (geometric, when log) midpoint
+  bool log = false;
+
+  double to_value(double u) const;   // u in [0, 1] -> scene value
+  double to_unit(double value) const;
+};
+
+// What a target compares. The wave speeds, nu and E come in two conventions
+// (physics.md 6.1): the paper's cycle count c = 2 L cycles / time, and the physical arrival
+// speeds; E = (E / rho) rho_bulk in the chosen convention.
+enum class Quantity { kCl, kCs, kNu, kE, kNBonds, kPorosity };
+const char* quantity_name(Quantity q);
+bool has_convention(Quantity q);
+
+struct Target {
+  Quantity quantity = Quantity::kCl;
+  bool paper_convention = true;  // only for c_l, c_s, nu, E
+  double value = 0;
+  double weight = 1;
+  double tolerance = -1;         // relative; < 0: none (reported, not required)
+};
+
+struct Study {
+  std::string path;              // the study file
+  std::string title;
+  std::string scene;             // resolved against the study file's folder
+  Algorithm algorithm = Algorithm::kSbplx;
+  int max_evaluations = 200;
+  int packings = 1;
+  std::vector<std::string> fixed;
+  bool stop_when_reached = true;
+  double initial_step = 0.1;
+  bool predict_table1 = false;
+  std::vector<FreeParameter> parameters;
+  std::vector<Target> targets;
+};
+
+// Parses and validates. Scene keys and bounds are checked by loading the scene with each
+// bound applied, so a key the scene does not know or a bound it does not accept is an error
+// here, before any evaluation runs.
+Study load_study(const std::string& path);
+
+}  // namespace granlab::calibrate

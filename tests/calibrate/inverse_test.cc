@@ -1,0 +1,223 @@
+// Inverse studies: the study parser, the optimiser on a surrogate with a known minimum,
+// the cache, resuming from the HDF5 log, and one tiny study through the DEM.
+#include "calibrate/inverse.h"
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "calibrate/inverse_log.h"
+#include "calibrate/study.h"
+#include "tests/calibrate/temp_file.h"
+
+namespace granlab::calibrate {
+namespace {
+
+using testing::input_error_of;
+using testing::TempFile;
+
+const std::string kScene = std::string(GRANLAB_STUDY_DATA_DIR) + "/scenes/paper_wave.toml";
+
+std::string study_text(const std::string& head, const std::string& tail = "") {
+  return "scene = \"" + kScene + "\"\n" + head +
+         "\n[[parameter]]\nkey = \"bond.E_Pa\"\nmin = 1e9\nmax = 1e11\nlog = true\n"
+         "[[parameter]]\nkey = \"bond.alpha\"\nmin = 0.1\nmax = 1.0\n"
+         "[[target]]\nquantity = \"c_l\"\nconvention = \"paper\"\nvalue = 1480\ntolerance = 1e-4\n"
+         "[[target]]\nquantity = \"c_s\"\nconvention = \"paper\"\nvalue = 830\ntolerance = 1e-4\n" +
+         tail;
+}
+
+// A surrogate with a known answer: c_l = 1000 sqrt(E_b / 10 GPa), c_s = 1200 alpha, so the
+// targets sit at E_b = 1.48^2 x 10 GPa and alpha = 830 / 1200.
+Outputs surrogate(const std::vector<double>& x) {
+  Outputs y{};
+  y[kClPaper] = 1000 * std::sqrt(x[0] / 1e10);
+  y[kCsPaper] = 1200 * x[1];
+  y[kRhoBulk] = 1;
+  return y;
+}
+constexpr double kEAnswer = 1.48 * 1.48 * 1e10, kAlphaAnswer = 830.0 / 1200.0;
+
+std::string temp_log(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("granlab_inverse_" + name + ".h5");
+  std::filesystem::remove(p);
+  return p.string();
+}
+
+TEST(StudyParser, ReadsAValidStudyAndTheShippedOnes) {
+  TempFile f(study_text("algorithm = \"COBYLA\"\nmax_evaluations = 50\npackings = 2\nfixed = [\"bond.nu=0.2\"]"),
+             ".toml");
+  const Study s = load_study(f.path());
+  EXPECT_EQ(s.algorithm, Algorithm::kCobyla);
+  EXPECT_EQ(s.max_evaluations, 50);
+  EXPECT_EQ(s.packings, 2);
+  ASSERT_EQ(s.parameters.size(), 2u);
+  EXPECT_TRUE(s.parameters[0].log);
+  EXPECT_NEAR(s.parameters[0].start, 1e10, 1e-3);  // geometric midpoint
+  EXPECT_NEAR(s.parameters[1].start, 0.55, 1e-12);
+  EXPECT_NEAR(s.parameters[0].to_value(s.parameters[0].to_unit(3e9)), 3e9, 1e-3);
+  EXPECT_EQ(load_study(f.path()).algorithm, Algorithm::kCobyla);
+  for (const char* shipped : {"/studies/paper_table1.toml", "/studies/target_rock.toml"})
+    EXPECT_NO_THROW(load_study(std::string(GRANLAB_STUDY_DATA_DIR) + shipped)) << shipped;
+}
+
+TEST(StudyParser, DefaultAlgorithmIsSbplx) {
+  TempFile f(study_text(""), ".toml");
+  EXPECT_EQ(load_study(f.path()).algorithm, Algorithm::kSbplx);
+}
+
+TEST(StudyParser, RejectsBadFilesNamingTheKey) {
+  struct Case {
+    std::string text, expect1, expect2;
+  };
+  const std::vector<Case> cases = {
+      {study_text("algorithm = \"LBFGS\""), "algorithm", "SBPLX | BOBYQA | COBYLA"},
+      {study_text("max_evaluation = 10"), "unknown key 'max_evaluation'", "max_evaluations"},
+      {study_text("packings = 0"), "packings", "out of range"},
+      {study_text("", "[[parameter]]\nkey = \"bond.E_Pa\"\nmin = 1\nmax = 2\n"), "parameter[2].key", "already"},
+      {study_text("", "[[parameter]]\nkey = \"bond.gamma\"\nmin = 1\nmax = 2\n"), "bond.gamma", "unknown key"},
+      {study_text("", "[[parameter]]\nkey = \"bond.beta\"\nmin = 0.3\nmax = 0.2\n"), "parameter[2].max", "must exceed"},
+      {study_text("", "[[parameter]]\nkey = \"bond.nu\"\nmin = -5\nmax = 0.2\n"), "bond.nu", "at bound -5"},
+      {study_text("", "[[target]]\nquantity = \"K_Ic\"\nvalue = 1\n"), "target[2].quantity", "porosity"},
+      {study_text("", "[[target]]\nquantity = \"c_l\"\nconvention = \"cycles\"\nvalue = 1\n"), "target[2].convention",
+       "paper | physical"},
+      {study_text("", "[[target]]\nquantity = \"n_bonds\"\nconvention = \"paper\"\nvalue = 1\n"),
+       "target[2].convention", "no convention"},
+      {study_text("", "[[target]]\nquantity = \"c_s\"\nconvention = \"paper\"\n"), "target[2].value", "missing"},
+      {study_text("fixed = [\"bond.E_Pa\"]"), "fixed", "key=value"},
+      {study_text("packings = 3\nfixed = [\"sample.deposit.seed=2\"]"), "fixed", "conflicts"},
+      {"scene = \"" + kScene + "\"\n[[target]]\nquantity = \"nu\"\nconvention = \"paper\"\nvalue = 0.25\n", "parameter",
+       "missing"},
+      {"scene = \"nowhere.toml\"\n", "scene", "does not exist"},
+  };
+  for (const auto& c : cases) {
+    TempFile f(c.text, ".toml");
+    const std::string msg = input_error_of([&] { load_study(f.path()); });
+    EXPECT_NE(msg.find(f.path()), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expect1), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expect2), std::string::npos) << msg;
+  }
+  EXPECT_NE(input_error_of([] { load_study("/nonexistent/study.toml"); }).find("cannot open"), std::string::npos);
+}
+
+TEST(Objective, IsTheWeightedRelativeSquaredError) {
+  TempFile f(study_text("", "[[target]]\nquantity = \"n_bonds\"\nvalue = 400\nweight = 4\n"), ".toml");
+  const Study s = load_study(f.path());
+  Outputs y{};
+  y[kClPaper] = 1480 * 1.1;
+  y[kCsPaper] = 830 * 0.8;
+  y[kNBonds] = 300;
+  EXPECT_NEAR(objective_of(s, y), 0.01 + 0.04 + 4 * 0.0625, 1e-12);
+}
+
+TEST(Surrogate, EveryAlgorithmFindsTheKnownMinimum) {
+  for (const char* alg : {"SBPLX", "BOBYQA", "COBYLA"}) {
+    TempFile f(study_text(std::string("algorithm = \"") + alg + "\"\nmax_evaluations = 400"), ".toml");
+    const Study s = load_study(f.path());
+    Objective objective(s, surrogate);
+    const StudyResult r = run_study(objective);
+    EXPECT_TRUE(r.reached) << alg << ": " << r.stop_reason;
+    EXPECT_NEAR(r.best.x[0] / kEAnswer, 1, 3e-4) << alg;
+    EXPECT_NEAR(r.best.x[1] / kAlphaAnswer, 1, 3e-4) << alg;
+    EXPECT_LE(r.calls, 400) << alg;
+    EXPECT_EQ(r.runs + r.cache_hits, r.calls) << alg;
+  }
+}
+
+TEST(Objective, CachePreventsReruns) {
+  TempFile f(study_text(""), ".toml");
+  const Study s = load_study(f.path());
+  int model_calls = 0;
+  Objective objective(s, [&](const std::vector<double>& x) {
+    ++model_calls;
+    return surrogate(x);
+  });
+  const double a = objective({2e10, 0.5});
+  const double b = objective({2e10, 0.5});
+  objective({2e10, 0.6});
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(model_calls, 2);
+  EXPECT_EQ(objective.calls(), 3);
+  EXPECT_EQ(objective.runs(), 2);
+  EXPECT_EQ(objective.cache_hits(), 1);
+}
+
+TEST(Objective, InterruptedStudyResumesFromItsLog) {
+  TempFile f(study_text("max_evaluations = 60\nstop_when_reached = false"), ".toml");
+  const Study s = load_study(f.path());
+  const std::string log = temp_log("resume");
+
+  // The uninterrupted reference.
+  Objective whole(s, surrogate);
+  const StudyResult ref = run_study(whole);
+  ASSERT_EQ(ref.calls, 60);
+
+  // Interrupted after 25 model runs (the exception stands in for a kill).
+  int runs = 0;
+  Objective first(s, [&](const std::vector<double>& x) {
+    if (++runs > 25) throw std::runtime_error("interrupted");
+    return surrogate(x);
+  }, log);
+  EXPECT_THROW(run_study(first), std::runtime_error);
+  EXPECT_EQ(read_inverse_log(log).evaluations.size(), 25u);
+
+  // Resumed: the 25 logged points are replayed from the cache, only the rest run.
+  int resumed_runs = 0;
+  Objective second(s, [&](const std::vector<double>& x) {
+    ++resumed_runs;
+    return surrogate(x);
+  }, log);
+  EXPECT_EQ(second.resumed(), 25);
+  const StudyResult r = run_study(second);
+  EXPECT_EQ(r.calls, ref.calls);
+  EXPECT_EQ(r.runs, ref.runs - 25);
+  EXPECT_EQ(resumed_runs, ref.runs - 25);
+  EXPECT_EQ(r.best.x, ref.best.x);
+
+  // Finished: a third pass replays everything without a single model run.
+  Objective third(s, [](const std::vector<double>&) -> Outputs { throw std::logic_error("must not run"); }, log);
+  const StudyResult again = run_study(third);
+  EXPECT_EQ(again.runs, 0);
+  EXPECT_EQ(again.cache_hits, again.calls);
+  EXPECT_EQ(again.best.x, ref.best.x);
+  std::filesystem::remove(log);
+}
+
+TEST(Objective, RefusesTheLogOfAnotherStudy) {
+  TempFile f(study_text("max_evaluations = 5"), ".toml");
+  TempFile g(study_text("max_evaluations = 5\nfixed = [\"bond.nu=0.3\"]"), ".toml");
+  const std::string log = temp_log("fingerprint");
+  Objective a(load_study(f.path()), surrogate, log);
+  run_study(a);
+  const std::string msg = input_error_of([&] { Objective b(load_study(g.path()), surrogate, log); });
+  EXPECT_NE(msg.find("another study"), std::string::npos) << msg;
+  EXPECT_NO_THROW(Objective(load_study(g.path()), surrogate, log, /*fresh=*/true));
+  std::filesystem::remove(log);
+}
+
+// One real study through the DEM: the bond modulus alone, towards a paper-convention c_l
+// well below the baseline's, within 8 evaluations. Wave speeds scale as sqrt(E_b), so the
+// search must move E_b down from its start and the objective must fall.
+TEST(WaveLabStudy, TinyStudyRunsEndToEnd) {
+  TempFile f("scene = \"" + kScene + "\"\nmax_evaluations = 8\ninitial_step = 0.3\n"
+             "[[parameter]]\nkey = \"bond.E_Pa\"\nmin = 2e9\nmax = 2e10\nstart = 2e10\nlog = true\n"
+             "[[target]]\nquantity = \"c_l\"\nconvention = \"paper\"\nvalue = 1480\ntolerance = 0.01\n",
+             ".toml");
+  const Study s = load_study(f.path());
+  const std::string log = temp_log("dem");
+  Objective objective(s, wave_lab_model(s), log);
+  const StudyResult r = run_study(objective);
+  EXPECT_LE(r.calls, 8);
+  EXPECT_EQ(std::size_t(r.runs), read_inverse_log(log).evaluations.size());
+  const Evaluation& start = objective.evaluations().front();
+  EXPECT_NEAR(start.x[0] / 2e10, 1, 1e-12);
+  EXPECT_GT(start.y[kNBonds], 0);
+  EXPECT_LT(r.best.objective, start.objective);
+  EXPECT_LT(r.best.x[0], 2e10);
+  std::filesystem::remove(log);
+}
+
+}  // namespace
+}  // namespace granlab::calibrate
