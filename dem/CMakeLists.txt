@@ -12,7 +12,8 @@ add_library(granlab_dem
   wave_lab.cc
   crack_growth.cc
   static_network.cc
-  griffith.cc)
+  griffith.cc
+  uniaxial.cc)
 target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_dem PUBLIC granlab_analysis Eigen3::Eigen GSL::gsl PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
 if(GRANLAB_OPENMP)

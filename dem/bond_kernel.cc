@@ -1,6 +1,8 @@
 #include "dem/bond_kernel.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace granlab::dem {
 
@@ -60,6 +62,74 @@ double add_bond_forces(Particles& p, Bonds& b) {
     energy += 0.5 * (kn * u_n * u_n + ks * u_s * u_s + kr * dpsi * dpsi);
   }
   return energy;
+}
+
+BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) {
+  // used[k] holds a bit per colour already taken at particle k (64 colours are plenty:
+  // a disk has at most six neighbours in contact range of a bonding gap).
+  std::vector<std::uint64_t> used(n_particles, 0);
+  std::vector<int> colour(b.size());
+  int n_colours = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::uint64_t taken = used[b.i[k]] | used[b.j[k]];
+    int c = 0;
+    while (c < 64 && (taken >> c & 1u)) ++c;
+    if (c == 64) throw std::runtime_error("bond colouring: a particle has more than 64 bonds");
+    colour[k] = c;
+    used[b.i[k]] |= std::uint64_t(1) << c;
+    used[b.j[k]] |= std::uint64_t(1) << c;
+    n_colours = std::max(n_colours, c + 1);
+  }
+  BondSchedule s;
+  s.colour_start.assign(std::size_t(n_colours) + 1, 0);
+  for (int c : colour) ++s.colour_start[std::size_t(c) + 1];
+  for (int c = 0; c < n_colours; ++c) s.colour_start[c + 1] += s.colour_start[c];
+  s.order.resize(b.size());
+  std::vector<std::size_t> next(s.colour_start.begin(), s.colour_start.end() - 1);
+  for (std::size_t k = 0; k < b.size(); ++k) s.order[next[colour[k]]++] = std::uint32_t(k);
+  return s;
+}
+
+void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict phi = p.phi.data();
+  const double* __restrict r = p.r.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict tq = p.t.data();
+  const std::uint32_t* order = schedule.order.data();
+  // Threads pay off above a few tens of thousands of bonds (a barrier per colour).
+  const bool parallel = b.size() > 20000;
+#pragma omp parallel if (parallel)
+  for (std::size_t c = 0; c < schedule.colours(); ++c) {
+    const std::ptrdiff_t lo = std::ptrdiff_t(schedule.colour_start[c]), hi = std::ptrdiff_t(schedule.colour_start[c + 1]);
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t q = lo; q < hi; ++q) {
+      const std::size_t k = order[q];
+      if (b.broken[k]) continue;
+      const int i = b.i[k], j = b.j[k];
+      const double dx = x[j] - x[i], dy = y[j] - y[i];
+      const double d = std::sqrt(dx * dx + dy * dy);
+      const double nx = dx / d, ny = dy / d;
+      const double theta = b.theta[k] + wrap(std::atan2(dy, dx) - b.theta[k]);
+      b.theta[k] = theta;
+      const double rs = r[i] + r[j];
+      const double u_n = d - b.d0[k];
+      const double u_s = rs * (theta - b.theta0[k]) - (r[i] * phi[i] + r[j] * phi[j]);
+      const double dpsi = phi[j] - phi[i];
+      const double fn = -b.kn[k] * u_n;
+      const double ft = -b.ks[k] * u_s * rs / d;
+      const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
+      fx[j] += Fx;
+      fy[j] += Fy;
+      fx[i] -= Fx;
+      fy[i] -= Fy;
+      const double ts = b.ks[k] * u_s, tr = b.kr[k] * dpsi;
+      tq[i] += ts * r[i] + tr;
+      tq[j] += ts * r[j] - tr;
+    }
+  }
 }
 
 double bond_energy(const Particles& p, const Bonds& b) {

@@ -11,6 +11,8 @@
 //     T_i =  K_s u_s R_i + K_r dpsi,         T_j = K_s u_s R_j - K_r dpsi
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "dem/state.h"
 
@@ -28,5 +30,20 @@ double add_bond_forces(Particles& p, Bonds& b);
 
 // Bond strain energy without touching forces (the angles must be current).
 double bond_energy(const Particles& p, const Bonds& b);
+
+// A colouring of the bonds: no two bonds of one colour share a particle, so each colour's
+// bonds can add their forces in parallel without races, and every particle receives its
+// bond forces in the same order whatever the thread count (bit-identical results).
+struct BondSchedule {
+  std::vector<std::uint32_t> order;       // bond indices, colour by colour
+  std::vector<std::size_t> colour_start;  // colour c is order[colour_start[c] .. colour_start[c+1])
+  std::size_t colours() const { return colour_start.empty() ? 0 : colour_start.size() - 1; }
+};
+// Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice).
+BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles);
+
+// The same forces as add_bond_forces, colour by colour, over OpenMP threads when the
+// scene is large enough to pay for them. Energy is not accumulated (bond_energy gives it).
+void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule);
 
 }  // namespace granlab::dem

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "dem/crack_growth.h"
 #include "dem/deposit.h"
 #include "dem/errors.h"
 #include "dem/hdf5_io.h"
@@ -503,6 +504,7 @@ RunOptions build_run_options(const Scene& sc, const World& w, const StableStep& 
   o.sample_every = sc.sample_every;
   o.region_probe = horizontal_regions(w, sc.regions, sc.region_component == "x" ? 0 : 1);
   o.reaction_group = sc.reaction_group.empty() ? -1 : w.group_index(sc.reaction_group);
+  if (sc.crack_growth) o.evolution = make_crack_growth(CrackLaw{}, nullptr, false);
   return o;
 }
 

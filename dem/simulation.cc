@@ -63,6 +63,7 @@ struct Loop {
   const RunOptions& o;
   ContactState contacts;
   double u_bond = 0;
+  BondSchedule schedule;
   double gravity_pe = 0;
   std::vector<std::int32_t> free, kinematic;  // particle lists
   std::vector<double> kin_vx, kin_vy;         // velocity of each kinematic particle now
@@ -81,7 +82,7 @@ void stage_clear(Loop& L) {
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.t.begin(), p.t.end(), 0.0);
 }
-void stage_bonds(Loop& L) { L.u_bond = add_bond_forces(L.w.p, L.w.bonds); }
+void stage_bonds(Loop& L) { add_bond_forces(L.w.p, L.w.bonds, L.schedule); }
 void stage_contacts(Loop& L) { add_contact_forces(L.w.p, L.contacts, L.w.contact, L.o.dt_s); }
 void stage_gravity(Loop& L) {
   Particles& p = L.w.p;
@@ -130,7 +131,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   const std::size_t n = p.size();
   const double dt = o.dt_s;
 
-  Loop L{w, o, {}, 0, 0, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0, 0, 0, 0};
+  Loop L{w, o, {}, 0, {}, 0, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0, 0, 0, 0};
   apply_kinematics(w);
   std::vector<int> drive_of(n, -1);
   for (std::size_t d = 0; d < w.drives.size(); ++d)
@@ -151,6 +152,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   L.damp_fy.assign(n, 0.0);
   L.damp_t.assign(n, 0.0);
   if (res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
+  if (res.plan.bonds) L.schedule = colour_bonds(w.bonds, n);
 
   // The plan: the force stages of this run, in order. Nothing else runs per step.
   std::vector<Stage> stages{stage_clear};
@@ -179,6 +181,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   res.time_s.reserve(nsamples);
   for (auto& r : res.region_velocity) r.reserve(nsamples);
   auto sample = [&](double t) {
+    if (res.plan.bonds) L.u_bond = bond_energy(p, w.bonds);
     res.time_s.push_back(t);
     for (std::size_t r = 0; r < nreg; ++r) {
       const auto& members = o.region_probe.regions[r];
@@ -218,20 +221,31 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   const double e_scale0 = std::abs(res.ledger.kinetic[0]) + std::abs(L.u_bond) + std::abs(L.gravity_pe);
   const std::size_t progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
 
-  for (std::size_t step = 1; step <= o.steps; ++step) {
-    const double t_half = (double(step) - 0.5) * dt;
-    // Kick (free), set (kinematic), drift (all).
-    for (int k : L.free) {
+  // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
+  const bool big = n > 50000;
+  const std::ptrdiff_t n_free = std::ptrdiff_t(L.free.size());
+  auto kick = [&] {
+    const int* fr = L.free.data();
+#pragma omp parallel for schedule(static) if (big)
+    for (std::ptrdiff_t a = 0; a < n_free; ++a) {
+      const int k = fr[a];
       p.vx[k] += 0.5 * dt * p.fx[k] * p.inv_m[k];
       p.vy[k] += 0.5 * dt * p.fy[k] * p.inv_m[k];
       p.w[k] += 0.5 * dt * p.t[k] * p.inv_I[k];
     }
+  };
+  for (std::size_t step = 1; step <= o.steps; ++step) {
+    const double t_half = (double(step) - 0.5) * dt;
+    // Kick (free), set (kinematic), drift (all).
+    kick();
     if (res.plan.kinematics) set_kinematic_velocity(t_half);
     // Damping work over the step, trapezoid in the force: -(F_d,n + F_d,n+1)/2 . dx.
     if (res.plan.damping)
       for (int k : L.free)
         L.damping_loss -= 0.5 * dt * (L.damp_fx[k] * p.vx[k] + L.damp_fy[k] * p.vy[k] + L.damp_t[k] * p.w[k]);
-    for (std::size_t k = 0; k < n; ++k) {
+    const std::ptrdiff_t nn = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static) if (big)
+    for (std::ptrdiff_t k = 0; k < nn; ++k) {
       p.x[k] += dt * p.vx[k];
       p.y[k] += dt * p.vy[k];
       p.phi[k] += dt * p.w[k];
@@ -247,11 +261,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
       L.kin_fx[a] = p.fx[k];
       L.kin_fy[a] = p.fy[k];
     }
-    for (int k : L.free) {
-      p.vx[k] += 0.5 * dt * p.fx[k] * p.inv_m[k];
-      p.vy[k] += 0.5 * dt * p.fy[k] * p.inv_m[k];
-      p.w[k] += 0.5 * dt * p.t[k] * p.inv_I[k];
-    }
+    kick();
     if (res.plan.kinematics) set_kinematic_velocity(double(step) * dt);
     if (res.plan.evolution) {
       double released = 0.0;
@@ -274,6 +284,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     if (sampled) sample(double(step) * dt);
     if (step % o.energy_check_every == 0 || sampled) {
       const double ke = kinetic_energy(p);
+      if (res.plan.bonds && !sampled) L.u_bond = bond_energy(p, w.bonds);
       const double e = ke + L.u_bond + L.contacts.energy;
       const double scale = 1e3 * (e_scale0 + std::abs(L.drive_work) + std::abs(L.gravity_pe) + L.damping_loss +
                                   L.contacts.dissipated + L.released) + 1e-300;

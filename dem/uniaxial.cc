@@ -1,0 +1,54 @@
+#include "dem/uniaxial.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/static_network.h"
+
+namespace granlab::dem {
+
+namespace {
+
+double mean_y(const Particles& p, const std::vector<std::int32_t>& g) {
+  double s = 0;
+  for (auto k : g) s += p.y[k];
+  return g.empty() ? 0.0 : s / double(g.size());
+}
+
+}  // namespace
+
+UniaxialResult uniaxial_stiffness(const World& w, const std::vector<std::int32_t>& bottom,
+                                  const std::vector<std::int32_t>& top, double width_m) {
+  UniaxialResult r;
+  r.n_bottom = bottom.size();
+  r.n_top = top.size();
+  r.width_m = width_m;
+  r.grip_height_m = mean_y(w.p, top) - mean_y(w.p, bottom);
+  StaticLoading load;
+  load.fixed = bottom;
+  load.driven = top;
+  load.ux_m = 0;
+  load.uy_m = 1;
+  const LinearSolution s = solve_linear(w.p, w.bonds, load);
+  r.ok = s.ok && r.grip_height_m > 0 && width_m > 0;
+  r.reaction_N_m = s.reaction_y_N_m;
+  if (r.ok) r.stiffness_Pa = s.reaction_y_N_m * r.grip_height_m / width_m;
+  return r;
+}
+
+std::vector<std::int32_t> top_layer(const Particles& p, double x0_m, double width_m, int bins,
+                                    const std::vector<std::int32_t>& exclude) {
+  std::vector<std::int32_t> best(bins, -1);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (std::find(exclude.begin(), exclude.end(), std::int32_t(k)) != exclude.end()) continue;
+    const int b = int(std::floor((p.x[k] - x0_m) / width_m * bins));
+    if (b < 0 || b >= bins) continue;
+    if (best[b] < 0 || p.y[k] > p.y[best[b]]) best[b] = std::int32_t(k);
+  }
+  std::vector<std::int32_t> out;
+  for (auto k : best)
+    if (k >= 0) out.push_back(k);
+  return out;
+}
+
+}  // namespace granlab::dem

@@ -1,0 +1,40 @@
+// Quasi-static uniaxial stiffness of a bonded sample between two grips (issue 6, the
+// experiment the wave-fitted law never saw).
+//
+// The bottom group is held (u = 0, no rotation), the top group is displaced rigidly by
+// delta along y (x held, no rotation), everything else is free. Slow loading of a linear,
+// undamped network is its static limit, so the stiffness comes from one linear solve of
+// the bonded network's K at the bonding configuration (dem/static_network.h) rather than a
+// damped explicit run: exact for the model, no damping or rate to choose, about a second.
+//
+//     sigma = F_top / W,   eps = delta / H,   stiffness = sigma / eps = F_top H / (W delta)
+//
+// with W the sample width and H the grip separation: the mean height of the top group's
+// centres minus that of the bottom group's. For the regular square array (rows bonded to
+// rows only through their vertical bonds, no Poisson coupling) this is exactly C22 = k_n.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "dem/world.h"
+
+namespace granlab::dem {
+
+struct UniaxialResult {
+  double stiffness_Pa = 0;     // sigma / eps
+  double reaction_N_m = 0;     // F_top per unit top displacement (N/m per m)
+  double grip_height_m = 0;    // H
+  double width_m = 0;          // W
+  std::size_t n_bottom = 0, n_top = 0;
+  bool ok = false;             // false: the network is singular (a loose cluster)
+};
+
+UniaxialResult uniaxial_stiffness(const World& w, const std::vector<std::int32_t>& bottom,
+                                  const std::vector<std::int32_t>& top, double width_m);
+
+// The top grip of an irregular (settled) sample: the highest particle of each of `bins`
+// equal columns of [x0, x0 + width); empty columns are skipped. Excludes `exclude`.
+std::vector<std::int32_t> top_layer(const Particles& p, double x0_m, double width_m, int bins,
+                                    const std::vector<std::int32_t>& exclude = {});
+
+}  // namespace granlab::dem
