@@ -8,6 +8,7 @@ add_executable(granlab
   cmd_inverse.cc
   cmd_continuum.cc
   cmd_compare.cc
+  compare.cc
   cmd_demo.cc
   cmd_bench.cc
   wave_report.cc)

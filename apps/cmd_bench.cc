@@ -1,14 +1,279 @@
-// granlab bench: not built yet; see the open issues.
-#include <stdexcept>
+// granlab bench [--json] [--out DIR] [--quick]
+// Speed and run time against error. Steps: kernel timings over sizes and threads; the run
+// plan's saving on a wave test; the trade-off curves (time step, sample size, loading rate)
+// with their Pareto fronts. Every time is the median of repeated runs.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "dem/bond_kernel.h"
+#include "dem/crack_growth.h"
+#include "dem/griffith.h"
+#include "dem/scene.h"
+#include "dem/simulation.h"
+#include "dem/stable_step.h"
+#include "dem/wave_lab.h"
+#include "plot/plot.h"
 
 namespace granlab::app {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <typename F>
+double median_seconds(int reps, F&& f) {
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+dem::World lattice(int n_particles) {
+  const int side = int(std::lround(std::sqrt(double(n_particles))));
+  dem::World w;
+  dem::build_lattice(w, {"square", side, side, 1e-4}, 1e-3, 2650.0);
+  dem::bond_pairs_within(w, 1.5e-4);
+  for (std::size_t k = 0; k < w.p.size(); ++k) w.p.vx[k] = 1e-4 * std::sin(double(k));
+  return w;
+}
+
+// ns per bond update (the coloured kernel) and per particle step (a whole Verlet step).
+nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
+  nlohmann::json rows = nlohmann::json::array();
+  const int max_threads = omp_get_max_threads();
+  for (int n : sizes) {
+    dem::World w = lattice(n);
+    const dem::BondSchedule sched = dem::colour_bonds(w.bonds, w.p.size());
+    for (int threads : {1, 2}) {
+      if (threads > max_threads && threads > 1) continue;
+      omp_set_num_threads(threads);
+      const double tb = median_seconds(reps, [&] { dem::add_bond_forces(w.p, w.bonds, sched); });
+      dem::RunOptions o;
+      o.dt_s = 1e-8;
+      o.steps = n >= 1000000 ? 5 : (n >= 100000 ? 20 : 200);
+      o.sample_every = o.steps;
+      o.energy_check_every = o.steps;
+      dem::StableStep st;
+      st.dt_stable_s = 1.0;
+      const double ts = median_seconds(reps, [&] { dem::run(w, o, st); });
+      rows.push_back({{"particles", w.p.size()}, {"bonds", w.bonds.size()}, {"threads", threads},
+                      {"colours", sched.colours()},
+                      {"ns_per_bond_update", 1e9 * tb / double(w.bonds.size())},
+                      {"ns_per_particle_step", 1e9 * ts / (double(w.p.size()) * double(o.steps))},
+                      {"steps_per_second", double(o.steps) / ts}});
+      std::fprintf(stderr, "  %8zu particles, %d thread(s): %6.2f ns/bond update, %7.2f ns/particle step\n",
+                   w.p.size(), threads, rows.back()["ns_per_bond_update"].get<double>(),
+                   rows.back()["ns_per_particle_step"].get<double>());
+    }
+  }
+  omp_set_num_threads(max_threads);
+  return rows;
+}
+
+// The wave test as planned against the same test with every kernel switched on (contacts
+// searched, gravity and damping evaluated at zero strength, the crack law checked).
+nlohmann::json plan_speedup(const std::string& scene_path, int reps) {
+  const dem::Scene sc = dem::load_scene(scene_path);
+  dem::World w = dem::build_world(sc);
+  const dem::StableStep st = dem::stable_step(w.p, w.bonds);
+  dem::RunOptions o = dem::build_run_options(sc, w, st);
+  o.region_probe = dem::horizontal_regions(w, 6, 1);
+  const double planned = median_seconds(reps, [&] {
+    dem::World c = w;
+    dem::run(c, o, st);
+  });
+  dem::World all = w;
+  all.contacts = true;
+  all.contact.kn_N_m = 1e6;
+  all.contact.kt_N_m = 5e5;
+  all.contact.skin_m = 0.2e-3;
+  all.gravity = true;
+  all.gx_m_s2 = 1e-30;
+  all.local_damping = 1e-30;
+  all.material.K_Ic_Pa_sqrt_m = 1e30;
+  dem::RunOptions oa = o;
+  oa.evolution = dem::make_crack_growth(dem::CrackLaw{}, nullptr, false);
+  const double everything = median_seconds(reps, [&] {
+    dem::World c = all;
+    dem::run(c, oa, st);
+  });
+  std::fprintf(stderr, "  wave test: planned %.3f s, every kernel %.3f s, speedup %.2f\n", planned, everything,
+               everything / planned);
+  return {{"scene", scene_path}, {"planned_s", planned}, {"every_kernel_s", everything},
+          {"speedup", everything / planned}};
+}
+
+// Indices of the Pareto-optimal points (no other point is both faster and more accurate).
+std::vector<std::size_t> pareto(const std::vector<double>& time, const std::vector<double>& error) {
+  std::vector<std::size_t> front;
+  for (std::size_t a = 0; a < time.size(); ++a) {
+    bool dominated = false;
+    for (std::size_t b = 0; b < time.size(); ++b)
+      if (b != a && time[b] <= time[a] && error[b] <= error[a] && (time[b] < time[a] || error[b] < error[a]))
+        dominated = true;
+    if (!dominated) front.push_back(a);
+  }
+  std::sort(front.begin(), front.end(), [&](std::size_t a, std::size_t b) { return time[a] < time[b]; });
+  return front;
+}
+
+void tradeoff_plot(const std::string& path, const std::string& title, const std::string& what,
+                   const std::vector<double>& time, const std::vector<double>& error) {
+  plot::Series pts{time, error, "runs", plot::Series::Style::Markers, 0};
+  plot::Series front;
+  front.label = "Pareto front";
+  front.style = plot::Series::Style::Line;
+  front.color = 1;
+  for (std::size_t k : pareto(time, error)) {
+    front.x.push_back(time[k]);
+    front.y.push_back(error[k]);
+  }
+  plot::Axes ax;
+  ax.title = title;
+  ax.xlabel = "wall time (s)";
+  ax.ylabel = what;
+  ax.logx = ax.logy = true;
+  plot::line_plot(path, ax, {pts, front});
+}
+
+nlohmann::json rows_with_front(nlohmann::json rows, const std::vector<double>& t, const std::vector<double>& e) {
+  std::vector<std::size_t> f = pareto(t, e);
+  for (std::size_t k = 0; k < rows.size(); ++k) rows[k]["pareto"] = std::find(f.begin(), f.end(), k) != f.end();
+  return rows;
+}
+
+// Time step fraction against wave-speed error (lattice, analytic c_P) and energy error.
+nlohmann::json dt_tradeoff(const std::string& out, int reps) {
+  const std::string scene = std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_wave.toml";
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<double> t, e_speed, e_energy;
+  for (double f : {0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 0.95}) {
+    const dem::Scene sc = dem::load_scene(scene, {"time.dt_fraction=" + std::to_string(f), "sample.lattice.columns=60"});
+    dem::WaveLabResult r;
+    const double secs = median_seconds(reps, [&] { r = dem::run_wave_lab(sc); });
+    const dem::Bonds& b = r.world.bonds;
+    const double c_p = b.d0[0] * std::sqrt(b.kn[0] / r.world.p.m[0]);
+    const double err = std::abs(r.p.speeds.spectrum_m_s / c_p - 1.0);
+    // Plain energy swing after the drive: max relative deviation of T + U.
+    const auto& L = r.p.run.ledger;
+    double ref = 0, dev = 0;
+    bool have = false;
+    for (std::size_t k = 0; k < L.kinetic.size(); ++k) {
+      if (r.p.run.time_s[k] <= 4e-6 + 1e-9) continue;
+      const double E = L.kinetic[k] + L.bond[k];
+      if (!have) ref = E, have = true;
+      dev = std::max(dev, std::abs(E - ref));
+    }
+    const double eerr = have ? dev / ref : 0.0;
+    rows.push_back({{"dt_fraction", f}, {"wall_s", secs}, {"wave_speed_error", err}, {"energy_error", eerr},
+                    {"shadow_energy_drift", r.p.shadow_drift}});
+    t.push_back(secs);
+    e_speed.push_back(std::max(err, 1e-9));
+    e_energy.push_back(std::max(eerr, 1e-12));
+    std::fprintf(stderr, "  dt %.2f of stable: %.3f s, speed error %.2e, energy swing %.2e\n", f, secs, err, eerr);
+  }
+  if (!out.empty()) {
+    tradeoff_plot(out + "/tradeoff_dt_speed.png", "Time step: wave-speed error against time", "|c/c_analytic - 1|", t,
+                  e_speed);
+    tradeoff_plot(out + "/tradeoff_dt_energy.png", "Time step: energy swing against time", "energy swing", t, e_energy);
+  }
+  return rows_with_front(rows, t, e_speed);
+}
+
+// Sample width against the boundary effect on the S speed (free sides of a lattice block).
+nlohmann::json size_tradeoff(const std::string& out, int reps) {
+  const std::string scene = std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_wave.toml";
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<double> t, e;
+  for (int cols : {30, 60, 120, 200, 300}) {
+    const dem::Scene sc = dem::load_scene(scene, {"sample.lattice.columns=" + std::to_string(cols)});
+    dem::WaveLabResult r;
+    const double secs = median_seconds(reps, [&] { r = dem::run_wave_lab(sc); });
+    const dem::Bonds& b = r.world.bonds;
+    const double c_s = r.world.p.r[0] * std::sqrt(2.0 * b.ks[0] / r.world.p.m[0]);
+    const double err = std::abs(r.s.speeds.spectrum_m_s / c_s - 1.0);
+    rows.push_back({{"columns", cols}, {"rows", 30}, {"particles", r.n_particles}, {"wall_s", secs},
+                    {"s_speed_error", err}});
+    t.push_back(secs);
+    e.push_back(std::max(err, 1e-9));
+    std::fprintf(stderr, "  %d x 30 lattice: %.3f s, S-speed boundary error %.2e\n", cols, secs, err);
+  }
+  if (!out.empty()) tradeoff_plot(out + "/tradeoff_size.png", "Sample width: S-speed boundary effect against time", "|c_s/c_analytic - 1|", t, e);
+  return rows_with_front(rows, t, e);
+}
+
+// Loading rate of the explicit tensile test against its strength error (the static path
+// is the rate-free reference).
+nlohmann::json rate_tradeoff(const std::string& out) {
+  const dem::GriffithSpec s = dem::paper_spec();
+  const dem::CrackLaw law;
+  const dem::StrengthResult ref = dem::static_strength(s, dem::CrackSet::Flat, 5, law);
+  dem::World w = dem::build_tensile_sample(s);
+  const dem::StableStep st = dem::stable_step(w.p, w.bonds);
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<double> t, e;
+  for (double steps : {1250.0, 2500.0, 5000.0, 10000.0, 20000.0}) {
+    dem::DynamicOptions o;
+    o.pull_m_s = ref.load_m / (steps * o.dt_fraction * st.dt_stable_s);
+    o.duration_s = 1.5 * ref.load_m / o.pull_m_s;
+    dem::DynamicResult d;
+    const double secs = median_seconds(1, [&] { d = dem::dynamic_strength(s, dem::CrackSet::Flat, 5, law, o); });
+    const double err = d.strength_Pa > 0 ? std::abs(d.strength_Pa / ref.strength_Pa - 1.0) : 1.0;
+    rows.push_back({{"steps_to_static_strength", steps}, {"pull_m_s", o.pull_m_s}, {"wall_s", secs},
+                    {"strength_error", err}});
+    t.push_back(secs);
+    e.push_back(std::max(err, 1e-9));
+    std::fprintf(stderr, "  pull over %.0f steps: %.3f s, strength error %.2e\n", steps, secs, err);
+  }
+  if (!out.empty()) tradeoff_plot(out + "/tradeoff_rate.png", "Loading rate: strength error against time", "|sigma/sigma_static - 1|", t, e);
+  return rows_with_front(rows, t, e);
+}
+
+struct BenchArgs {
+  bool json = false, quick = false;
+  std::string out;
+};
+
+void run_bench(const BenchArgs& a) {
+  if (!a.out.empty()) std::filesystem::create_directories(a.out);
+  const int reps = a.quick ? 1 : 5;
+  nlohmann::json j;
+  std::cerr << "bench: kernels (median of " << reps << ")\n";
+  j["kernel"] = kernel_table(a.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000, 1000000}, reps);
+  std::cerr << "bench: run plan\n";
+  j["plan_speedup"] = plan_speedup(std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml", reps);
+  std::cerr << "bench: time step against error\n";
+  j["tradeoffs"]["dt_fraction"] = dt_tradeoff(a.out, a.quick ? 1 : 3);
+  std::cerr << "bench: sample size against boundary effect\n";
+  j["tradeoffs"]["sample_size"] = size_tradeoff(a.out, 1);
+  std::cerr << "bench: loading rate against strength error\n";
+  j["tradeoffs"]["loading_rate"] = rate_tradeoff(a.out);
+  j["threads_available"] = omp_get_max_threads();
+  if (a.json) std::cout << j.dump(2) << "\n";
+  else std::cerr << j.dump(2) << "\n";
+}
+
+}  // namespace
+
 void register_bench(CLI::App& app) {
-  auto* cmd = app.add_subcommand("bench", "(not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'granlab bench' is not built yet"); });
+  auto a = std::make_shared<BenchArgs>();
+  auto* cmd = app.add_subcommand("bench", "Speed, and run time against error");
+  cmd->add_flag("--json", a->json, "print one JSON object on stdout");
+  cmd->add_option("--out", a->out, "directory for the trade-off plots (PNG)");
+  cmd->add_flag("--quick", a->quick, "small sizes and single repetitions (a smoke run)");
+  cmd->callback([a] { run_bench(*a); });
 }
 
 }  // namespace granlab::app

@@ -1,14 +1,58 @@
-// granlab compare: not built yet; see the open issues.
-#include <stdexcept>
+// granlab compare [--out DIR] [--json]: DEM against continuum (physics.md section 7, issue 6).
+// Steps: parse, run the end-to-end check (apps/compare.h), write, print.
+#include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "apps/commands.h"
+#include "apps/compare.h"
+#include "dem/errors.h"
 
 namespace granlab::app {
 
+namespace {
+
+std::vector<int> parse_list(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    try {
+      std::size_t used = 0;
+      const int n = std::stoi(tok, &used);
+      if (used != tok.size() || n < 1 || n > 299) throw std::invalid_argument(tok);
+      out.push_back(n);
+    } catch (const std::exception&) {
+      throw InputError("--large-cracks '" + s + "': expected a comma-separated list of integers in 1..299");
+    }
+  }
+  if (out.size() < 3) throw InputError("--large-cracks '" + s + "': the K_Ic, a0 fit needs at least 3 crack lengths");
+  return out;
+}
+
+}  // namespace
+
 void register_compare(CLI::App& app) {
-  auto* cmd = app.add_subcommand("compare", "(not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'granlab compare' is not built yet"); });
+  auto opt = std::make_shared<CompareOptions>();
+  auto json = std::make_shared<bool>(false);
+  auto cracks = std::make_shared<std::string>("1,2,3,4,6,9,13,18,25");
+  auto* cmd = app.add_subcommand("compare", "DEM against continuum, as numbers, plots and a report");
+  cmd->add_option("--out", opt->out, "output directory (default out/compare)");
+  cmd->add_flag("--json", *json, "print one JSON object on stdout");
+  cmd->add_option("--seeds", opt->seeds, "packings of the wave sample for the E, nu fit (default 3)")
+      ->check(CLI::Range(1, 20));
+  cmd->add_option("--large-cracks", *cracks, "crack lengths (bonds) of the large-sample sweep for K_Ic, a0");
+  cmd->add_option("--paper-max-crack", opt->paper_max_crack, "8 x 59 sweep N = 1..this (default 25)")
+      ->check(CLI::Range(1, 57));
+  cmd->add_flag("--reuse-large", opt->reuse_large, "reuse DIR/griffith_large_flat.csv from an earlier run");
+  cmd->add_flag("--no-large-continuum", [opt](std::int64_t) { opt->large_continuum = false; },
+                "skip the continuum on the large geometry");
+  cmd->callback([opt, json, cracks] {
+    opt->large_cracks = parse_list(*cracks);
+    const nlohmann::json j = run_compare(*opt);
+    if (*json) std::cout << j.dump(2) << "\n";
+    else std::cout << compare_report(j);
+  });
 }
 
 }  // namespace granlab::app

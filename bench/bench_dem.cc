@@ -32,11 +32,13 @@ World lattice(int n_particles) {
 // The bond kernel alone: one force evaluation over every bond.
 void BM_BondKernel(benchmark::State& state) {
   World w = lattice(int(state.range(0)));
+  const BondSchedule schedule = colour_bonds(w.bonds, w.p.size());
   for (auto _ : state) {
     std::fill(w.p.fx.begin(), w.p.fx.end(), 0.0);
     std::fill(w.p.fy.begin(), w.p.fy.end(), 0.0);
     std::fill(w.p.t.begin(), w.p.t.end(), 0.0);
-    benchmark::DoNotOptimize(add_bond_forces(w.p, w.bonds));
+    add_bond_forces(w.p, w.bonds, schedule);
+    benchmark::ClobberMemory();
   }
   state.counters["bonds"] = double(w.bonds.size());
   state.counters["ns_per_bond_update"] =

@@ -2,11 +2,16 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <random>
 #include <sstream>
 
 #include "dem/errors.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace granlab::continuum {
 
@@ -37,6 +42,32 @@ ElasticOperator::ElasticOperator(const Mesh& mesh, const PlaneElasticity& materi
   }
   for (int d = 0; d < mass_.size(); ++d)
     if (mass_[d] <= 0) throw InputError("mesh: node " + std::to_string(d / 2) + " belongs to no element");
+  colour_elements(mesh.num_nodes());
+}
+
+// Greedy colouring in element order: each element takes the lowest colour none of its nodes
+// has seen. A node of degree d forces at most 3 (d - 1) + 1 colours, so 64 covers any mesh
+// whose nodes touch 21 elements or fewer.
+void ElasticOperator::colour_elements(int num_nodes) {
+  std::vector<std::uint64_t> used(num_nodes, 0);
+  std::vector<int> colour(elements_.size());
+  int num_colours = 0;
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const auto& n = elements_[e].node;
+    const std::uint64_t taken = used[n[0]] | used[n[1]] | used[n[2]];
+    if (~taken == 0) throw InputError("mesh: a node touches too many elements to colour the force kernel (over 21)");
+    int c = 0;
+    while (taken >> c & 1u) ++c;
+    colour[e] = c;
+    num_colours = std::max(num_colours, c + 1);
+    for (int i = 0; i < 3; ++i) used[n[i]] |= std::uint64_t{1} << c;
+  }
+  colour_begin_.assign(num_colours + 1, 0);
+  for (int c : colour) ++colour_begin_[c + 1];
+  for (int c = 0; c < num_colours; ++c) colour_begin_[c + 1] += colour_begin_[c];
+  std::vector<int> next(colour_begin_.begin(), colour_begin_.end() - 1);
+  by_colour_.resize(elements_.size());
+  for (std::size_t e = 0; e < elements_.size(); ++e) by_colour_[next[colour[e]]++] = elements_[e];
 }
 
 Eigen::Vector3d ElasticOperator::strain(int e, const Vec& u) const {
@@ -55,12 +86,30 @@ Eigen::Vector3d ElasticOperator::strain(int e, const Vec& u) const {
 void ElasticOperator::internal_force(const Vec& u, Vec& f) const {
   f.setZero(u.size());
   const Eigen::Matrix3d& C = material_.C;
-  for (int e = 0; e < static_cast<int>(elements_.size()); ++e) {
-    const Element& el = elements_[e];
-    const Eigen::Vector3d s = C * strain(e, u);
-    for (int i = 0; i < 3; ++i) {
-      f[2 * el.node[i]] -= el.area_m2 * (el.b[i] * s[0] + el.c[i] * s[2]);
-      f[2 * el.node[i] + 1] -= el.area_m2 * (el.c[i] * s[1] + el.b[i] * s[2]);
+  const Element* els = by_colour_.data();
+  const double* ud = u.data();
+  double* fd = f.data();
+  const int num_colours = this->num_colours();
+  // Below a few thousand elements the fork and the per-colour barriers cost more than they save.
+#pragma omp parallel if (by_colour_.size() > 4096)
+  for (int c = 0; c < num_colours; ++c) {
+#pragma omp for schedule(static)
+    for (int k = colour_begin_[c]; k < colour_begin_[c + 1]; ++k) {
+      const Element& el = els[k];
+      double exx = 0.0, eyy = 0.0, gxy = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double ux = ud[2 * el.node[i]], uy = ud[2 * el.node[i] + 1];
+        exx += el.b[i] * ux;
+        eyy += el.c[i] * uy;
+        gxy += el.c[i] * ux + el.b[i] * uy;
+      }
+      const double sxx = C(0, 0) * exx + C(0, 1) * eyy + C(0, 2) * gxy;
+      const double syy = C(1, 0) * exx + C(1, 1) * eyy + C(1, 2) * gxy;
+      const double sxy = C(2, 0) * exx + C(2, 1) * eyy + C(2, 2) * gxy;
+      for (int i = 0; i < 3; ++i) {
+        fd[2 * el.node[i]] -= el.area_m2 * (el.b[i] * sxx + el.c[i] * sxy);
+        fd[2 * el.node[i] + 1] -= el.area_m2 * (el.c[i] * syy + el.b[i] * sxy);
+      }
     }
   }
 }

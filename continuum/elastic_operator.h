@@ -37,7 +37,12 @@ class ElasticOperator {
   const PlaneElasticity& material() const { return material_; }
 
   // f = -K u = -sum_e A_e B_e^T C B_e u_e  (per unit thickness). f is overwritten.
+  // Elements are visited colour by colour (no two elements of a colour share a node), so the
+  // OpenMP scatter within a colour has no races and every dof sums its contributions in the
+  // same order (one per colour, colours in sequence) whatever the thread count: the result is
+  // bit-identical for 1, 2, ... threads. Allocates nothing when f already has the right size.
   void internal_force(const Vec& u, Vec& f) const;
+  int num_colours() const { return static_cast<int>(colour_begin_.size()) - 1; }
   // U = 1/2 u^T K u = sum_e 1/2 A_e eps_e^T C eps_e
   double strain_energy(const Vec& u) const;
   // Lumped (row-sum) mass per dof: each node gets rho A_e / 3 from every element it touches.
@@ -57,8 +62,12 @@ class ElasticOperator {
   double stable_step() const { return 2.0 / omega_max_element_bound(); }
 
  private:
+  void colour_elements(int num_nodes);
+
   PlaneElasticity material_;
   std::vector<Element> elements_;
+  std::vector<Element> by_colour_;   // elements_ regrouped by colour (the kernel's order)
+  std::vector<int> colour_begin_;    // colour c is by_colour_[colour_begin_[c], colour_begin_[c+1])
   Vec mass_;
 };
 

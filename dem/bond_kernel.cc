@@ -13,6 +13,19 @@ inline double wrap(double a) {
   if (a <= -M_PI) return a + 2.0 * M_PI;
   return a;
 }
+// The angle the bond line turned through since the last evaluation, from the old and new
+// unit directions: atan2(cross, dot). The line turns by far less than 0.05 rad per step,
+// where atan(z) = z - z^3/3 + z^5/5 - z^7/7 + z^9/9 is exact to 1e-15 relative; larger turns
+// (a free spinning cluster at a big step) take the library call.
+inline double turn(double ux, double uy, double nx, double ny) {
+  const double cross = ux * ny - uy * nx, dot = ux * nx + uy * ny;
+  if (dot > 0.0 && std::abs(cross) < 0.05 * dot) {
+    const double z = cross / dot, z2 = z * z;
+    return z * (1.0 - z2 * (1.0 / 3 - z2 * (1.0 / 5 - z2 * (1.0 / 7 - z2 * (1.0 / 9)))));
+  }
+  return std::atan2(cross, dot);
+}
+
 }  // namespace
 
 BondStrain bond_strain(const Particles& p, const Bonds& b, std::size_t k) {
@@ -112,8 +125,10 @@ void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
       const double dx = x[j] - x[i], dy = y[j] - y[i];
       const double d = std::sqrt(dx * dx + dy * dy);
       const double nx = dx / d, ny = dy / d;
-      const double theta = b.theta[k] + wrap(std::atan2(dy, dx) - b.theta[k]);
+      const double theta = b.theta[k] + turn(b.ux[k], b.uy[k], nx, ny);
       b.theta[k] = theta;
+      b.ux[k] = nx;
+      b.uy[k] = ny;
       const double rs = r[i] + r[j];
       const double u_n = d - b.d0[k];
       const double u_s = rs * (theta - b.theta0[k]) - (r[i] * phi[i] + r[j] * phi[j]);

@@ -32,6 +32,7 @@ struct Bonds {
   std::vector<double> d0;        // centre distance at bonding (m)
   std::vector<double> theta0;    // bond-line angle at bonding (rad)
   std::vector<double> theta;     // current bond-line angle, unwrapped (rad)
+  std::vector<double> ux, uy;    // bond-line direction at the last force evaluation
   std::vector<double> b, c;      // bond half-width and crack half-width (m)
   std::vector<double> kn, ks, kr;  // tension, shearing-torsion, rolling-torsion stiffness
   std::vector<std::uint8_t> broken;

@@ -33,6 +33,8 @@ void add_bond(World& w, int i, int j) {
   b.d0.push_back(std::hypot(dx, dy));
   b.theta0.push_back(ang);
   b.theta.push_back(ang);
+  b.ux.push_back(std::cos(ang));
+  b.uy.push_back(std::sin(ang));
   b.b.push_back(w.material.alpha * rmin);
   b.c.push_back(w.material.beta * rmin);
   b.kn.push_back(0);

@@ -4,6 +4,11 @@ add_executable(test_continuum
   elastic_operator_test.cc
   explicit_dynamics_test.cc
   fracture_test.cc
-  scene_test.cc)
+  scene_test.cc
+  modal_wave_test.cc
+  stability_test.cc)
 target_link_libraries(test_continuum PRIVATE granlab_continuum GTest::gtest_main)
+# The command-line test runs the granlab binary (exit codes, cli.md).
+target_compile_definitions(test_continuum PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
+add_dependencies(test_continuum granlab)
 gtest_discover_tests(test_continuum DISCOVERY_TIMEOUT 60)

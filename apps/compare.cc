@@ -1,0 +1,474 @@
+#include "apps/compare.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "analysis/wave_estimators.h"
+#include "calibrate/elastic.h"
+#include "calibrate/griffith.h"
+#include "calibrate/lattice.h"
+#include "calibrate/law.h"
+#include "continuum/experiments.h"
+#include "continuum/scene.h"
+#include "dem/griffith.h"
+#include "dem/scene.h"
+#include "dem/uniaxial.h"
+#include "dem/wave_lab.h"
+#include "plot/plot.h"
+
+namespace granlab::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Continuum wave and static meshes: 0.5 mm elements (about 4 per disk diameter; the wave
+// lab's continuum convergence tests show under 1 % speed error at this size for these pulses).
+constexpr double kElementSize_m = 0.5e-3;
+
+std::string kv(const std::string& key, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string t = buf;
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // a TOML float, not an integer
+  return key + "=" + t;
+}
+std::string kv(const std::string& key, int v) { return key + "=" + std::to_string(v); }
+
+double rel(double pred, double ref) { return (pred - ref) / ref; }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string data_path(const std::string& rel_path) { return std::string(GRANLAB_DATA_DIR) + "/" + rel_path; }
+
+// ---------------------------------------------------------------------------------------
+// 1. The wave sample: E, nu from `seeds` packings (physical, arrival speeds).
+
+struct WaveFit {
+  calibrate::Law law;
+  std::string law_path;
+  dem::WaveLabResult seed1;  // the sample the "same test" comparison uses
+  json packings = json::array();
+};
+
+WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds) {
+  WaveFit f;
+  std::string csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds\n"
+                    "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
+  for (int seed = 1; seed <= seeds; ++seed) {
+    dem::WaveLabResult r = dem::run_wave_lab(dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(seed)}));
+    std::fprintf(stderr, "  seed %d: c_l %.0f m/s, c_s %.0f m/s (arrival), %zu bonds\n", seed, r.physical.c_l_m_s,
+                 r.physical.c_s_m_s, r.n_bonds);
+    char line[160];
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%d\n", r.physical.c_l_m_s, r.physical.c_s_m_s,
+                  r.rho_bulk_kg_m3, seed);
+    csv += line;
+    f.packings.push_back({{"seed", seed}, {"c_l_m_s", r.physical.c_l_m_s}, {"c_s_m_s", r.physical.c_s_m_s},
+                          {"n_bonds", r.n_bonds}, {"rho_bulk_kg_m3", r.rho_bulk_kg_m3}});
+    if (seed == 1) f.seed1 = std::move(r);
+  }
+  const std::string csv_path = out + "/elastic_waves.csv";
+  calibrate::write_file_atomic(csv_path, csv);
+  const calibrate::ElasticData data = calibrate::read_elastic_csv(csv_path);
+  const calibrate::ElasticFit fit = calibrate::fit_elastic(data.rows);
+  f.law = calibrate::law_from_fit(fit, calibrate::make_provenance(csv_path, "elastic", data.seeds));
+  f.law_path = out + "/law_wave.json";
+  calibrate::write_law(f.law_path, f.law);
+  return f;
+}
+
+// The continuum wave test on the DEM sample's block: width of the box, height from the
+// driven base to the top, the same drive and duration.
+continuum::WaveRun continuum_wave(const continuum::Law& law, const dem::WaveLabResult& d, double drive_s, bool p_wave) {
+  const int nx = std::max(8, int(std::lround(d.width_m / kElementSize_m)));
+  const int ny = std::max(12, int(std::lround(d.length_m / kElementSize_m)));
+  std::vector<std::string> ov = {kv("geometry.width_m", d.width_m), kv("geometry.height_m", d.length_m),
+                                 kv("geometry.nx", nx),           kv("geometry.ny", ny),
+                                 kv("drive.duration_s", drive_s), kv("time.duration_s", d.p.run.time_s.back())};
+  if (!p_wave) ov.push_back("experiment.kind=wave_s");
+  return continuum::run_wave(law, continuum::read_scene(data_path("continuum/wave_p.toml"), ov));
+}
+
+// DEM (solid) against continuum (dashed), one panel per region, top region first.
+void overlay(const std::string& path, const std::string& title, const analysis::WaveRecord& d,
+             const analysis::WaveRecord& c) {
+  std::vector<std::pair<plot::Axes, std::vector<plot::Series>>> panels;
+  const std::size_t n = std::min(d.velocity.size(), c.velocity.size());
+  for (int g = int(n) - 1; g >= 0; --g) {
+    plot::Series sd, sc;
+    sd.color = 0;
+    sc.color = 1;
+    sc.style = plot::Series::Style::Dashed;
+    if (g == int(n) - 1) sd.label = "DEM", sc.label = "continuum";
+    for (std::size_t k = 0; k < d.velocity[g].size(); ++k) sd.x.push_back(k * d.dt_s * 1e6), sd.y.push_back(d.velocity[g][k]);
+    for (std::size_t k = 0; k < c.velocity[g].size(); ++k) sc.x.push_back(k * c.dt_s * 1e6), sc.y.push_back(c.velocity[g][k]);
+    plot::Axes ax;
+    ax.ylabel = "region " + std::to_string(g + 1) + " (m/s)";
+    ax.xlabel = "time (us)";
+    panels.push_back({ax, {sd, sc}});
+  }
+  plot::panels_plot(path, title, panels);
+}
+
+// One wave comparison (P and S) of a DEM sample against the continuum with `law`.
+json compare_wave(const continuum::Law& law, const dem::WaveLabResult& d, double drive_s, const std::string& out,
+                  const std::string& tag, const std::string& what) {
+  const continuum::WaveRun cp = continuum_wave(law, d, drive_s, true);
+  const continuum::WaveRun cs = continuum_wave(law, d, drive_s, false);
+  const analysis::WaveSpeeds ep = analysis::estimate_wave_speeds(cp.record);
+  const analysis::WaveSpeeds es = analysis::estimate_wave_speeds(cs.record);
+  overlay(out + "/overlay_" + tag + "p.png", "P wave, " + what + ": DEM (solid) against continuum (dashed)", d.p.record,
+          cp.record);
+  overlay(out + "/overlay_" + tag + "s.png", "S wave, " + what + ": DEM (solid) against continuum (dashed)", d.s.record,
+          cs.record);
+  json j;
+  j["dem"] = {{"c_l_m_s", d.p.speeds.arrival_m_s}, {"c_s_m_s", d.s.speeds.arrival_m_s}};
+  j["continuum"] = {{"c_l_m_s", ep.arrival_m_s}, {"c_s_m_s", es.arrival_m_s}};
+  j["dem_spectrum"] = {{"c_l_m_s", d.p.speeds.spectrum_m_s}, {"c_s_m_s", d.s.speeds.spectrum_m_s}};
+  j["continuum_spectrum"] = {{"c_l_m_s", ep.spectrum_m_s}, {"c_s_m_s", es.spectrum_m_s}};
+  j["continuum_plane_wave"] = {{"c_l_m_s", cp.expected_m_s}, {"c_s_m_s", cs.expected_m_s}};
+  j["relative_error"] = {{"c_l", rel(ep.arrival_m_s, d.p.speeds.arrival_m_s)},
+                         {"c_s", rel(es.arrival_m_s, d.s.speeds.arrival_m_s)}};
+  j["sample"] = {{"n_particles", d.n_particles}, {"n_bonds", d.n_bonds}, {"width_m", d.width_m},
+                 {"length_m", d.length_m}, {"rho_bulk_kg_m3", d.rho_bulk_kg_m3}};
+  j["convention"] = "physical speeds: arrival-time regression over the six regions (spectrum: 4L/T)";
+  j["plots"] = {"overlay_" + tag + "p.png", "overlay_" + tag + "s.png"};
+  std::fprintf(stderr, "  %s: c_l DEM %.0f continuum %.0f (%+.1f %%), c_s DEM %.0f continuum %.0f (%+.1f %%)\n",
+               what.c_str(), d.p.speeds.arrival_m_s, ep.arrival_m_s, 100 * j["relative_error"]["c_l"].get<double>(),
+               d.s.speeds.arrival_m_s, es.arrival_m_s, 100 * j["relative_error"]["c_s"].get<double>());
+  return j;
+}
+
+// ---------------------------------------------------------------------------------------
+// 2. Quasi-static uniaxial stiffness of the wave sample (the law never saw a static test).
+
+json compare_static(const continuum::Law& law, const dem::WaveLabResult& d) {
+  const dem::World& w = d.world;
+  const std::vector<std::int32_t>& bottom = w.groups.at(w.drives.front().group).members;
+  double x0 = HUGE_VAL;
+  for (std::size_t k = 0; k < w.p.size(); ++k) x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
+  // Top grip: the highest disk of each of as many columns as the bottom grip has disks.
+  const std::vector<std::int32_t> top = dem::top_layer(w.p, x0, d.width_m, int(bottom.size()), bottom);
+  const dem::UniaxialResult u = dem::uniaxial_stiffness(w, bottom, top, d.width_m);
+  if (!u.ok) throw std::runtime_error("compare: the wave sample's network is singular under grip loading");
+  const int nx = int(std::lround(d.width_m / kElementSize_m)), ny = std::max(4, int(std::lround(u.grip_height_m / kElementSize_m)));
+  const continuum::StaticRun c = continuum::run_static(
+      law, continuum::read_scene(data_path("continuum/static_uniaxial.toml"),
+                                 {kv("geometry.width_m", d.width_m), kv("geometry.height_m", u.grip_height_m),
+                                  kv("geometry.nx", nx), kv("geometry.ny", ny)}));
+  const double E = *law.E_Pa, nu = *law.nu;
+  json j = {{"dem_Pa", u.stiffness_Pa},
+            {"continuum_Pa", c.stiffness_Pa},
+            {"relative_error", rel(c.stiffness_Pa, u.stiffness_Pa)},
+            {"grip_height_m", u.grip_height_m},
+            {"width_m", u.width_m},
+            {"n_bottom", u.n_bottom},
+            {"n_top", u.n_top},
+            {"law_E_Pa", E},
+            {"law_plane_strain_E_prime_Pa", E / (1 - nu * nu)},
+            {"law_uniaxial_strain_M_Pa", E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))},
+            {"method", "DEM: one linear solve of the bonded network (bottom grip fixed, top grip displaced, no "
+                       "rotation); continuum: grip loading of the block between the grips' mean heights"}};
+  std::fprintf(stderr, "  stiffness: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%); H = %.2f mm, %zu + %zu grip disks\n",
+               u.stiffness_Pa, c.stiffness_Pa, 100 * rel(c.stiffness_Pa, u.stiffness_Pa), u.grip_height_m * 1e3,
+               u.n_bottom, u.n_top);
+  return j;
+}
+
+// ---------------------------------------------------------------------------------------
+// 3. The square array: orthotropic constants, then K_Ic, a0 on the large sample.
+
+struct LatticeLaw {
+  calibrate::PlaneStiffness C;
+  double rho_bulk = 0;
+  json checks;
+};
+
+LatticeLaw lattice_law() {
+  const dem::GriffithSpec spec = dem::paper_spec();
+  dem::World w = dem::build_tensile_sample(spec);
+  // The vertical bond of the lowest column; all bonds of the intact array are alike.
+  const std::size_t k = dem::find_bond(w, 0, spec.columns);
+  calibrate::SquareLattice lat{dem::spacing_m(spec), spec.radius_m, w.bonds.kn[k], w.bonds.ks[k], w.bonds.kr[k]};
+  LatticeLaw L;
+  L.C = calibrate::square_lattice_long_wave(lat);
+  L.rho_bulk = calibrate::square_lattice_density(lat, spec.density_kg_m3);
+
+  // Cross-check 1: the DEM's quasi-static stiffness of the uncracked 8 x 59 array (C22).
+  const dem::UniaxialResult u = dem::uniaxial_stiffness(w, w.groups.at(w.group_index("bottom")).members,
+                                                        w.groups.at(w.group_index("top")).members, dem::width_m(spec));
+  // Cross-check 2: DEM lattice wave tests (data/scenes/lattice_wave.toml: the same disks and
+  // bonds, 30 x 300) along y; by the lattice's 90-degree symmetry c_lx = c_ly.
+  const dem::WaveLabResult lw = dem::run_wave_lab(dem::load_scene(data_path("scenes/lattice_wave.toml")));
+  calibrate::LatticeMeasurement m{lw.p.speeds.arrival_m_s, lw.p.speeds.arrival_m_s, lw.s.speeds.arrival_m_s, L.rho_bulk};
+  const calibrate::LatticeFit lf = calibrate::fit_lattice({m});
+  L.checks = {{"analytic", {{"C11_Pa", L.C.C11_Pa}, {"C22_Pa", L.C.C22_Pa}, {"C12_Pa", L.C.C12_Pa}, {"C66_Pa", L.C.C66_Pa},
+                            {"rho_bulk_kg_m3", L.rho_bulk},
+                            {"c_l_m_s", std::sqrt(L.C.C22_Pa / L.rho_bulk)}, {"c_s_m_s", std::sqrt(L.C.C66_Pa / L.rho_bulk)}}},
+              {"dem_static_C22_Pa", u.stiffness_Pa},
+              {"dem_static_C22_relative", rel(u.stiffness_Pa, L.C.C22_Pa)},
+              {"dem_wave", {{"c_l_m_s", lw.p.speeds.arrival_m_s}, {"c_s_m_s", lw.s.speeds.arrival_m_s},
+                            {"C22_Pa", lf.C22_Pa ? lf.C22_Pa->value : NAN}, {"C66_Pa", lf.C66_Pa ? lf.C66_Pa->value : NAN}}},
+              {"dem_wave_C22_relative", lf.C22_Pa ? rel(lf.C22_Pa->value, L.C.C22_Pa) : NAN},
+              {"dem_wave_C66_relative", lf.C66_Pa ? rel(lf.C66_Pa->value, L.C.C66_Pa) : NAN},
+              {"used", "analytic long-wave values (exact homogenisation of the bonds; C12 = 0: the lattice has no "
+                       "Poisson coupling between its axes)"}};
+  std::fprintf(stderr,
+               "  square array: C22 = C11 = k_n = %.4g Pa, C66 = %.4g Pa, C12 = 0; DEM static C22 %.4g (%+.2f %%), "
+               "DEM waves C22 %.4g (%+.1f %%), C66 %.4g (%+.1f %%)\n",
+               L.C.C22_Pa, L.C.C66_Pa, u.stiffness_Pa, 100 * rel(u.stiffness_Pa, L.C.C22_Pa),
+               L.checks["dem_wave"]["C22_Pa"].get<double>(), 100 * L.checks["dem_wave_C22_relative"].get<double>(),
+               L.checks["dem_wave"]["C66_Pa"].get<double>(), 100 * L.checks["dem_wave_C66_relative"].get<double>());
+  return L;
+}
+
+struct Strength {
+  int n = 0;
+  double a_m = 0, dem_Pa = 0;
+};
+
+std::vector<Strength> dem_flat_sweep(const dem::GriffithSpec& spec, const std::vector<int>& cracks, const char* name) {
+  std::vector<Strength> out;
+  for (int n : cracks) {
+    const dem::StrengthResult r = dem::static_strength(spec, dem::CrackSet::Flat, n, dem::CrackLaw{});
+    out.push_back({n, dem::half_length_m(spec, n), r.strength_Pa});
+    std::fprintf(stderr, "  DEM %s flat N = %2d: %.4g Pa\n", name, n, r.strength_Pa);
+  }
+  return out;
+}
+
+std::vector<Strength> large_sweep(const CompareOptions& opt, const dem::GriffithSpec& spec) {
+  const std::string csv_path = opt.out + "/griffith_large_flat.csv";
+  if (opt.reuse_large && fs::exists(csv_path)) {
+    std::fprintf(stderr, "  reusing %s\n", csv_path.c_str());
+    std::vector<Strength> out;
+    const calibrate::GriffithData d = calibrate::read_griffith_csv(csv_path);
+    for (const auto& r : d.rows) out.push_back({int(std::lround(2 * r.half_length_m / dem::spacing_m(spec))), r.half_length_m, r.strength_Pa});
+    return out;
+  }
+  const std::vector<Strength> out = dem_flat_sweep(spec, opt.large_cracks, "large");
+  std::string csv = "# DEM flat-crack strengths, large Griffith sample (" + std::to_string(spec.rows) + " x " +
+                    std::to_string(spec.columns) + "), static path\nhalf_length_m,strength_Pa,width_m\n";
+  for (const auto& s : out) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g\n", s.a_m, s.dem_Pa, dem::width_m(spec));
+    csv += line;
+  }
+  calibrate::write_file_atomic(csv_path, csv);
+  return out;
+}
+
+// The continuum strength of a centre crack of half-length a_eff in the DEM geometry: width
+// columns * s, grip separation (rows - 1) s, crack at mid-height (the DEM's middle plane).
+double continuum_strength(const continuum::Law& law, const dem::GriffithSpec& spec, double a_eff, int per_spacing,
+                          int j_inner, int j_outer) {
+  const double s = dem::spacing_m(spec);
+  const std::vector<std::string> ov = {kv("geometry.width_m", dem::width_m(spec)),
+                                       kv("geometry.height_m", (spec.rows - 1) * s),
+                                       kv("geometry.nx", spec.columns * per_spacing),
+                                       kv("geometry.ny", (spec.rows - 1) * per_spacing),
+                                       kv("crack.half_length_m", a_eff),
+                                       kv("crack.j_inner_elements", double(j_inner)),
+                                       kv("crack.j_outer_elements", double(j_outer))};
+  const continuum::StaticRun r = continuum::run_static(law, continuum::read_scene(data_path("continuum/griffith_paper.toml"), ov));
+  return r.strength_Pa ? *r.strength_Pa : NAN;
+}
+
+json griffith_rows(const continuum::Law& law, const dem::GriffithSpec& spec, const std::vector<Strength>& dem_pts,
+                   const char* geometry, int per_spacing, int j_inner, int j_outer) {
+  json rows = json::array();
+  const double a0 = law.a0_m.value_or(0.0);
+  for (const auto& p : dem_pts) {
+    const double c = continuum_strength(law, spec, p.a_m + a0, per_spacing, j_inner, j_outer);
+    const double c_pure = a0 > 0 ? continuum_strength(law, spec, p.a_m, per_spacing, j_inner, j_outer) : c;
+    const double fed = calibrate::griffith_strength(*law.K_Ic_Pa_sqrt_m, a0, p.a_m, dem::width_m(spec));
+    rows.push_back({{"geometry", geometry}, {"set", "flat"}, {"n_bonds", p.n}, {"half_length_m", p.a_m},
+                    {"dem_Pa", p.dem_Pa}, {"continuum_Pa", c}, {"continuum_no_a0_Pa", c_pure},
+                    {"feddersen_Pa", fed}, {"relative_error", rel(c, p.dem_Pa)}});
+    std::fprintf(stderr, "  %s N = %2d: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%), without a0 %.4g Pa\n", geometry, p.n,
+                 p.dem_Pa, c, 100 * rel(c, p.dem_Pa), c_pure);
+  }
+  return rows;
+}
+
+void strength_plot(const std::string& path, const std::string& title, const json& rows) {
+  plot::Series d, c, c0, f;
+  d.label = "DEM (flat)", d.style = plot::Series::Style::Markers, d.color = 0;
+  c.label = "continuum, a + a0", c.style = plot::Series::Style::LineMarkers, c.color = 1;
+  c0.label = "continuum, a (no a0)", c0.style = plot::Series::Style::Dashed, c0.color = 2;
+  f.label = "Feddersen formula, a + a0", f.style = plot::Series::Style::Dashed, f.color = 7;
+  for (const auto& r : rows) {
+    const double a = r["half_length_m"].get<double>() * 1e3;
+    d.x.push_back(a), d.y.push_back(r["dem_Pa"].get<double>() / 1e6);
+    c.x.push_back(a), c.y.push_back(r["continuum_Pa"].get<double>() / 1e6);
+    c0.x.push_back(a), c0.y.push_back(r["continuum_no_a0_Pa"].get<double>() / 1e6);
+    f.x.push_back(a), f.y.push_back(r["feddersen_Pa"].get<double>() / 1e6);
+  }
+  plot::Axes ax;
+  ax.title = title;
+  ax.xlabel = "crack half-length a (mm)";
+  ax.ylabel = "strength (MPa)";
+  ax.logx = ax.logy = true;
+  plot::line_plot(path, ax, {d, c, c0, f});
+}
+
+double max_abs_error(const json& rows, int n_min) {
+  double e = 0;
+  for (const auto& r : rows)
+    if (r["n_bonds"].get<int>() >= n_min) e = std::max(e, std::abs(r["relative_error"].get<double>()));
+  return e;
+}
+
+}  // namespace
+
+json run_compare(const CompareOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(opt.out);
+  const std::string scene = data_path("scenes/paper_wave.toml");
+  const double drive_s = dem::load_scene(scene).drives.at(0).until_s;
+  json j;
+
+  std::fprintf(stderr, "[compare 1/6] E, nu from the paper's wave sample, %d packings\n", opt.seeds);
+  WaveFit wf = fit_wave_law(scene, opt.out, opt.seeds);
+  const continuum::Law wave_law = continuum::read_law(wf.law_path);
+  j["laws"]["wave"] = calibrate::law_to_json(wf.law);
+  j["laws"]["wave"]["file"] = "law_wave.json";
+  j["packings"] = wf.packings;
+
+  std::fprintf(stderr, "[compare 2/6] the same wave test on the continuum, region by region\n");
+  j["wave"] = compare_wave(wave_law, wf.seed1, drive_s, opt.out, "", "same sample (seed 1)");
+
+  std::fprintf(stderr, "[compare 3/6] unseen: a twice-as-tall sample (540 disks, same box)\n");
+  const dem::WaveLabResult tall = dem::run_wave_lab(dem::load_scene(scene, {"sample.deposit.count=540"}));
+  j["wave_tall"] = compare_wave(wave_law, tall, drive_s, opt.out, "tall_", "twice as tall");
+
+  std::fprintf(stderr, "[compare 4/6] unseen: quasi-static uniaxial stiffness of the wave sample\n");
+  j["static_stiffness"] = compare_static(wave_law, wf.seed1);
+
+  std::fprintf(stderr, "[compare 5/6] the square array: orthotropic law; K_Ic, a0 from the large sample only\n");
+  const LatticeLaw L = lattice_law();
+  j["lattice_checks"] = L.checks;
+  const dem::GriffithSpec large = dem::large_spec(2), paper = dem::paper_spec();
+  const std::vector<Strength> large_pts = large_sweep(opt, large);
+  std::vector<calibrate::CrackStrength> rows;
+  for (const auto& p : large_pts) rows.push_back({p.a_m, p.dem_Pa, dem::width_m(large)});
+  const calibrate::GriffithFit gf = calibrate::fit_griffith(rows);
+  calibrate::Law lattice;
+  lattice.C11_Pa = calibrate::Estimate{L.C.C11_Pa, {}};
+  lattice.C22_Pa = calibrate::Estimate{L.C.C22_Pa, {}};
+  lattice.C12_Pa = calibrate::Estimate{L.C.C12_Pa, {}};
+  lattice.C66_Pa = calibrate::Estimate{L.C.C66_Pa, {}};
+  lattice.rho_bulk_kg_m3 = calibrate::Estimate{L.rho_bulk, {}};
+  lattice.diagnostics.push_back("C_Pa: long-wave homogenisation of the square array's bonds "
+                                "(calibrate::square_lattice_long_wave), cross-checked against DEM tests");
+  lattice.provenance.granlab_version = wf.law.provenance.granlab_version;
+  lattice.provenance.date_utc = wf.law.provenance.date_utc;
+  const calibrate::Law griffith_law =
+      calibrate::law_from_fit(gf, calibrate::make_provenance(opt.out + "/griffith_large_flat.csv", "griffith", {}));
+  const calibrate::Law lat_law = calibrate::merge_laws({lattice, griffith_law}, {"lattice", "griffith"});
+  calibrate::write_law(opt.out + "/law_lattice.json", lat_law);
+  const continuum::Law lattice_claw = continuum::read_law(opt.out + "/law_lattice.json");
+  j["laws"]["lattice"] = calibrate::law_to_json(lat_law);
+  j["laws"]["lattice"]["file"] = "law_lattice.json";
+  std::fprintf(stderr, "  fit (large sample, flat, Feddersen): K_Ic = %.4g Pa sqrt(m), a0 = %.3g mm\n",
+               lattice_claw.K_Ic_Pa_sqrt_m.value_or(NAN), 1e3 * lattice_claw.a0_m.value_or(NAN));
+
+  std::fprintf(stderr, "[compare 6/6] unseen: strength of the paper's 8 x 59 array against crack length\n");
+  std::vector<int> paper_cracks;
+  for (int n = 1; n <= opt.paper_max_crack; ++n) paper_cracks.push_back(n);
+  const std::vector<Strength> paper_pts = dem_flat_sweep(paper, paper_cracks, "8 x 59");
+  // 8 elements per spacing on the 8 x 59 array (the crack tip snapped to s/8), 2 on the large.
+  const json paper_rows = griffith_rows(lattice_claw, paper, paper_pts, "paper", 8, 2, 12);
+  j["griffith"] = paper_rows;
+  strength_plot(opt.out + "/strength_paper.png", "8 x 59 array, flat cracks: DEM against continuum", paper_rows);
+  if (opt.large_continuum) {
+    const json large_rows = griffith_rows(lattice_claw, large, large_pts, "large", 2, 1, 5);
+    for (const auto& r : large_rows) j["griffith"].push_back(r);
+    strength_plot(opt.out + "/strength_large.png", "150 x 301 array, flat cracks (the fit's data): DEM against continuum",
+                  large_rows);
+  }
+
+  j["agreement"] = {
+      {"wave_c_l", j["wave"]["relative_error"]["c_l"]},
+      {"wave_c_s", j["wave"]["relative_error"]["c_s"]},
+      {"wave_tall_c_l", j["wave_tall"]["relative_error"]["c_l"]},
+      {"wave_tall_c_s", j["wave_tall"]["relative_error"]["c_s"]},
+      {"static_stiffness", j["static_stiffness"]["relative_error"]},
+      {"paper_flat_N_ge_6_max_abs", max_abs_error(paper_rows, 6)},
+      {"targets", {{"wave", 0.03}, {"static_stiffness", 0.05}, {"paper_flat_N_ge_6", 0.10}}}};
+  j["wall_s"] = seconds_since(t0);
+  calibrate::write_file_atomic(opt.out + "/compare.json", j.dump(2) + "\n");
+  calibrate::write_file_atomic(opt.out + "/report.md", compare_report(j));
+  std::fprintf(stderr, "compare done in %.1f s; outputs in %s\n", j["wall_s"].get<double>(), opt.out.c_str());
+  return j;
+}
+
+std::string compare_report(const json& j) {
+  auto pct = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%+.1f %%", 100 * x);
+    return std::string(b);
+  };
+  auto num = [](double x, const char* f = "%.0f") {
+    char b[48];
+    std::snprintf(b, sizeof b, f, x);
+    return std::string(b);
+  };
+  std::string r = "# DEM against continuum (granlab compare)\n\n";
+  const json& lw = j["laws"]["wave"];
+  r += "Laws: `law_wave.json` (E = " + num(lw.value("E_Pa", NAN), "%.4g") + " Pa, nu = " + num(lw.value("nu", NAN), "%.4f") +
+       ", from " + std::to_string(j["packings"].size()) +
+       " packings of the paper's wave sample, physical arrival speeds) and `law_lattice.json` (square array: "
+       "C11 = C22 = " + num(j["lattice_checks"]["analytic"]["C22_Pa"].get<double>(), "%.4g") + " Pa, C66 = " +
+       num(j["lattice_checks"]["analytic"]["C66_Pa"].get<double>(), "%.4g") + " Pa, C12 = 0; K_Ic = " +
+       num(j["laws"]["lattice"].value("K_Ic_Pa_sqrt_m", NAN), "%.4g") + " Pa sqrt(m), a0 = " +
+       num(1e3 * j["laws"]["lattice"].value("a0_m", NAN), "%.3g") + " mm from the large sample only).\n\n";
+  r += "## Wave tests (physical speeds: arrival-time regression; spectrum 4L/T beside)\n\n"
+       "| test | DEM c_l | continuum c_l | err | DEM c_s | continuum c_s | err | DEM c_l, c_s spectrum | continuum spectrum |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  for (const char* k : {"wave", "wave_tall"}) {
+    const json& w = j[k];
+    r += std::string("| ") + (std::string(k) == "wave" ? "same sample (fitted)" : "twice as tall (unseen)") + " | " +
+         num(w["dem"]["c_l_m_s"]) + " | " + num(w["continuum"]["c_l_m_s"]) + " | " + pct(w["relative_error"]["c_l"]) +
+         " | " + num(w["dem"]["c_s_m_s"]) + " | " + num(w["continuum"]["c_s_m_s"]) + " | " + pct(w["relative_error"]["c_s"]) +
+         " | " + num(w["dem_spectrum"]["c_l_m_s"]) + ", " + num(w["dem_spectrum"]["c_s_m_s"]) + " | " +
+         num(w["continuum_spectrum"]["c_l_m_s"]) + ", " + num(w["continuum_spectrum"]["c_s_m_s"]) + " |\n";
+  }
+  r += "\nRegion histories: `overlay_p.png`, `overlay_s.png` (same sample), `overlay_tall_p.png`, `overlay_tall_s.png`.\n\n";
+  const json& st = j["static_stiffness"];
+  r += "## Quasi-static uniaxial stiffness of the wave sample (unseen)\n\nDEM " + num(st["dem_Pa"], "%.4g") +
+       " Pa, continuum " + num(st["continuum_Pa"], "%.4g") + " Pa (" + pct(st["relative_error"]) + "); grips " +
+       num(1e3 * st["grip_height_m"].get<double>(), "%.2f") + " mm apart. For reference the law's E = " +
+       num(st["law_E_Pa"], "%.4g") + ", E/(1-nu^2) = " + num(st["law_plane_strain_E_prime_Pa"], "%.4g") +
+       ", uniaxial-strain modulus = " + num(st["law_uniaxial_strain_M_Pa"], "%.4g") + " Pa.\n\n";
+  const json& lc = j["lattice_checks"];
+  r += "## Square array law against the DEM's own uncracked tests\n\nDEM static C22 (8 x 59, grips) " +
+       num(lc["dem_static_C22_Pa"], "%.5g") + " Pa (" + pct(lc["dem_static_C22_relative"]) + " from k_n); DEM lattice waves " +
+       num(lc["dem_wave"]["c_l_m_s"]) + " / " + num(lc["dem_wave"]["c_s_m_s"]) + " m/s: C22 " + pct(lc["dem_wave_C22_relative"]) +
+       ", C66 " + pct(lc["dem_wave_C66_relative"]) + " from the analytic values.\n\n";
+  r += "## Strength against crack length, flat cracks\n\n| geometry | N | a (mm) | DEM (MPa) | continuum a+a0 (MPa) | err | "
+       "continuum a (MPa) | Feddersen (MPa) |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : j["griffith"])
+    r += "| " + g["geometry"].get<std::string>() + " | " + std::to_string(g["n_bonds"].get<int>()) + " | " +
+         num(1e3 * g["half_length_m"].get<double>(), "%.3f") + " | " + num(g["dem_Pa"].get<double>() / 1e6, "%.3f") + " | " +
+         num(g["continuum_Pa"].get<double>() / 1e6, "%.3f") + " | " + pct(g["relative_error"]) + " | " +
+         num(g["continuum_no_a0_Pa"].get<double>() / 1e6, "%.3f") + " | " + num(g["feddersen_Pa"].get<double>() / 1e6, "%.3f") +
+         " |\n";
+  const json& ag = j["agreement"];
+  r += "\nPlots: `strength_paper.png`, `strength_large.png`.\n\n## Against the targets\n\n"
+       "- wave speeds within 3 %: same sample c_l " + pct(ag["wave_c_l"]) + ", c_s " + pct(ag["wave_c_s"]) +
+       "; twice as tall c_l " + pct(ag["wave_tall_c_l"]) + ", c_s " + pct(ag["wave_tall_c_s"]) + "\n"
+       "- static stiffness within 5 %: " + pct(ag["static_stiffness"]) + "\n"
+       "- 8 x 59 strength within 10 % for N >= 6: largest |error| " + num(100 * ag["paper_flat_N_ge_6_max_abs"].get<double>(), "%.1f") +
+       " %\n\nWall time " + num(j["wall_s"], "%.1f") + " s.\n";
+  return r;
+}
+
+}  // namespace granlab::app

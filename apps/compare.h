@@ -1,0 +1,36 @@
+// The DEM-against-continuum end-to-end check (physics.md section 7, issue 6), as functions
+// returning JSON so that `granlab compare` and `granlab demo` share them.
+//
+// A check is only worth something where the law was not fitted:
+//   1. fits: E, nu on the paper's wave sample (several seeds); the square array's
+//      orthotropic constants from its lattice (long-wave homogenisation of its bonds),
+//      cross-checked against DEM tests of its own uncracked samples; K_Ic and a0 on the
+//      large Griffith sample only (flat cracks, Feddersen width correction);
+//   2. predictions: (a) the same wave test, region by region; (b) experiments the law never
+//      saw: the quasi-static uniaxial stiffness of the wave sample, and a wave test on a
+//      twice-as-tall sample; (c) the strength of the paper's 8 x 59 array against crack length.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace granlab::app {
+
+struct CompareOptions {
+  std::string out = "out/compare";
+  int seeds = 3;                       // packings for the E, nu fit
+  std::vector<int> large_cracks = {1, 2, 3, 4, 6, 9, 13, 18, 25};  // large-sample sweep (N)
+  int paper_max_crack = 25;            // 8 x 59 sweep N = 1..this
+  bool reuse_large = false;            // read out/griffith_large_flat.csv if it is there
+  bool large_continuum = true;         // continuum on the large geometry too (slowest part)
+};
+
+// Runs everything, writes PNGs, law files, compare.json and report.md under opt.out, and
+// returns the JSON of cli.md (`granlab compare --json`) plus details. Progress on stderr.
+nlohmann::json run_compare(const CompareOptions& opt);
+
+// The Markdown report of a run_compare result.
+std::string compare_report(const nlohmann::json& j);
+
+}  // namespace granlab::app
