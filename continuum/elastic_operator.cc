@@ -82,36 +82,57 @@ Eigen::Vector3d ElasticOperator::strain(int e, const Vec& u) const {
   return eps;
 }
 
-// f_e = -A B^T sigma:  f_x,i = -A (b_i s_xx + c_i s_xy),  f_y,i = -A (c_i s_yy + b_i s_xy)
+namespace {
+
+// f_e = -A B^T C B u_e for the elements [begin, end) of the coloured list.
+inline void scatter_elements(const Element* els, int begin, int end, const Eigen::Matrix3d& C, const double* ud, double* fd) {
+  const double c00 = C(0, 0), c01 = C(0, 1), c02 = C(0, 2), c10 = C(1, 0), c11 = C(1, 1), c12 = C(1, 2), c20 = C(2, 0),
+               c21 = C(2, 1), c22 = C(2, 2);
+  for (int k = begin; k < end; ++k) {
+    const Element& el = els[k];
+    double exx = 0.0, eyy = 0.0, gxy = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double ux = ud[2 * el.node[i]], uy = ud[2 * el.node[i] + 1];
+      exx += el.b[i] * ux;
+      eyy += el.c[i] * uy;
+      gxy += el.c[i] * ux + el.b[i] * uy;
+    }
+    const double sxx = el.area_m2 * (c00 * exx + c01 * eyy + c02 * gxy);
+    const double syy = el.area_m2 * (c10 * exx + c11 * eyy + c12 * gxy);
+    const double sxy = el.area_m2 * (c20 * exx + c21 * eyy + c22 * gxy);
+    for (int i = 0; i < 3; ++i) {
+      fd[2 * el.node[i]] -= el.b[i] * sxx + el.c[i] * sxy;
+      fd[2 * el.node[i] + 1] -= el.c[i] * syy + el.b[i] * sxy;
+    }
+  }
+}
+
+}  // namespace
+
+// f_e = -A B^T sigma:  f_x,i = -A (b_i s_xx + c_i s_xy),  f_y,i = -A (c_i s_yy + b_i s_xy).
+// Serial and parallel paths visit the same coloured order, so they agree bit for bit.
 void ElasticOperator::internal_force(const Vec& u, Vec& f) const {
   f.setZero(u.size());
-  const Eigen::Matrix3d& C = material_.C;
   const Element* els = by_colour_.data();
   const double* ud = u.data();
   double* fd = f.data();
   const int num_colours = this->num_colours();
+  const Eigen::Matrix3d& C = material_.C;
+#ifdef _OPENMP
   // Below a few thousand elements the fork and the per-colour barriers cost more than they save.
-#pragma omp parallel if (by_colour_.size() > 4096)
-  for (int c = 0; c < num_colours; ++c) {
-#pragma omp for schedule(static)
-    for (int k = colour_begin_[c]; k < colour_begin_[c + 1]; ++k) {
-      const Element& el = els[k];
-      double exx = 0.0, eyy = 0.0, gxy = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const double ux = ud[2 * el.node[i]], uy = ud[2 * el.node[i] + 1];
-        exx += el.b[i] * ux;
-        eyy += el.c[i] * uy;
-        gxy += el.c[i] * ux + el.b[i] * uy;
-      }
-      const double sxx = C(0, 0) * exx + C(0, 1) * eyy + C(0, 2) * gxy;
-      const double syy = C(1, 0) * exx + C(1, 1) * eyy + C(1, 2) * gxy;
-      const double sxy = C(2, 0) * exx + C(2, 1) * eyy + C(2, 2) * gxy;
-      for (int i = 0; i < 3; ++i) {
-        fd[2 * el.node[i]] -= el.area_m2 * (el.b[i] * sxx + el.c[i] * sxy);
-        fd[2 * el.node[i] + 1] -= el.area_m2 * (el.c[i] * syy + el.b[i] * sxy);
-      }
+  if (by_colour_.size() > 4096 && omp_get_max_threads() > 1) {
+#pragma omp parallel
+    for (int c = 0; c < num_colours; ++c) {
+      const int begin = colour_begin_[c], end = colour_begin_[c + 1];
+      const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+      const int chunk = (end - begin + threads - 1) / threads;
+      scatter_elements(els, std::min(end, begin + t * chunk), std::min(end, begin + (t + 1) * chunk), C, ud, fd);
+#pragma omp barrier
     }
+    return;
   }
+#endif
+  scatter_elements(els, 0, static_cast<int>(by_colour_.size()), C, ud, fd);
 }
 
 double ElasticOperator::strain_energy(const Vec& u) const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 namespace granlab::dem {
 
 namespace {
@@ -103,7 +105,10 @@ BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) {
   return s;
 }
 
-void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
+namespace {
+
+// Forces of the bonds order[lo..hi) (one colour: no two share a particle).
+inline void bond_force_range(Particles& p, Bonds& b, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict phi = p.phi.data();
@@ -111,39 +116,55 @@ void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
   double* __restrict tq = p.t.data();
+  for (std::ptrdiff_t q = lo; q < hi; ++q) {
+    const std::size_t k = order[q];
+    if (b.broken[k]) continue;
+    const int i = b.i[k], j = b.j[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double nx = dx / d, ny = dy / d;
+    const double theta = b.theta[k] + turn(b.ux[k], b.uy[k], nx, ny);
+    b.theta[k] = theta;
+    b.ux[k] = nx;
+    b.uy[k] = ny;
+    const double rs = r[i] + r[j];
+    const double u_n = d - b.d0[k];
+    const double u_s = rs * (theta - b.theta0[k]) - (r[i] * phi[i] + r[j] * phi[j]);
+    const double dpsi = phi[j] - phi[i];
+    const double fn = -b.kn[k] * u_n;
+    const double ft = -b.ks[k] * u_s * rs / d;
+    const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
+    fx[j] += Fx;
+    fy[j] += Fy;
+    fx[i] -= Fx;
+    fy[i] -= Fy;
+    const double ts = b.ks[k] * u_s, tr = b.kr[k] * dpsi;
+    tq[i] += ts * r[i] + tr;
+    tq[j] += ts * r[j] - tr;
+  }
+}
+
+}  // namespace
+
+void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
   const std::uint32_t* order = schedule.order.data();
-  // Threads pay off above a few tens of thousands of bonds (a barrier per colour).
-  const bool parallel = b.size() > 20000;
-#pragma omp parallel if (parallel)
-  for (std::size_t c = 0; c < schedule.colours(); ++c) {
+  const std::size_t nc = schedule.colours();
+  // Threads pay off above a few tens of thousands of bonds (a barrier per colour); below,
+  // no parallel region is entered at all. Either way each colour runs in index order
+  // within a thread's static chunk, so the sums per particle do not depend on threads.
+  if (b.size() <= 20000) {
+    for (std::size_t c = 0; c < nc; ++c)
+      bond_force_range(p, b, order, std::ptrdiff_t(schedule.colour_start[c]), std::ptrdiff_t(schedule.colour_start[c + 1]));
+    return;
+  }
+#pragma omp parallel
+  for (std::size_t c = 0; c < nc; ++c) {
     const std::ptrdiff_t lo = std::ptrdiff_t(schedule.colour_start[c]), hi = std::ptrdiff_t(schedule.colour_start[c + 1]);
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t q = lo; q < hi; ++q) {
-      const std::size_t k = order[q];
-      if (b.broken[k]) continue;
-      const int i = b.i[k], j = b.j[k];
-      const double dx = x[j] - x[i], dy = y[j] - y[i];
-      const double d = std::sqrt(dx * dx + dy * dy);
-      const double nx = dx / d, ny = dy / d;
-      const double theta = b.theta[k] + turn(b.ux[k], b.uy[k], nx, ny);
-      b.theta[k] = theta;
-      b.ux[k] = nx;
-      b.uy[k] = ny;
-      const double rs = r[i] + r[j];
-      const double u_n = d - b.d0[k];
-      const double u_s = rs * (theta - b.theta0[k]) - (r[i] * phi[i] + r[j] * phi[j]);
-      const double dpsi = phi[j] - phi[i];
-      const double fn = -b.kn[k] * u_n;
-      const double ft = -b.ks[k] * u_s * rs / d;
-      const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
-      fx[j] += Fx;
-      fy[j] += Fy;
-      fx[i] -= Fx;
-      fy[i] -= Fy;
-      const double ts = b.ks[k] * u_s, tr = b.kr[k] * dpsi;
-      tq[i] += ts * r[i] + tr;
-      tq[j] += ts * r[j] - tr;
-    }
+    const int nt = omp_get_num_threads(), id = omp_get_thread_num();
+    const std::ptrdiff_t chunk = (hi - lo + nt - 1) / nt;
+    const std::ptrdiff_t a = std::min(hi, lo + id * chunk), e = std::min(hi, a + chunk);
+    bond_force_range(p, b, order, a, e);
+#pragma omp barrier
   }
 }
 

@@ -8,6 +8,8 @@
 #include "dem/bond_kernel.h"
 #include "dem/errors.h"
 
+#include <omp.h>
+
 namespace granlab::dem {
 
 std::string RunPlan::describe() const {
@@ -224,14 +226,21 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
   const bool big = n > 50000;
   const std::ptrdiff_t n_free = std::ptrdiff_t(L.free.size());
-  auto kick = [&] {
+  auto kick_range = [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
     const int* fr = L.free.data();
-#pragma omp parallel for schedule(static) if (big)
-    for (std::ptrdiff_t a = 0; a < n_free; ++a) {
+    for (std::ptrdiff_t a = lo; a < hi; ++a) {
       const int k = fr[a];
       p.vx[k] += 0.5 * dt * p.fx[k] * p.inv_m[k];
       p.vy[k] += 0.5 * dt * p.fy[k] * p.inv_m[k];
       p.w[k] += 0.5 * dt * p.t[k] * p.inv_I[k];
+    }
+  };
+  auto kick = [&] {
+    if (!big) return kick_range(0, n_free);
+#pragma omp parallel
+    {
+      const std::ptrdiff_t nt = omp_get_num_threads(), id = omp_get_thread_num(), chunk = (n_free + nt - 1) / nt;
+      kick_range(std::min(n_free, id * chunk), std::min(n_free, (id + 1) * chunk));
     }
   };
   for (std::size_t step = 1; step <= o.steps; ++step) {
@@ -243,12 +252,20 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     if (res.plan.damping)
       for (int k : L.free)
         L.damping_loss -= 0.5 * dt * (L.damp_fx[k] * p.vx[k] + L.damp_fy[k] * p.vy[k] + L.damp_t[k] * p.w[k]);
-    const std::ptrdiff_t nn = std::ptrdiff_t(n);
-#pragma omp parallel for schedule(static) if (big)
-    for (std::ptrdiff_t k = 0; k < nn; ++k) {
-      p.x[k] += dt * p.vx[k];
-      p.y[k] += dt * p.vy[k];
-      p.phi[k] += dt * p.w[k];
+    if (big) {
+      const std::ptrdiff_t nn = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t k = 0; k < nn; ++k) {
+        p.x[k] += dt * p.vx[k];
+        p.y[k] += dt * p.vy[k];
+        p.phi[k] += dt * p.w[k];
+      }
+    } else {
+      for (std::size_t k = 0; k < n; ++k) {
+        p.x[k] += dt * p.vx[k];
+        p.y[k] += dt * p.vy[k];
+        p.phi[k] += dt * p.w[k];
+      }
     }
     forces();
     if (res.plan.damping)

@@ -6,7 +6,8 @@ add_executable(test_continuum
   fracture_test.cc
   scene_test.cc
   modal_wave_test.cc
-  stability_test.cc)
+  stability_test.cc
+  bench_test.cc)
 target_link_libraries(test_continuum PRIVATE granlab_continuum GTest::gtest_main)
 # The command-line test runs the granlab binary (exit codes, cli.md).
 target_compile_definitions(test_continuum PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")

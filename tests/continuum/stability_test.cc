@@ -36,15 +36,15 @@ double omega_max_exact(const ElasticOperator& elastic, const std::vector<int>& c
 }
 
 struct EnergyRun {
-  double mean_error = 0, max_error = 0;  // of the plain T + U against E_0, relative
+  double mean_error = 0, max_error = 0;  // |mean| and max |.| of (T + U - E_0) / E_0
   double drift = 0;                      // mean of the last tenth minus the first tenth, relative
   double shadow = 0;                     // max |H - H_0| / H_0 over every step
 };
 
-// A free 8 x 5 block (80 elements) released at rest from a smooth field. At rest the plain and
-// the shadow energy coincide, so E_n - E_0 = sum over modes of (omega_i dt / 2)^2 T_i(t_n) >= 0
-// (velocity-Verlet conserves H = T (1 - (omega dt / 2)^2) + U mode by mode): its mean is
-// proportional to dt^2.
+// A free 8 x 5 block (80 elements) released at rest from a smooth field. Velocity Verlet
+// conserves, mode by mode, H_i = T_i + U_i (1 - (omega_i dt / 2)^2); released at rest,
+// E_n - E_0 = -sum_i (omega_i dt / 2)^2 (U_i(0) - U_i(t_n)) <= 0, whose mean over many periods is
+// -sum_i (omega_i dt / 2)^2 U_i(0) / 2: proportional to dt^2.
 EnergyRun free_block_energy(double dt_fraction, long steps) {
   const Mesh mesh = rectangle(1.0, 0.6, 8, 5, Pattern::kUnionJack);
   const ElasticOperator elastic(mesh, kMaterial);
@@ -69,6 +69,7 @@ EnergyRun free_block_energy(double dt_fraction, long steps) {
     if (k < tenth) first += err / tenth;
     if (k >= n - tenth) last += err / tenth;
   }
+  r.mean_error = std::abs(r.mean_error);
   r.drift = last - first;
   r.shadow = h.max_ledger_error;  // no boundary work or damping: |H - H_ref| / |H_ref|
   std::printf("dt fraction %.3f, %ld steps: plain energy error mean %.4e max %.4e, drift %+.3e, shadow %.3e\n", dt_fraction,
@@ -98,7 +99,7 @@ TEST(LongRun, EnergyErrorIsSecondOrderWithoutDrift) {
 // block (the element bound stable_step() is safe but up to ~1.4x conservative, so fractions of
 // it would not straddle the real limit). Released with a random velocity, which holds every
 // mode. Below: no UnstableError over 2e4 steps, and the plain energy stays under its exact
-// bound E_0 / (1 - (omega_max dt / 2)^2). Above: UnstableError (the top mode grows by
+// bound: from rest in u, H_i = T_i + U_i (1 - (omega_i dt / 2)^2) gives E <= E_0 / (1 - (omega_max dt / 2)^2). Above: UnstableError (the top mode grows by
 // |lambda| = 1.49 per step at 1.02).
 TEST(Stability, TimeStepSweepAcrossTheExactLimit) {
   const Mesh mesh = rectangle(1.0, 0.6, 8, 5, Pattern::kUnionJack);
@@ -142,10 +143,10 @@ int run_cli(const std::string& args) {
 }
 
 // The command line maps the unstable run to exit code 3 (cli.md). The shipped P scene on an
-// 8 x 6 mesh, base held (driven in y, fixed in x): dt_fraction is relative to the element
+// 8 x 12 mesh, base held (driven in y, fixed in x): dt_fraction is relative to the element
 // bound, so the limit is converted with the exact omega_max of the constrained system.
 TEST(Stability, CommandLineExitsWithCode3AboveTheStableStep) {
-  const int nx = 8, ny = 6;
+  const int nx = 8, ny = 12;
   const Mesh mesh = rectangle(0.042, 0.032, nx, ny, Pattern::kUnionJack);
   const ElasticOperator elastic(mesh, isotropic(2.92e9, 0.271, 1670.0, Plane::kStrain));
   std::vector<int> held;

@@ -5,6 +5,7 @@ add_executable(test_dem
   lattice_wave_test.cc
   scene_test.cc
   wave_lab_test.cc
+  stability_test.cc
   crack_growth_test.cc
   griffith_test.cc
   uniaxial_test.cc)
