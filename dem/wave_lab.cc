@@ -78,6 +78,14 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
   WaveLabResult res;
   if (progress) std::fprintf(stderr, "  building the sample (%s)\n", sc.source.c_str());
   World w = build_world(sc);
+  if (w.bonds.count_intact() == 0) {
+    std::string why = sc.path + ": key 'bond.bonding_gap_m': value " + std::to_string(sc.bonding_gap_m) +
+                      " m bonds no pair of this sample";
+    if (sc.source == "deposit")
+      why += " (deposition with sample.deposit.inflate_m = " + std::to_string(sc.deposit.inflate_m) +
+             " m leaves settled neighbours about that far apart); allowed: a gap above the inflation";
+    throw InputError(why);
+  }
   const StableStep st = stable_step(w.p, w.bonds);
   res.n_particles = w.p.size();
   res.n_bonds = w.bonds.count_intact();
