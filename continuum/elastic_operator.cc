@@ -84,6 +84,8 @@ Eigen::Vector3d ElasticOperator::strain(int e, const Vec& u) const {
 
 namespace {
 
+constexpr std::size_t kParallelElements = 32768;
+
 // f_e = -A B^T C B u_e for the elements [begin, end) of the coloured list.
 inline void scatter_elements(const Element* els, int begin, int end, const Eigen::Matrix3d& C, const double* ud, double* fd) {
   const double c00 = C(0, 0), c01 = C(0, 1), c02 = C(0, 2), c10 = C(1, 0), c11 = C(1, 1), c12 = C(1, 2), c20 = C(2, 0),
@@ -119,8 +121,10 @@ void ElasticOperator::internal_force(const Vec& u, Vec& f) const {
   const int num_colours = this->num_colours();
   const Eigen::Matrix3d& C = material_.C;
 #ifdef _OPENMP
-  // Below a few thousand elements the fork and the per-colour barriers cost more than they save.
-  if (by_colour_.size() > 4096 && omp_get_max_threads() > 1) {
+  // Parallel only for meshes out of L2 cache: below that the serial pass is ~9 ns per element
+  // and the fork plus one barrier per colour cost more than they save (and far more when a
+  // core is shared with another process).
+  if (by_colour_.size() > kParallelElements && omp_get_max_threads() > 1) {
 #pragma omp parallel
     for (int c = 0; c < num_colours; ++c) {
       const int begin = colour_begin_[c], end = colour_begin_[c + 1];

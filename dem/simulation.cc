@@ -220,7 +220,8 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     L.kin_fy[a] = p.fy[L.kinematic[a]];
   }
   sample(0.0);
-  const double e_scale0 = std::abs(res.ledger.kinetic[0]) + std::abs(L.u_bond) + std::abs(L.gravity_pe);
+  const double e_scale0 =
+      std::abs(res.ledger.kinetic[0]) + std::abs(L.u_bond) + L.contacts.energy + std::abs(L.gravity_pe);
   const std::size_t progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
 
   // Per-particle loops go parallel only where threads pay (each is trivially deterministic).

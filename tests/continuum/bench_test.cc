@@ -37,7 +37,7 @@ TEST(ForceKernel, ColoursShareNoNode) {
 // 1 and 2 threads give bit-identical forces on a mesh large enough to run in parallel.
 TEST(ForceKernel, BitIdenticalAcrossThreadCounts) {
 #ifdef _OPENMP
-  const Mesh mesh = rectangle(1.0, 1.0, 80, 60, Pattern::kUnionJack);  // 9600 elements
+  const Mesh mesh = rectangle(1.0, 1.0, 160, 120, Pattern::kUnionJack);  // 38400 elements: the parallel path
   const ElasticOperator elastic(mesh, orthotropic(4e9, 1.5e9, 0.3e9, 0.8e9, 1670));
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> uni(-1e-6, 1e-6);
@@ -61,9 +61,9 @@ TEST(ForceKernel, BitIdenticalAcrossThreadCounts) {
 // The bench entry points return finite positive numbers (no wall-time assertion: the values
 // are printed for the record), and the trade-off's error falls with resolution.
 TEST(Bench, EntryPointsReturnFiniteNumbers) {
-  for (int n : {16, 64, 256}) {
-    const double one = ns_per_element_update(n, n, 4000000 / (2 * n * n) + 1, 1);
-    const double two = ns_per_element_update(n, n, 4000000 / (2 * n * n) + 1, 2);
+  for (int n : {16, 64, 256}) {  // 512, 8192, 131072 elements
+    const double one = ns_per_element_update(n, n, 2000000 / (2 * n * n) + 1, 1);
+    const double two = ns_per_element_update(n, n, 2000000 / (2 * n * n) + 1, 2);
     std::printf("internal force, %d elements: %.2f ns per element update (1 thread), %.2f (2 threads)\n", 2 * n * n, one, two);
     EXPECT_GT(one, 0.0);
     EXPECT_TRUE(std::isfinite(two));

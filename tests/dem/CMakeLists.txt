@@ -6,6 +6,7 @@ add_executable(test_dem
   scene_test.cc
   wave_lab_test.cc
   stability_test.cc
+  contact_test.cc
   crack_growth_test.cc
   griffith_test.cc
   uniaxial_test.cc)
