@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "continuum/bench.h"
+#include "continuum/material.h"
 #include "dem/bond_kernel.h"
 #include "dem/crack_growth.h"
 #include "dem/griffith.h"
@@ -241,6 +243,34 @@ nlohmann::json rate_tradeoff(const std::string& out) {
   return rows_with_front(rows, t, e);
 }
 
+// The continuum's explicit kernel (ns per element update) and its mesh trade-off.
+nlohmann::json continuum_bench(const std::string& out, bool quick, nlohmann::json& tradeoff) {
+  nlohmann::json rows = nlohmann::json::array();
+  const std::vector<int> sides = quick ? std::vector<int>{16, 64} : std::vector<int>{16, 64, 256};
+  for (int side : sides)
+    for (int threads : {1, 2}) {
+      const double ns = continuum::ns_per_element_update(side, side, quick ? 3 : 20, threads);
+      rows.push_back({{"elements", 4 * side * side}, {"threads", threads}, {"ns_per_element_update", ns}});
+      std::fprintf(stderr, "  continuum %7d elements, %d thread(s): %6.2f ns/element update\n", 4 * side * side,
+                   threads, ns);
+    }
+  const continuum::PlaneElasticity mat = continuum::isotropic(3.0e9, 0.27, 1670.0, continuum::Plane::kStrain);
+  std::vector<double> t, e;
+  tradeoff = nlohmann::json::array();
+  for (const auto& m : continuum::mesh_tradeoff(mat, {5, 10, 20, 40, 80})) {
+    tradeoff.push_back({{"elements_per_wavelength", m.elements_per_wavelength}, {"wave_speed_error", m.error},
+                        {"wall_s", m.seconds}});
+    t.push_back(std::max(m.seconds, 1e-6));
+    e.push_back(std::max(std::abs(m.error), 1e-9));
+    std::fprintf(stderr, "  continuum %d elements per wavelength: error %.2e, %.4f s\n", m.elements_per_wavelength,
+                 m.error, m.seconds);
+  }
+  if (!out.empty())
+    tradeoff_plot(out + "/tradeoff_mesh.png", "Continuum mesh: P-speed error against time", "|c/c_l - 1|", t, e);
+  tradeoff = rows_with_front(tradeoff, t, e);
+  return rows;
+}
+
 struct BenchArgs {
   bool json = false, quick = false;
   std::string out;
@@ -260,6 +290,10 @@ void run_bench(const BenchArgs& a) {
   j["tradeoffs"]["sample_size"] = size_tradeoff(a.out, 1);
   std::cerr << "bench: loading rate against strength error\n";
   j["tradeoffs"]["loading_rate"] = rate_tradeoff(a.out);
+  std::cerr << "bench: continuum kernel and mesh\n";
+  nlohmann::json mesh;
+  j["continuum_kernel"] = continuum_bench(a.out, a.quick, mesh);
+  j["tradeoffs"]["continuum_mesh"] = mesh;
   j["threads_available"] = omp_get_max_threads();
   if (a.json) std::cout << j.dump(2) << "\n";
   else std::cerr << j.dump(2) << "\n";
