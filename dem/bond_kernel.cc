@@ -30,6 +30,16 @@ inline double turn(double ux, double uy, double nx, double ny) {
 
 }  // namespace
 
+BondGradients bond_gradients(const Particles& p, const Bonds& b, std::size_t k) {
+  const int i = b.i[k], j = b.j[k];
+  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
+  const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx, rs = p.r[i] + p.r[j];
+  return {{3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2},
+          {-nx, -ny, 0, nx, ny, 0},
+          {-rs / d * tx, -rs / d * ty, -p.r[i], rs / d * tx, rs / d * ty, -p.r[j]},
+          {0, 0, -1, 0, 0, 1}};
+}
+
 BondStrain bond_strain(const Particles& p, const Bonds& b, std::size_t k) {
   const int i = b.i[k], j = b.j[k];
   const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
@@ -41,73 +51,10 @@ BondStrain bond_strain(const Particles& p, const Bonds& b, std::size_t k) {
   return s;
 }
 
-double add_bond_forces(Particles& p, Bonds& b) {
-  double energy = 0.0;
-  const std::size_t nb = b.size();
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict phi = p.phi.data();
-  const double* __restrict r = p.r.data();
-  double* __restrict fx = p.fx.data();
-  double* __restrict fy = p.fy.data();
-  double* __restrict tq = p.t.data();
-  for (std::size_t k = 0; k < nb; ++k) {
-    if (b.broken[k]) continue;
-    const int i = b.i[k], j = b.j[k];
-    const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double nx = dx / d, ny = dy / d;
-    const double theta = b.theta[k] + wrap(std::atan2(dy, dx) - b.theta[k]);
-    b.theta[k] = theta;
-    const double rs = r[i] + r[j];
-    const double u_n = d - b.d0[k];
-    const double u_s = rs * (theta - b.theta0[k]) - (r[i] * phi[i] + r[j] * phi[j]);
-    const double dpsi = phi[j] - phi[i];
-    const double kn = b.kn[k], ks = b.ks[k], kr = b.kr[k];
-    const double fn = -kn * u_n;            // along n, on j
-    const double ft = -ks * u_s * rs / d;   // along t, on j
-    const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
-    fx[j] += Fx;
-    fy[j] += Fy;
-    fx[i] -= Fx;
-    fy[i] -= Fy;
-    const double ts = ks * u_s, tr = kr * dpsi;
-    tq[i] += ts * r[i] + tr;
-    tq[j] += ts * r[j] - tr;
-    energy += 0.5 * (kn * u_n * u_n + ks * u_s * u_s + kr * dpsi * dpsi);
-  }
-  return energy;
-}
-
-BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) {
-  // used[k] holds a bit per colour already taken at particle k (64 colours are plenty:
-  // a disk has at most six neighbours in contact range of a bonding gap).
-  std::vector<std::uint64_t> used(n_particles, 0);
-  std::vector<int> colour(b.size());
-  int n_colours = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    const std::uint64_t taken = used[b.i[k]] | used[b.j[k]];
-    int c = 0;
-    while (c < 64 && (taken >> c & 1u)) ++c;
-    if (c == 64) throw std::runtime_error("bond colouring: a particle has more than 64 bonds");
-    colour[k] = c;
-    used[b.i[k]] |= std::uint64_t(1) << c;
-    used[b.j[k]] |= std::uint64_t(1) << c;
-    n_colours = std::max(n_colours, c + 1);
-  }
-  BondSchedule s;
-  s.colour_start.assign(std::size_t(n_colours) + 1, 0);
-  for (int c : colour) ++s.colour_start[std::size_t(c) + 1];
-  for (int c = 0; c < n_colours; ++c) s.colour_start[c + 1] += s.colour_start[c];
-  s.order.resize(b.size());
-  std::vector<std::size_t> next(s.colour_start.begin(), s.colour_start.end() - 1);
-  for (std::size_t k = 0; k < b.size(); ++k) s.order[next[colour[k]]++] = std::uint32_t(k);
-  return s;
-}
-
 namespace {
 
-// Forces of the bonds order[lo..hi) (one colour: no two share a particle).
+// Forces of the bonds order[lo..hi) (one colour: no two share a particle); a null order
+// means the bonds lo..hi themselves.
 inline void bond_force_range(Particles& p, Bonds& b, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -117,7 +64,7 @@ inline void bond_force_range(Particles& p, Bonds& b, const std::uint32_t* order,
   double* __restrict fy = p.fy.data();
   double* __restrict tq = p.t.data();
   for (std::ptrdiff_t q = lo; q < hi; ++q) {
-    const std::size_t k = order[q];
+    const std::size_t k = order ? order[q] : std::size_t(q);
     if (b.broken[k]) continue;
     const int i = b.i[k], j = b.j[k];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
@@ -145,6 +92,37 @@ inline void bond_force_range(Particles& p, Bonds& b, const std::uint32_t* order,
 }
 
 }  // namespace
+
+double add_bond_forces(Particles& p, Bonds& b) {
+  bond_force_range(p, b, nullptr, 0, std::ptrdiff_t(b.size()));
+  return bond_energy(p, b);
+}
+
+BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) {
+  // used[k] holds a bit per colour already taken at particle k (64 colours are plenty:
+  // a disk has at most six neighbours in contact range of a bonding gap).
+  std::vector<std::uint64_t> used(n_particles, 0);
+  std::vector<int> colour(b.size());
+  int n_colours = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::uint64_t taken = used[b.i[k]] | used[b.j[k]];
+    int c = 0;
+    while (c < 64 && (taken >> c & 1u)) ++c;
+    if (c == 64) throw std::runtime_error("bond colouring: a particle has more than 64 bonds");
+    colour[k] = c;
+    used[b.i[k]] |= std::uint64_t(1) << c;
+    used[b.j[k]] |= std::uint64_t(1) << c;
+    n_colours = std::max(n_colours, c + 1);
+  }
+  BondSchedule s;
+  s.colour_start.assign(std::size_t(n_colours) + 1, 0);
+  for (int c : colour) ++s.colour_start[std::size_t(c) + 1];
+  for (int c = 0; c < n_colours; ++c) s.colour_start[c + 1] += s.colour_start[c];
+  s.order.resize(b.size());
+  std::vector<std::size_t> next(s.colour_start.begin(), s.colour_start.end() - 1);
+  for (std::size_t k = 0; k < b.size(); ++k) s.order[next[colour[k]]++] = std::uint32_t(k);
+  return s;
+}
 
 void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
   const std::uint32_t* order = schedule.order.data();

@@ -24,6 +24,15 @@ struct BondStrain {
 };
 BondStrain bond_strain(const Particles& p, const Bonds& b, std::size_t k);
 
+// Gradients of u_n, u_s and dpsi with respect to the six degrees of freedom
+// (x_i, y_i, phi_i, x_j, y_j, phi_j) at the current configuration: the rows of the bond's
+// linearised stiffness K_n g_n g_n^T + K_s g_s g_s^T + K_r g_r g_r^T.
+struct BondGradients {
+  int dof[6];
+  double gn[6], gs[6], gr[6];
+};
+BondGradients bond_gradients(const Particles& p, const Bonds& b, std::size_t k);
+
 // Adds every intact bond's forces and torques to p.fx, p.fy, p.t and advances the
 // unwrapped bond angles b.theta. Returns the total bond strain energy U.
 double add_bond_forces(Particles& p, Bonds& b);

@@ -1,5 +1,7 @@
 #include "dem/stable_step.h"
 
+#include "dem/bond_kernel.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -20,13 +22,9 @@ Eigen::SparseMatrix<double> scaled_bond_stiffness(const Particles& p, const Bond
   trip.reserve(b.size() * 3 * 36);
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (b.broken[k]) continue;
-    const int i = b.i[k], j = b.j[k];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
-    const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx, rs = p.r[i] + p.r[j];
-    const int dof[6] = {3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
-    const double gn[6] = {-nx, -ny, 0, nx, ny, 0};
-    const double gs[6] = {-rs / d * tx, -rs / d * ty, -p.r[i], rs / d * tx, rs / d * ty, -p.r[j]};
-    const double gr[6] = {0, 0, -1, 0, 0, 1};
+    const BondGradients g = bond_gradients(p, b, k);
+    const int* dof = g.dof;
+    const double *gn = g.gn, *gs = g.gs, *gr = g.gr;
     for (int a = 0; a < 6; ++a)
       for (int c = 0; c < 6; ++c) {
         const double v = b.kn[k] * gn[a] * gn[c] + b.ks[k] * gs[a] * gs[c] + b.kr[k] * gr[a] * gr[c];

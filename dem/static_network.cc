@@ -1,5 +1,7 @@
 #include "dem/static_network.h"
 
+#include "dem/bond_kernel.h"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -10,21 +12,6 @@ namespace granlab::dem {
 
 namespace {
 
-struct Gradients {
-  int dof[6];
-  double gn[6], gs[6], gr[6];
-};
-
-Gradients bond_gradients(const Particles& p, const Bonds& b, std::size_t k) {
-  const int i = b.i[k], j = b.j[k];
-  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
-  const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx, rs = p.r[i] + p.r[j];
-  return {{3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2},
-          {-nx, -ny, 0, nx, ny, 0},
-          {-rs / d * tx, -rs / d * ty, -p.r[i], rs / d * tx, rs / d * ty, -p.r[j]},
-          {0, 0, -1, 0, 0, 1}};
-}
-
 double dot6(const double* g, const int* dof, const Eigen::VectorXd& u) {
   double s = 0;
   for (int a = 0; a < 6; ++a) s += g[a] * u[dof[a]];
@@ -34,7 +21,7 @@ double dot6(const double* g, const int* dof, const Eigen::VectorXd& u) {
 }  // namespace
 
 BondStrain linear_bond_strain(const Particles& p, const Bonds& b, std::size_t k, const Eigen::VectorXd& u) {
-  const Gradients G = bond_gradients(p, b, k);
+  const BondGradients G = bond_gradients(p, b, k);
   return {dot6(G.gn, G.dof, u), dot6(G.gs, G.dof, u), dot6(G.gr, G.dof, u)};
 }
 
@@ -64,7 +51,7 @@ LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoad
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nfree);
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (b.broken[k]) continue;
-    const Gradients G = bond_gradients(p, b, k);
+    const BondGradients G = bond_gradients(p, b, k);
     for (int a = 0; a < 6; ++a) {
       const int ra = index[G.dof[a]];
       if (ra < 0) continue;
@@ -96,7 +83,7 @@ LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoad
     if (b.broken[k]) continue;
     const bool di = is_driven[b.i[k]], dj = is_driven[b.j[k]];
     if (!di && !dj) continue;
-    const Gradients G = bond_gradients(p, b, k);
+    const BondGradients G = bond_gradients(p, b, k);
     const double fn = b.kn[k] * dot6(G.gn, G.dof, sol.u), fs = b.ks[k] * dot6(G.gs, G.dof, sol.u),
                  fr = b.kr[k] * dot6(G.gr, G.dof, sol.u);
     for (int a : {0, 3}) {
