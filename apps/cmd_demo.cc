@@ -4,12 +4,14 @@
 //   3. Ceres fit of nu, E/rho, E with standard errors -> the law file
 //   4. the continuum solver on the same block with the fitted law (P and S)
 //   5. DEM against continuum: speeds and the six region histories overlaid, a report
+//   6. the end-to-end check where the law was not fitted (apps/compare.h) -> compare/
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "apps/commands.h"
+#include "apps/compare.h"
 #include "apps/table1.h"
 #include "apps/wave_report.h"
 #include "calibrate/elastic.h"
@@ -83,15 +85,15 @@ void run_demo(const std::string& out) {
   const std::string scene = std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml";
   nlohmann::json summary;
 
-  std::cerr << "[1/5] the paper's sample and Table 1\n";
+  std::cerr << "[1/6] the paper's sample and Table 1\n";
   const nlohmann::json t1 = run_table1(scene, out, true);
   write_text(out + "/table1.json", t1.dump(2) + "\n");
   summary["table1"] = t1;
 
-  std::cerr << "[2/5] wave tests on four packings (seeds 1-4)\n";
+  std::cerr << "[2/6] wave tests on four packings (seeds 1-4)\n";
   const std::string csv = packings_csv(scene, out, 4, summary);
 
-  std::cerr << "[3/5] Ceres fit of the elastic constants -> law file\n";
+  std::cerr << "[3/6] Ceres fit of the elastic constants -> law file\n";
   const calibrate::ElasticData data = calibrate::read_elastic_csv(csv);
   const calibrate::ElasticFit fit = calibrate::fit_elastic(data.rows);
   calibrate::Law law = calibrate::law_from_fit(fit, calibrate::make_provenance(csv, "elastic", data.seeds));
@@ -99,7 +101,7 @@ void run_demo(const std::string& out) {
   calibrate::write_law(law_path, law);
   summary["law"] = calibrate::law_to_json(law);
 
-  std::cerr << "[4/5] the continuum solver on the same block with the fitted law\n";
+  std::cerr << "[4/6] the continuum solver on the same block with the fitted law\n";
   const dem::WaveLabResult dem_r = dem::run_wave_lab(dem::load_scene(scene));
   const continuum::Law claw = continuum::read_law(law_path);
   const std::string cscene = std::string(GRANLAB_DATA_DIR) + "/continuum/wave_p.toml";
@@ -113,7 +115,7 @@ void run_demo(const std::string& out) {
   const continuum::WaveRun cs = continuum::run_wave(claw, continuum::read_scene(cscene, geo_s));
   const analysis::WaveSpeeds ep = analysis::estimate_wave_speeds(cp.record), es = analysis::estimate_wave_speeds(cs.record);
 
-  std::cerr << "[5/5] DEM against continuum\n";
+  std::cerr << "[5/6] DEM against continuum\n";
   overlay(out + "/overlay_p.png", "P wave: DEM (solid) against continuum (dashed), six regions", dem_r.p, cp);
   overlay(out + "/overlay_s.png", "S wave: DEM (solid) against continuum (dashed), six regions", dem_r.s, cs);
   summary["compare"] = {
@@ -122,6 +124,11 @@ void run_demo(const std::string& out) {
         {"continuum", {{"c_l_m_s", ep.arrival_m_s}, {"c_s_m_s", es.arrival_m_s}}},
         {"dem_spectrum", {{"c_l_m_s", dem_r.spectral.c_l_m_s}, {"c_s_m_s", dem_r.spectral.c_s_m_s}}},
         {"continuum_spectrum", {{"c_l_m_s", ep.spectrum_m_s}, {"c_s_m_s", es.spectrum_m_s}}}}}};
+  std::cerr << "[6/6] end to end: the law against experiments it never saw (granlab compare)\n";
+  CompareOptions copt;
+  copt.out = out + "/compare";
+  const nlohmann::json e2e = run_compare(copt);
+  summary["end_to_end"] = e2e["agreement"];
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   summary["wall_s"] = wall;
   write_text(out + "/summary.json", summary.dump(2) + "\n");
@@ -164,7 +171,8 @@ void run_demo(const std::string& out) {
             << "  fig3_p_histories.png, fig4_s_histories.png   region velocities (paper Figs. 3-4)\n"
             << "  elastic_waves.csv  wave speeds of four packings\n"
             << "  law.json           the fitted constitutive law (with standard errors and provenance)\n"
-            << "  overlay_p.png, overlay_s.png   DEM against continuum, region by region\n";
+            << "  overlay_p.png, overlay_s.png   DEM against continuum, region by region\n"
+            << "  compare/           the end-to-end check: report.md, compare.json, overlays, strength plots\n";
   std::cout << buf;
 }
 

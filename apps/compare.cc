@@ -281,19 +281,21 @@ double continuum_strength(const continuum::Law& law, const dem::GriffithSpec& sp
   return r.strength_Pa ? *r.strength_Pa : NAN;
 }
 
+// `with_pure`: also the continuum without a0 (the crack as cut); `n_min`: skip shorter cracks.
 json griffith_rows(const continuum::Law& law, const dem::GriffithSpec& spec, const std::vector<Strength>& dem_pts,
-                   const char* geometry, int per_spacing, int j_inner, int j_outer) {
+                   const char* geometry, int per_spacing, int j_inner, int j_outer, bool with_pure, int n_min) {
   json rows = json::array();
   const double a0 = law.a0_m.value_or(0.0);
   for (const auto& p : dem_pts) {
+    if (p.n < n_min) continue;
     const double c = continuum_strength(law, spec, p.a_m + a0, per_spacing, j_inner, j_outer);
-    const double c_pure = a0 > 0 ? continuum_strength(law, spec, p.a_m, per_spacing, j_inner, j_outer) : c;
     const double fed = calibrate::griffith_strength(*law.K_Ic_Pa_sqrt_m, a0, p.a_m, dem::width_m(spec));
-    rows.push_back({{"geometry", geometry}, {"set", "flat"}, {"n_bonds", p.n}, {"half_length_m", p.a_m},
-                    {"dem_Pa", p.dem_Pa}, {"continuum_Pa", c}, {"continuum_no_a0_Pa", c_pure},
-                    {"feddersen_Pa", fed}, {"relative_error", rel(c, p.dem_Pa)}});
-    std::fprintf(stderr, "  %s N = %2d: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%), without a0 %.4g Pa\n", geometry, p.n,
-                 p.dem_Pa, c, 100 * rel(c, p.dem_Pa), c_pure);
+    json row = {{"geometry", geometry}, {"set", "flat"}, {"n_bonds", p.n}, {"half_length_m", p.a_m},
+                {"dem_Pa", p.dem_Pa}, {"continuum_Pa", c}, {"feddersen_Pa", fed}, {"relative_error", rel(c, p.dem_Pa)}};
+    if (with_pure) row["continuum_no_a0_Pa"] = a0 > 0 ? continuum_strength(law, spec, p.a_m, per_spacing, j_inner, j_outer) : c;
+    rows.push_back(row);
+    std::fprintf(stderr, "  %s N = %2d: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%)\n", geometry, p.n, p.dem_Pa, c,
+                 100 * rel(c, p.dem_Pa));
   }
   return rows;
 }
@@ -308,7 +310,7 @@ void strength_plot(const std::string& path, const std::string& title, const json
     const double a = r["half_length_m"].get<double>() * 1e3;
     d.x.push_back(a), d.y.push_back(r["dem_Pa"].get<double>() / 1e6);
     c.x.push_back(a), c.y.push_back(r["continuum_Pa"].get<double>() / 1e6);
-    c0.x.push_back(a), c0.y.push_back(r["continuum_no_a0_Pa"].get<double>() / 1e6);
+    if (r.contains("continuum_no_a0_Pa")) c0.x.push_back(a), c0.y.push_back(r["continuum_no_a0_Pa"].get<double>() / 1e6);
     f.x.push_back(a), f.y.push_back(r["feddersen_Pa"].get<double>() / 1e6);
   }
   plot::Axes ax;
@@ -316,7 +318,9 @@ void strength_plot(const std::string& path, const std::string& title, const json
   ax.xlabel = "crack half-length a (mm)";
   ax.ylabel = "strength (MPa)";
   ax.logx = ax.logy = true;
-  plot::line_plot(path, ax, {d, c, c0, f});
+  std::vector<plot::Series> series = {d, c, f};
+  if (!c0.x.empty()) series.push_back(c0);
+  plot::line_plot(path, ax, series);
 }
 
 double max_abs_error(const json& rows, int n_min) {
@@ -385,11 +389,11 @@ json run_compare(const CompareOptions& opt) {
   for (int n = 1; n <= opt.paper_max_crack; ++n) paper_cracks.push_back(n);
   const std::vector<Strength> paper_pts = dem_flat_sweep(paper, paper_cracks, "8 x 59");
   // 8 elements per spacing on the 8 x 59 array (the crack tip snapped to s/8), 2 on the large.
-  const json paper_rows = griffith_rows(lattice_claw, paper, paper_pts, "paper", 8, 2, 12);
+  const json paper_rows = griffith_rows(lattice_claw, paper, paper_pts, "paper", 8, 2, 12, true, 1);
   j["griffith"] = paper_rows;
   strength_plot(opt.out + "/strength_paper.png", "8 x 59 array, flat cracks: DEM against continuum", paper_rows);
   if (opt.large_continuum) {
-    const json large_rows = griffith_rows(lattice_claw, large, large_pts, "large", 2, 1, 5);
+    const json large_rows = griffith_rows(lattice_claw, large, large_pts, "large", 2, 1, 5, false, 4);
     for (const auto& r : large_rows) j["griffith"].push_back(r);
     strength_plot(opt.out + "/strength_large.png", "150 x 301 array, flat cracks (the fit's data): DEM against continuum",
                   large_rows);
@@ -459,7 +463,7 @@ std::string compare_report(const json& j) {
     r += "| " + g["geometry"].get<std::string>() + " | " + std::to_string(g["n_bonds"].get<int>()) + " | " +
          num(1e3 * g["half_length_m"].get<double>(), "%.3f") + " | " + num(g["dem_Pa"].get<double>() / 1e6, "%.3f") + " | " +
          num(g["continuum_Pa"].get<double>() / 1e6, "%.3f") + " | " + pct(g["relative_error"]) + " | " +
-         num(g["continuum_no_a0_Pa"].get<double>() / 1e6, "%.3f") + " | " + num(g["feddersen_Pa"].get<double>() / 1e6, "%.3f") +
+         (g.contains("continuum_no_a0_Pa") ? num(g["continuum_no_a0_Pa"].get<double>() / 1e6, "%.3f") : std::string("-")) + " | " + num(g["feddersen_Pa"].get<double>() / 1e6, "%.3f") +
          " |\n";
   const json& ag = j["agreement"];
   r += "\nPlots: `strength_paper.png`, `strength_large.png`.\n\n## Against the targets\n\n"

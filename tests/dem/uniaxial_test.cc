@@ -34,7 +34,7 @@ TEST(Uniaxial, SquareArrayStiffnessIsTheBondNormalStiffness) {
 
 TEST(Uniaxial, StiffnessIsAMaterialPropertyNotOfTheSampleSize) {
   GriffithSpec s = paper_spec();
-  s.rows = 3, s.columns = 11;
+  s.rows = 4, s.columns = 11;
   const double short_wide = grip_test(s).stiffness_Pa;
   s.rows = 17, s.columns = 5;
   const double tall_narrow = grip_test(s).stiffness_Pa;
