@@ -124,6 +124,38 @@ TEST(Griffith, FlatCrackSlopeSteepensTowardGriffithAsTheGripsRecede) {
     return loglog_fit(a, sigma, a.front()).slope;
   };
   const double paper = slope_of(paper_spec()), large = slope_of(large_spec(1));
+  // Why not -1/2: the first break is decided by the stress on the tip bond, a finite
+  // distance r ahead of the tip, and the centre crack's exact field there is
+  // sigma_yy = sigma (a + r) / sqrt(2 a r + r^2) (Westergaard), so
+  //     sigma_c = C sqrt(2 a r + r^2) / (a + r),
+  // whose log-log slope tends to -1/2 only for a >> r (it is -0.40 over N = 6..25 for
+  // r = s). One constant C and r fitted to the large sample must describe its strengths
+  // within 2 %, with r of the order of the spacing.
+  {
+    const GriffithSpec s = large_spec(1);
+    std::vector<double> a, sigma;
+    for (int n : {4, 6, 9, 13, 18, 25}) {
+      a.push_back(half_length_m(s, n));
+      sigma.push_back(static_strength(s, CrackSet::Flat, n, CrackLaw{}).strength_Pa);
+    }
+    const double sp = spacing_m(s);
+    double best_rms = HUGE_VAL, best_r = 0;
+    for (double r = 0.05 * sp; r <= 4.0 * sp; r += 0.01 * sp) {
+      double mean = 0;
+      std::vector<double> res(a.size());
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        res[k] = std::log(sigma[k]) - std::log(std::sqrt(2 * a[k] * r + r * r) / (a[k] + r));
+        mean += res[k] / double(a.size());
+      }
+      double rms = 0;
+      for (double x : res) rms += (x - mean) * (x - mean) / double(a.size());
+      if (std::sqrt(rms) < best_rms) best_rms = std::sqrt(rms), best_r = r;
+    }
+    std::printf("tip-stress model: r = %.3f spacings, rms misfit %.2f %%\n", best_r / sp, 100 * best_rms);
+    EXPECT_LT(best_rms, 0.02);
+    EXPECT_GT(best_r, 0.2 * sp);
+    EXPECT_LT(best_r, 3.0 * sp);
+  }
   std::printf("log-log slope over N >= 6: paper 8 x 59 %.4f, large 100 x 201 %.4f\n", paper, large);
   EXPECT_LT(large, paper - 0.05);  // clearly steeper once the grips are far
   EXPECT_GT(large, -0.55);         // never steeper than Griffith (with its 0.05 margin)
