@@ -257,7 +257,7 @@ nlohmann::json continuum_bench(const std::string& out, bool quick, nlohmann::jso
   const continuum::PlaneElasticity mat = continuum::isotropic(3.0e9, 0.27, 1670.0, continuum::Plane::kStrain);
   std::vector<double> t, e;
   tradeoff = nlohmann::json::array();
-  for (const auto& m : continuum::mesh_tradeoff(mat, {5, 10, 20, 40, 80})) {
+  for (const auto& m : continuum::mesh_tradeoff(mat, {4, 10, 20, 40, 80})) {
     tradeoff.push_back({{"elements_per_wavelength", m.elements_per_wavelength}, {"wave_speed_error", m.error},
                         {"wall_s", m.seconds}});
     t.push_back(std::max(m.seconds, 1e-6));

@@ -1,15 +1,20 @@
-// granlab inverse STUDY [--json] [--log FILE.h5] [--fresh] [--predict-table1]
+// granlab inverse STUDY [--json] [--log FILE.h5] [--fresh] [--predict-table1] [--verify]
 // An NLopt inverse study (calibrate/inverse.h): free scene parameters, targets on the wave
 // laboratory's outputs, every evaluation logged to HDF5 so an interrupted study resumes.
 // With --predict-table1 (or predict_table1 = true in the study) the best parameters then
 // run the paper's Table 1 tests 2-6 as predictions, each changing only what the paper
 // changes relative to test 1 (a bond modulus is scaled by the fitted E_b / 20 GPa).
+// With --verify (or verify_seeds in the study) the best parameters, with the derived bond
+// toughness of a K_Ic target, rerun the laboratories on fresh seeds (default 11-13): the wave
+// laboratory per seed, and the Griffith laboratory with that toughness and a fresh K_Ic fit,
+// reported beside the targets.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <numeric>
 
 #include "apps/commands.h"
 #include "apps/table1.h"
@@ -28,7 +33,7 @@ constexpr double kPaperBondModulusPa = 20e9;  // physics.md 6.1: 2920 MPa is 14.
 struct InverseArgs {
   std::string study;
   std::string log;
-  bool json = false, fresh = false, predict_table1 = false;
+  bool json = false, fresh = false, predict_table1 = false, verify = false;
 };
 
 // Steps: load, resume, optimise, predict, report.
@@ -124,25 +129,113 @@ nlohmann::json predict_table1(const cal::Study& s, const cal::Evaluation& best) 
   return out;
 }
 
+// The best parameters on fresh seeds. A K_Ic target's derived bond toughness becomes a fixed
+// override, and the Griffith laboratory runs with it (nothing derived: a real rerun and fit).
+nlohmann::json verify(const cal::Study& s, const cal::Evaluation& best, std::vector<int> seeds) {
+  if (seeds.empty()) seeds = {11, 12, 13};
+  cal::Study wave_only = s;
+  wave_only.targets.clear();
+  if (cal::find_target(s, cal::Quantity::kKIc)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "bond.K_Ic_Pa_sqrt_m=%.17g", best.y[cal::kBondKIc]);
+    wave_only.fixed.push_back(buf);
+  }
+  std::vector<cal::Outputs> per_seed;
+  nlohmann::json seeds_json = nlohmann::json::array();
+  for (int seed : seeds) {
+    std::cerr << "inverse: verifying on seed " << seed << "\n";
+    per_seed.push_back(cal::evaluate_study(wave_only, best.x, {seed}, false));
+    seeds_json.push_back({{"seed", seed}, {"outputs", outputs_json(per_seed.back())}});
+  }
+  cal::Outputs mean{}, sd{};
+  for (const auto& y : per_seed)
+    for (int i = 0; i < cal::kNumOutputs; ++i) mean[i] += y[i] / double(per_seed.size());
+  for (const auto& y : per_seed)
+    for (int i = 0; i < cal::kNumOutputs; ++i)
+      sd[i] += (y[i] - mean[i]) * (y[i] - mean[i]) / std::max<double>(1, double(per_seed.size()) - 1);
+  nlohmann::json out = {{"seeds", seeds_json}};
+  if (cal::find_target(s, cal::Quantity::kKIc)) {
+    std::cerr << "inverse: verifying K_Ic (Griffith laboratory, " << s.griffith.rows << " x " << s.griffith.columns
+              << ")\n";
+    const cal::GriffithLabResult g = cal::run_griffith_lab(s.scene, cal::overrides_for(wave_only, best.x), s.griffith);
+    mean[cal::kKIc] = g.K_Ic_Pa_sqrt_m;
+    mean[cal::kBondKIc] = g.bond_K_Ic_Pa_sqrt_m;
+    mean[cal::kKIcPerBondKIc] = g.K_Ic_Pa_sqrt_m / g.bond_K_Ic_Pa_sqrt_m;
+    mean[cal::kA0] = g.a0_m;
+    sd[cal::kKIc] = sd[cal::kBondKIc] = sd[cal::kKIcPerBondKIc] = sd[cal::kA0] = 0;
+    out["griffith"] = {{"rows", s.griffith.rows},           {"columns", s.griffith.columns},
+                       {"gap_m", s.griffith.gap_m},         {"width_m", g.width_m},
+                       {"cracks_n_bonds", s.griffith.cracks}, {"half_length_m", g.half_length_m},
+                       {"strength_Pa", g.strength_Pa},      {"K_Ic_Pa_sqrt_m", g.K_Ic_Pa_sqrt_m},
+                       {"a0_m", g.a0_m},                    {"bond_K_Ic_Pa_sqrt_m", g.bond_K_Ic_Pa_sqrt_m},
+                       {"diagnostics", g.diagnostics},      {"wall_s", g.wall_s}};
+  }
+  nlohmann::json targets = nlohmann::json::array();
+  for (const auto& t : s.targets) {
+    nlohmann::json j = {{"quantity", cal::quantity_name(t.quantity)},
+                        {"target", t.value},
+                        {"achieved", cal::output_for(t, mean)},
+                        {"spread_sd", cal::output_for(t, sd) >= 0 ? std::sqrt(cal::output_for(t, sd)) : 0.0},
+                        {"relative_error", cal::relative_error(t, mean)}};
+    if (cal::has_convention(t.quantity)) j["convention"] = t.paper_convention ? "paper" : "physical";
+    if (t.tolerance >= 0) {
+      j["tolerance"] = t.tolerance;
+      j["reached"] = std::abs(cal::relative_error(t, mean)) <= t.tolerance;
+    }
+    targets.push_back(j);
+  }
+  out["targets"] = targets;
+  out["mean_outputs"] = outputs_json(mean);
+  return out;
+}
+
+void print_targets(const nlohmann::json& targets) {
+  for (const auto& t : targets) {
+    const std::string name = t["quantity"].get<std::string>() + (t.contains("convention") ? " (" + t["convention"].get<std::string>() + ")" : "");
+    std::fprintf(stderr, "  %-20s target %-10.5g achieved %-10.5g", name.c_str(), t["target"].get<double>(),
+                 t["achieved"].is_number() ? t["achieved"].get<double>() : std::nan(""));
+    if (t.contains("spread_sd")) std::fprintf(stderr, " +- %-9.3g", t["spread_sd"].get<double>());
+    std::fprintf(stderr, " error %+7.2f %%",
+                 t["relative_error"].is_number() ? 100 * t["relative_error"].get<double>() : std::nan(""));
+    if (t.contains("tolerance"))
+      std::fprintf(stderr, "  (tolerance %.2g %%: %s)", 100 * t["tolerance"].get<double>(),
+                   t["reached"].get<bool>() ? "reached" : "NOT reached");
+    std::fprintf(stderr, "\n");
+  }
+}
+
 void print_result(const nlohmann::json& j) {
   std::fprintf(stderr, "\n%s (%s, %d packing(s))\n", j["title"].get<std::string>().c_str(),
                j["algorithm"].get<std::string>().c_str(), j["packings"].get<int>());
   std::fprintf(stderr, "best parameters (objective %.3e):\n", j["objective"].get<double>());
   for (const auto& [k, v] : j["parameters"].items()) std::fprintf(stderr, "  %-28s %.6g\n", k.c_str(), v.get<double>());
+  if (j.contains("derived"))
+    for (const auto& [k, v] : j["derived"].items())
+      std::fprintf(stderr, "  %-28s %.6g (derived)\n", k.c_str(), v.is_number() ? v.get<double>() : std::nan(""));
   std::fprintf(stderr, "targets:\n");
-  for (const auto& t : j["targets"]) {
-    const std::string name = t["quantity"].get<std::string>() + (t.contains("convention") ? " (" + t["convention"].get<std::string>() + ")" : "");
-    std::fprintf(stderr, "  %-20s target %-10.5g achieved %-10.5g error %+7.2f %%", name.c_str(),
-                 t["target"].get<double>(), t["achieved"].get<double>(), 100 * t["relative_error"].get<double>());
-    if (t.contains("tolerance"))
-      std::fprintf(stderr, "  (tolerance %.2g %%: %s)", 100 * t["tolerance"].get<double>(),
-                   t["reached"].get<bool>() ? "reached" : "NOT reached");
+  print_targets(j["targets"]);
+  if (j.contains("range_over_evaluations")) {
+    std::fprintf(stderr, "range over the evaluations run:");
+    for (const auto& [k, v] : j["range_over_evaluations"].items())
+      std::fprintf(stderr, "  %s [%.4g, %.4g]", k.c_str(), v[0].get<double>(), v[1].get<double>());
     std::fprintf(stderr, "\n");
   }
   std::fprintf(stderr, "%s; %d evaluations: %d run, %d from the cache (%d read back from %s); %.1f s\n",
                j["stop_reason"].get<std::string>().c_str(), j["evaluations"].get<int>(), j["runs"].get<int>(),
                j["from_cache"].get<int>(), j["resumed_from_log"].get<int>(), j["log"].get<std::string>().c_str(),
                j["wall_s"].get<double>());
+  if (j.contains("verification")) {
+    const auto& v = j["verification"];
+    std::fprintf(stderr, "\nverification on fresh seeds");
+    for (const auto& e : v["seeds"]) std::fprintf(stderr, " %d", e["seed"].get<int>());
+    std::fprintf(stderr, " (wave laboratory mean +- sd over seeds");
+    if (v.contains("griffith"))
+      std::fprintf(stderr, "; Griffith laboratory %d x %d, K_Ic_b %.6g, a0 %.3g m, refitted",
+                   v["griffith"]["rows"].get<int>(), v["griffith"]["columns"].get<int>(),
+                   v["griffith"]["bond_K_Ic_Pa_sqrt_m"].get<double>(), v["griffith"]["a0_m"].get<double>());
+    std::fprintf(stderr, "):\n");
+    print_targets(v["targets"]);
+  }
   if (!j.contains("table1")) return;
   const auto& t1 = j["table1"];
   std::fprintf(stderr, "\nTable 1 from the fitted parameters (paper convention), model | paper:\n");
@@ -173,6 +266,9 @@ void register_inverse(CLI::App& app) {
   cmd->add_option("--log", a->log, "HDF5 log of every evaluation; resumed when it exists (default: ./STEM.inverse.h5)");
   cmd->add_flag("--fresh", a->fresh, "ignore and overwrite an existing log");
   cmd->add_flag("--predict-table1", a->predict_table1, "then run Table 1 tests 1-6 from the fitted parameters");
+  cmd->add_flag("--verify", a->verify,
+                "then rerun the laboratories with the best parameters on fresh seeds (the study's verify_seeds, "
+                "default 11-13)");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
   cmd->callback([a] {
     const cal::Study study = cal::load_study(a->study);
@@ -181,6 +277,25 @@ void register_inverse(CLI::App& app) {
     cal::Objective objective(study, cal::wave_lab_model(study), log, a->fresh, true);
     const cal::StudyResult r = cal::run_study(objective, true);
     nlohmann::json j = result_json(study, r, log);
+    if (cal::find_target(study, cal::Quantity::kKIc))
+      j["derived"] = {{"bond.K_Ic_Pa_sqrt_m", r.best.y[cal::kBondKIc]},
+                      {"K_Ic_per_bond_K_Ic", r.best.y[cal::kKIcPerBondKIc]},
+                      {"a0_m", r.best.y[cal::kA0]}};
+    nlohmann::json range = nlohmann::json::object();
+    for (const auto& t : study.targets) {
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (const auto& e : objective.evaluations()) {
+        const double v = cal::output_for(t, e.y);
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      if (lo <= hi) range[cal::quantity_name(t.quantity)] = {lo, hi};
+    }
+    j["range_over_evaluations"] = range;
+    if (a->verify || !study.verify_seeds.empty()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      j["verification"] = verify(study, r.best, study.verify_seeds);
+      j["verification"]["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     if (a->predict_table1 || study.predict_table1) {
       const auto t0 = std::chrono::steady_clock::now();
       j["table1"] = predict_table1(study, r.best);

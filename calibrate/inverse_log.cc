@@ -1,3 +1,4 @@
+#include <cmath>
 #include "calibrate/inverse_log.h"
 
 #include <hdf5.h>
@@ -136,12 +137,15 @@ InverseLog read_inverse_log(const std::string& path) {
     const auto y = read_matrix(file, "outputs", m, mc);
     const auto f = read_matrix(file, "objective", k, kc);
     const auto w = read_matrix(file, "wall_s", k, kc);
-    if (m != n || k != n || mc != kNumOutputs || (n && p != log.keys.size()))
+    // Logs written before the K_Ic outputs (kRhoBulk was the last of 11) are read with those
+    // outputs NaN: they come from studies without a K_Ic target (its fingerprint says so).
+    if (m != n || k != n || (mc != kNumOutputs && mc != kRhoBulk + 1) || (n && p != log.keys.size()))
       throw std::runtime_error("inconsistent dataset shapes");
     for (hsize_t i = 0; i < n; ++i) {
       Evaluation e;
       e.x.assign(x.begin() + i * p, x.begin() + (i + 1) * p);
-      for (int j = 0; j < kNumOutputs; ++j) e.y[j] = y[i * kNumOutputs + j];
+      e.y.fill(std::nan(""));
+      for (hsize_t j = 0; j < mc; ++j) e.y[j] = y[i * mc + j];
       e.objective = f[i];
       e.wall_s = w[i];
       log.evaluations.push_back(std::move(e));

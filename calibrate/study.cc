@@ -29,8 +29,15 @@ const char* quantity_name(Quantity q) {
     case Quantity::kE: return "E";
     case Quantity::kNBonds: return "n_bonds";
     case Quantity::kPorosity: return "porosity";
+    case Quantity::kKIc: return "K_Ic";
   }
   return "?";
+}
+
+const Target* find_target(const Study& s, Quantity q) {
+  for (const auto& t : s.targets)
+    if (t.quantity == q) return &t;
+  return nullptr;
 }
 
 bool has_convention(Quantity q) {
@@ -129,6 +136,29 @@ class Reader {
     return out;
   }
 
+  std::vector<int> integers(const std::string& key, std::vector<int> def, int lo, int hi) {
+    if (!has(key)) return def;
+    const auto* arr = t_[key].as_array();
+    if (!arr || arr->empty()) fail(key, "expected a non-empty array of integers");
+    std::vector<int> out;
+    for (const auto& e : *arr) {
+      auto v = e.value_exact<int64_t>();
+      if (!v) fail(key, "expected an array of integers");
+      if (*v < lo || *v > hi)
+        fail(key, "value " + std::to_string(*v) + " is out of range; allowed: " + std::to_string(lo) + ".." +
+                      std::to_string(hi));
+      out.push_back(int(*v));
+    }
+    return out;
+  }
+
+  const toml::table* table(const std::string& key) {
+    if (!has(key)) return nullptr;
+    const auto* t = t_[key].as_table();
+    if (!t) fail(key, "expected a [" + key + "] table");
+    return t;
+  }
+
   const toml::array* array_of_tables(const std::string& key) {
     if (!has(key)) return nullptr;
     const auto* arr = t_[key].as_array();
@@ -187,7 +217,7 @@ Target read_target(Reader& r) {
   t.quantity = choose<Quantity>(r, "quantity", r.string("quantity", "", true),
                                 {{"c_l", Quantity::kCl}, {"c_s", Quantity::kCs}, {"nu", Quantity::kNu},
                                  {"E", Quantity::kE}, {"n_bonds", Quantity::kNBonds},
-                                 {"porosity", Quantity::kPorosity}});
+                                 {"porosity", Quantity::kPorosity}, {"K_Ic", Quantity::kKIc}});
   if (has_convention(t.quantity)) {
     t.paper_convention = choose<bool>(r, "convention", r.string("convention", "", true),
                                       {{"paper", true}, {"physical", false}});
@@ -256,6 +286,21 @@ Study load_study(const std::string& path) {
   s.stop_when_reached = r.boolean("stop_when_reached", true);
   s.initial_step = r.number("initial_step", 0.1, 1e-6, 1);
   s.predict_table1 = r.boolean("predict_table1", false);
+  s.verify_seeds = r.integers("verify_seeds", {}, 1, 1000000000);
+  if (const toml::table* g = r.table("griffith")) {
+    Reader gr(path, *g, "griffith");
+    s.griffith.rows = gr.integer("rows", s.griffith.rows, 4, 10000);
+    s.griffith.columns = gr.integer("columns", s.griffith.columns, 5, 10000);
+    s.griffith.gap_m = gr.number("gap_m", s.griffith.gap_m, 0, 1);
+    s.griffith.cracks = gr.integers("cracks", s.griffith.cracks, 1, 10000);
+    gr.reject_unknown();
+    for (int n : s.griffith.cracks)
+      if (2 * n >= s.griffith.columns)
+        gr.fail("cracks", "a crack of " + std::to_string(n) + " bonds is not below half the " +
+                              std::to_string(s.griffith.columns) + " columns (the width correction needs 2a < W)");
+    if (s.griffith.cracks.size() < 3)
+      gr.fail("cracks", "at least 3 crack lengths are needed to fit K_Ic and a0");
+  }
   for (const auto& f : s.fixed)
     if (f.rfind("sample.deposit.seed=", 0) == 0 && s.packings > 1)
       r.fail("fixed", "'" + f + "' conflicts with packings = " + std::to_string(s.packings) +
@@ -277,6 +322,11 @@ Study load_study(const std::string& path) {
     s.targets.push_back(read_target(tr));
   }
   r.reject_unknown();
+  if (find_target(s, Quantity::kKIc))
+    for (const auto& p : s.parameters)
+      if (p.key == "bond.K_Ic_Pa_sqrt_m")
+        r.fail("parameter", "'bond.K_Ic_Pa_sqrt_m' cannot be free with a K_Ic target: the macroscopic K_Ic is "
+                            "proportional to it, so it is derived (target / K_Ic per unit bond toughness)");
   if (s.algorithm == Algorithm::kBobyqa && s.parameters.size() < 2)
     r.fail("algorithm", "BOBYQA needs at least 2 free parameters; use SBPLX or COBYLA");
   check_against_scene(s);

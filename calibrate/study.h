@@ -14,6 +14,9 @@
 //     stop_when_reached = true               # stop once every target is within its tolerance
 //     initial_step = 0.1                     # in the unit box the optimiser sees
 //     predict_table1 = false                 # afterwards, run Table 1 tests 2-6 as predictions
+//     verify_seeds = [11, 12, 13]            # afterwards, rerun the laboratories on these seeds
+//     [griffith]                             # the Griffith laboratory behind a K_Ic target
+//     rows = 40  columns = 81  gap_m = 1e-4  cracks = [6, 10, 16, 25]
 //     [[parameter]]  key = "bond.E_Pa"  min = 2e9  max = 2e10  start = 8e9  log = true
 //     [[target]]     quantity = "c_l"  convention = "paper"  value = 1480  weight = 1  tolerance = 0.01
 #pragma once
@@ -38,8 +41,9 @@ struct FreeParameter {
 
 // What a target compares. The wave speeds, nu and E come in two conventions
 // (physics.md 6.1): the paper's cycle count c = 2 L cycles / time, and the physical arrival
-// speeds; E = (E / rho) rho_bulk in the chosen convention.
-enum class Quantity { kCl, kCs, kNu, kE, kNBonds, kPorosity };
+// speeds; E = (E / rho) rho_bulk in the chosen convention. K_Ic is the Griffith laboratory's
+// macroscopic toughness (fit_griffith with a0 and the width correction; inverse.h).
+enum class Quantity { kCl, kCs, kNu, kE, kNBonds, kPorosity, kKIc };
 const char* quantity_name(Quantity q);
 bool has_convention(Quantity q);
 
@@ -49,6 +53,15 @@ struct Target {
   double value = 0;
   double weight = 1;
   double tolerance = -1;         // relative; < 0: none (reported, not required)
+};
+
+// The Griffith laboratory run for a K_Ic target (dem/griffith.h): a regular square array of
+// rows x columns disks of the scene's radius, the given surface gap, the scene's bond
+// material, flat centre cracks of `cracks` severed bonds, static (event-driven) strengths.
+struct GriffithLabSettings {
+  int rows = 40, columns = 81;
+  double gap_m = 1e-4;
+  std::vector<int> cracks = {6, 10, 16, 25};
 };
 
 struct Study {
@@ -62,9 +75,14 @@ struct Study {
   bool stop_when_reached = true;
   double initial_step = 0.1;
   bool predict_table1 = false;
+  std::vector<int> verify_seeds;  // empty: no verification run unless asked (--verify)
+  GriffithLabSettings griffith;
   std::vector<FreeParameter> parameters;
   std::vector<Target> targets;
 };
+
+// The first target of this quantity, or nullptr.
+const Target* find_target(const Study& s, Quantity q);
 
 // Parses and validates. Scene keys and bounds are checked by loading the scene with each
 // bound applied, so a key the scene does not know or a bound it does not accept is an error

@@ -219,5 +219,49 @@ TEST(WaveLabStudy, TinyStudyRunsEndToEnd) {
   std::filesystem::remove(log);
 }
 
+// The K_Ic target (inverse.h): the Griffith laboratory's strengths, and the fitted macroscopic
+// K_Ic, are exactly proportional to the bond toughness (linear network up to the first new
+// break; the criterion K_tip >= K_Ic_b), and do not depend on E_b, which is what lets a study
+// derive K_Ic_b = target / k instead of searching for it.
+TEST(GriffithTarget, MacroscopicToughnessScalesExactlyWithBondToughness) {
+  GriffithLabSettings g;
+  g.rows = 24;
+  g.columns = 41;
+  g.cracks = {4, 6, 10, 16};
+  const GriffithLabResult a = run_griffith_lab(kScene, {"bond.K_Ic_Pa_sqrt_m=1e6"}, g);
+  const GriffithLabResult b = run_griffith_lab(kScene, {"bond.K_Ic_Pa_sqrt_m=2.5e6"}, g);
+  const GriffithLabResult c = run_griffith_lab(kScene, {"bond.K_Ic_Pa_sqrt_m=1e6", "bond.E_Pa=5e9"}, g);
+  ASSERT_TRUE(std::isfinite(a.K_Ic_Pa_sqrt_m) && a.K_Ic_Pa_sqrt_m > 0);
+  EXPECT_NEAR(b.K_Ic_Pa_sqrt_m / a.K_Ic_Pa_sqrt_m / 2.5, 1, 1e-9);
+  EXPECT_NEAR(b.a0_m / a.a0_m, 1, 1e-6);  // a0 is the less sharply converged parameter (~3e-9 seen)
+  for (std::size_t i = 0; i < a.strength_Pa.size(); ++i)
+    EXPECT_NEAR(b.strength_Pa[i] / a.strength_Pa[i] / 2.5, 1, 1e-9) << "crack " << g.cracks[i];
+  EXPECT_NEAR(c.K_Ic_Pa_sqrt_m / a.K_Ic_Pa_sqrt_m, 1, 1e-9);
+  // Strength falls with crack length, as Griffith's law says.
+  EXPECT_GT(a.strength_Pa.front(), a.strength_Pa.back());
+}
+
+TEST(GriffithTarget, TargetRockStudyParses) {
+  const Study s = load_study(std::string(GRANLAB_STUDY_DATA_DIR) + "/studies/target_rock.toml");
+  const Target* k = find_target(s, Quantity::kKIc);
+  ASSERT_NE(k, nullptr);
+  EXPECT_DOUBLE_EQ(k->value, 1e6);
+  EXPECT_NE(find_target(s, Quantity::kE), nullptr);
+  EXPECT_NE(find_target(s, Quantity::kNu), nullptr);
+  EXPECT_GE(s.packings, 3);
+  EXPECT_GE(s.griffith.cracks.size(), 3u);
+  EXPECT_FALSE(s.verify_seeds.empty());
+  for (const auto& p : s.parameters) EXPECT_NE(p.key, "bond.K_Ic_Pa_sqrt_m");
+  // The bond toughness cannot be free beside a K_Ic target (it is derived).
+  TempFile f(study_text("", "[[parameter]]\nkey = \"bond.K_Ic_Pa_sqrt_m\"\nmin = 1e5\nmax = 1e7\n"
+                            "[[target]]\nquantity = \"K_Ic\"\nvalue = 1e6\n"),
+             ".toml");
+  const std::string msg = input_error_of([&] { load_study(f.path()); });
+  EXPECT_NE(msg.find("derived"), std::string::npos) << msg;
+  // K_Ic has no convention, and a [griffith] table is checked.
+  TempFile g(study_text("[griffith]\ncracks = [6, 50]\n", "[[target]]\nquantity = \"K_Ic\"\nvalue = 1e6\n"), ".toml");
+  EXPECT_NE(input_error_of([&] { load_study(g.path()); }).find("griffith.cracks"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace granlab::calibrate
