@@ -176,6 +176,9 @@ nlohmann::json verify(const cal::Study& s, const cal::Evaluation& best, std::vec
                         {"target", t.value},
                         {"achieved", cal::output_for(t, mean)},
                         {"spread_sd", cal::output_for(t, sd) >= 0 ? std::sqrt(cal::output_for(t, sd)) : 0.0},
+                        {"standard_error", cal::output_for(t, sd) >= 0
+                                               ? std::sqrt(cal::output_for(t, sd) / double(per_seed.size()))
+                                               : 0.0},
                         {"relative_error", cal::relative_error(t, mean)}};
     if (cal::has_convention(t.quantity)) j["convention"] = t.paper_convention ? "paper" : "physical";
     if (t.tolerance >= 0) {
@@ -194,7 +197,8 @@ void print_targets(const nlohmann::json& targets) {
     const std::string name = t["quantity"].get<std::string>() + (t.contains("convention") ? " (" + t["convention"].get<std::string>() + ")" : "");
     std::fprintf(stderr, "  %-20s target %-10.5g achieved %-10.5g", name.c_str(), t["target"].get<double>(),
                  t["achieved"].is_number() ? t["achieved"].get<double>() : std::nan(""));
-    if (t.contains("spread_sd")) std::fprintf(stderr, " +- %-9.3g", t["spread_sd"].get<double>());
+    if (t.contains("spread_sd"))
+      std::fprintf(stderr, " (sd %.3g, se %.3g)", t["spread_sd"].get<double>(), t["standard_error"].get<double>());
     std::fprintf(stderr, " error %+7.2f %%",
                  t["relative_error"].is_number() ? 100 * t["relative_error"].get<double>() : std::nan(""));
     if (t.contains("tolerance"))
@@ -228,7 +232,7 @@ void print_result(const nlohmann::json& j) {
     const auto& v = j["verification"];
     std::fprintf(stderr, "\nverification on fresh seeds");
     for (const auto& e : v["seeds"]) std::fprintf(stderr, " %d", e["seed"].get<int>());
-    std::fprintf(stderr, " (wave laboratory mean +- sd over seeds");
+    std::fprintf(stderr, " (wave laboratory: mean, sd over seeds, standard error of the mean");
     if (v.contains("griffith"))
       std::fprintf(stderr, "; Griffith laboratory %d x %d, K_Ic_b %.6g, a0 %.3g m, refitted",
                    v["griffith"]["rows"].get<int>(), v["griffith"]["columns"].get<int>(),

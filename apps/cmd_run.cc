@@ -53,6 +53,8 @@ void run_scene(const RunArgs& a) {
   dem::World w = dem::build_world(sc);
   const dem::StableStep st = dem::stable_step(w.p, w.bonds, w.contacts ? &w.contact : nullptr);
   dem::RunOptions o = dem::build_run_options(sc, w, st);
+  dem::CrackLog breaks;  // kept for the HDF5 output when the scene grows cracks
+  if (sc.crack_growth) o.evolution = dem::make_crack_growth(dem::CrackLaw{}, &breaks, false);
   o.progress = !a.json && o.steps >= 100000;
   const dem::RunPlan plan = dem::plan_run(w, o);
   std::cerr << plan.describe();
@@ -64,7 +66,7 @@ void run_scene(const RunArgs& a) {
   if (!a.out.empty()) {
     dem::H5Attributes attrs;
     attrs.text = {{"scene", sc.path}, {"granlab_version", GRANLAB_VERSION}};
-    dem::write_run_h5(a.out, initial, w, r, attrs);
+    dem::write_run_h5(a.out, initial, w, r, attrs, sc.crack_growth ? &breaks : nullptr);
     std::cerr << "wrote " << a.out << "\n";
   }
   const nlohmann::json j = summary(sc, w, st, o, r);

@@ -118,7 +118,7 @@ void atomic_h5(const std::string& path, F body) {
 }  // namespace
 
 void write_run_h5(const std::string& path, const World& initial, const World& final, const RunResult& r,
-                  const H5Attributes& attributes) {
+                  const H5Attributes& attributes, const CrackLog* breaks) {
   atomic_h5(path, [&](hid_t f) {
     for (const auto& [k, v] : attributes.text) write_attr(f, k, v);
     for (const auto& [k, v] : attributes.numbers) write_attr(f, k, v);
@@ -150,6 +150,24 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
       write_vec(g.id, "contact_loss", l.contact_loss);
       write_vec(g.id, "released", l.released);
       write_vec(g.id, "shadow", l.shadow);
+    }
+    if (breaks) {
+      H5Group g{make_group(f, "breaks")};
+      std::vector<double> t, x, y;
+      std::vector<std::int32_t> bond, mode;
+      for (const BreakEvent& e : breaks->breaks) {
+        t.push_back(e.time_s);
+        x.push_back(e.x_m);
+        y.push_back(e.y_m);
+        bond.push_back(std::int32_t(e.bond));
+        mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
+      }
+      write_vec(g.id, "time_s", t);
+      write_ivec(g.id, "bond", bond);
+      write_vec(g.id, "x_m", x);
+      write_vec(g.id, "y_m", y);
+      write_ivec(g.id, "mode", mode);
+      write_attr(g.id, "growth_events", double(breaks->growth_events));
     }
     for (const auto& [name, w] : {std::pair<const char*, const World*>{"initial", &initial}, {"final", &final}}) {
       H5Group g{make_group(f, name)};

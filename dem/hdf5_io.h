@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/crack_growth.h"
 #include "dem/simulation.h"
 #include "dem/world.h"
 
@@ -15,8 +16,9 @@ struct H5Attributes {
   std::vector<std::pair<std::string, double>> numbers;
 };
 
+// `breaks`, when given, is written as /breaks (time, bond, position, mode: 0 tension, 1 mixed).
 void write_run_h5(const std::string& path, const World& initial, const World& final, const RunResult& result,
-                  const H5Attributes& attributes);
+                  const H5Attributes& attributes, const CrackLog* breaks = nullptr);
 
 // Reads one 1D double dataset (tests and caches).
 std::vector<double> read_h5_vector(const std::string& path, const std::string& dataset);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dem/errors.h"
+#include "dem/hdf5_io.h"
 #include "dem/scene.h"
 
 using namespace granlab::dem;
@@ -149,4 +150,16 @@ TEST(Cli, RunWritesHdf5WithProbesAndLedger) {
   const std::string scene = write_scene("ok.toml", std::string(kValid) + "[initial]\nrandom_velocity_m_s = 1e-3\n");
   ASSERT_EQ(exit_code("run " + scene + " --out " + out), 0);
   EXPECT_TRUE(fs::exists(out));
+}
+
+TEST(Cli, CrackGrowthRunKeepsEveryBreakInTheHdf5Output) {
+  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "tension.h5").string();
+  fs::create_directories(fs::path(out).parent_path());
+  std::remove(out.c_str());
+  ASSERT_EQ(exit_code("run " + std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_tension.toml --out " + out), 0);
+  const std::vector<double> t = read_h5_vector(out, "breaks/time_s");
+  const std::vector<double> broken = read_h5_vector(out, "final/bonds/crack_half_width");
+  EXPECT_FALSE(t.empty());  // the pull is far past the strength: bonds break
+  for (std::size_t k = 1; k < t.size(); ++k) EXPECT_GE(t[k], t[k - 1]);
+  EXPECT_FALSE(broken.empty());
 }
