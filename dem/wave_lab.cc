@@ -41,10 +41,8 @@ WaveTest run_one(const World& sample, const Scene& sc, int component, const Stab
   rec.drive_end_s = d0.until_s;
   for (double h : o.region_probe.region_height_m) rec.region_height_m.push_back(h - (base_y - 0.0));
   rec.velocity = t.run.region_velocity;
-  // A P drive moves down: flip so that the arrival front is positive, as for S.
-  if (component == 1)
-    for (auto& v : rec.velocity)
-      for (double& x : v) x = -x;
+  // The record keeps the sign of the motion (a P drive moves down), as the continuum's
+  // does, so that the two overlay; the estimators do not depend on the sign.
   t.speeds = analysis::estimate_wave_speeds(rec);
   const auto& sh = t.run.ledger.shadow;
   double ref = 0, dev = 0;
