@@ -29,12 +29,7 @@ Momentum momentum(const Particles& p) {
 }
 
 RunResult run_for(World& w, double fraction, std::size_t steps, std::size_t sample_every = 100) {
-  const StableStep st = stable_step(w.p, w.bonds);
-  RunOptions o;
-  o.dt_s = fraction * st.dt_stable_s;
-  o.steps = steps;
-  o.sample_every = sample_every;
-  return run(w, o, st);
+  return run_at(w, fraction, steps, sample_every);
 }
 
 double max_rel_dev(const std::vector<double>& v) {

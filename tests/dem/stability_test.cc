@@ -19,14 +19,6 @@ using namespace granlab::dem::testing;
 
 namespace {
 
-RunResult run_at(World& w, double fraction, std::size_t steps, std::size_t sample_every = 1000) {
-  const StableStep st = stable_step(w.p, w.bonds);
-  RunOptions o;
-  o.dt_s = fraction * st.dt_stable_s;
-  o.steps = steps;
-  o.sample_every = sample_every;
-  return run(w, o, st);
-}
 
 bool all_finite(const Particles& p) {
   for (std::size_t k = 0; k < p.size(); ++k)

@@ -3,6 +3,8 @@
 #include <random>
 
 #include "dem/scene.h"
+#include "dem/simulation.h"
+#include "dem/stable_step.h"
 #include "dem/world.h"
 
 namespace granlab::dem::testing {
@@ -29,6 +31,16 @@ inline void randomise_velocities(World& w, double v, double spin, unsigned seed)
     w.p.vy[k] = v * nd(rng);
     w.p.w[k] = spin * nd(rng);
   }
+}
+
+// Runs w at `fraction` of its stable step.
+inline RunResult run_at(World& w, double fraction, std::size_t steps, std::size_t sample_every = 1000) {
+  const StableStep st = stable_step(w.p, w.bonds);
+  RunOptions o;
+  o.dt_s = fraction * st.dt_stable_s;
+  o.steps = steps;
+  o.sample_every = sample_every;
+  return run(w, o, st);
 }
 
 }  // namespace granlab::dem::testing
