@@ -207,7 +207,8 @@ LatticeLaw lattice_law() {
   // Cross-check 2: DEM lattice wave tests (data/scenes/lattice_wave.toml: the same disks and
   // bonds, 30 x 300) along y; by the lattice's 90-degree symmetry c_lx = c_ly.
   const dem::WaveLabResult lw = dem::run_wave_lab(dem::load_scene(data_path("scenes/lattice_wave.toml")));
-  calibrate::LatticeMeasurement m{lw.p.speeds.arrival_m_s, lw.p.speeds.arrival_m_s, lw.s.speeds.arrival_m_s, L.rho_bulk};
+  calibrate::LatticeMeasurement m{lw.p.speeds.arrival_m_s, lw.p.speeds.arrival_m_s, lw.s.speeds.arrival_m_s, L.rho_bulk,
+                                 std::nullopt, std::nullopt};
   const calibrate::LatticeFit lf = calibrate::fit_lattice({m});
   L.checks = {{"analytic", {{"C11_Pa", L.C.C11_Pa}, {"C22_Pa", L.C.C22_Pa}, {"C12_Pa", L.C.C12_Pa}, {"C66_Pa", L.C.C66_Pa},
                             {"rho_bulk_kg_m3", L.rho_bulk},

@@ -74,7 +74,9 @@ TEST(CrackGrowth, OnsetGrowthAndBreakOfOneBondFollowTheStripFormulas) {
       break;
     }
     EXPECT_GE(w.bonds.c[0], c_prev);
-    if (w.bonds.c[0] > c_prev) EXPECT_NEAR(K_I(w, w.bonds.c[0], u), m.K_Ic_Pa_sqrt_m, 1e-6 * m.K_Ic_Pa_sqrt_m);
+    if (w.bonds.c[0] > c_prev) {
+      EXPECT_NEAR(K_I(w, w.bonds.c[0], u), m.K_Ic_Pa_sqrt_m, 1e-6 * m.K_Ic_Pa_sqrt_m);
+    }
     c_prev = w.bonds.c[0];
     BondGeometry g = g0;
     g.c = w.bonds.c[0];
