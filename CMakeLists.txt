@@ -16,10 +16,6 @@ option(GRANLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 if(GRANLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # Eigen assumes glibc's malloc is 16-byte aligned except under ASan, so template code
-  # instantiated in differently configured units can free with the other convention; fix
-  # the convention for every unit of a sanitizer build.
-  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=0)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
