@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace granlab::dem {
@@ -46,7 +47,7 @@ LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoad
   for (int d = 0; d < ndof; ++d)
     if (!dirichlet[d] && bonded[d / 3]) index[d] = nfree++;
 
-  std::vector<Eigen::Triplet<double>> trip;
+  std::vector<Eigen::Triplet<double, std::ptrdiff_t>> trip;
   trip.reserve(b.size() * 3 * 36);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nfree);
   for (std::size_t k = 0; k < b.size(); ++k) {
@@ -65,9 +66,13 @@ LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoad
     }
   }
   if (nfree > 0) {
-    Eigen::SparseMatrix<double> K(nfree, nfree);
+    // 64-bit indices: besides lifting the size limit, this keeps Eigen's AMD ordering
+    // instance distinct from the 32-bit one inside the static Ceres archive, which is
+    // compiled with another allocation convention under the sanitizers.
+    using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, std::ptrdiff_t>;
+    SpMat K(nfree, nfree);
     K.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+    Eigen::SimplicialLDLT<SpMat> ldlt(K);
     if (ldlt.info() != Eigen::Success) return sol;
     // A loose cluster makes K singular: LDL^T then has a (near) zero pivot.
     const Eigen::VectorXd D = ldlt.vectorD();
