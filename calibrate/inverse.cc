@@ -1,4 +1,5 @@
 #include "calibrate/inverse.h"
+#include "calibrate/format.h"
 
 #include <chrono>
 #include <cmath>
@@ -31,13 +32,6 @@ const std::array<const char*, kNumOutputs>& output_names() {
 }
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -157,7 +151,7 @@ Outputs evaluate_study(const Study& s, const std::vector<double>& x, const std::
 
 std::vector<std::string> overrides_for(const Study& s, const std::vector<double>& x) {
   std::vector<std::string> sets = s.fixed;
-  for (std::size_t i = 0; i < s.parameters.size(); ++i) sets.push_back(s.parameters[i].key + "=" + num(x[i]));
+  for (std::size_t i = 0; i < s.parameters.size(); ++i) sets.push_back(s.parameters[i].key + "=" + exact_number(x[i]));
   return sets;
 }
 
@@ -211,8 +205,8 @@ std::string study_fingerprint(const Study& s) {
   f << "\nfree";
   for (const auto& p : s.parameters) f << " " << p.key;
   if (const Target* t = find_target(s, Quantity::kKIc)) {
-    f << "\nK_Ic target " << num(t->value) << " griffith " << s.griffith.rows << "x" << s.griffith.columns
-      << " gap " << num(s.griffith.gap_m) << " cracks";
+    f << "\nK_Ic target " << exact_number(t->value) << " griffith " << s.griffith.rows << "x" << s.griffith.columns
+      << " gap " << exact_number(s.griffith.gap_m) << " cracks";
     for (int n : s.griffith.cracks) f << " " << n;
   }
   return f.str();

@@ -1,4 +1,5 @@
 #include "calibrate/study.h"
+#include "calibrate/format.h"
 
 #include <cmath>
 #include <filesystem>
@@ -58,13 +59,6 @@ double FreeParameter::to_unit(double value) const {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 // Reads one TOML table, naming "file: key 'prefix.key'" in every error, and rejects keys it
 // was not asked about.
 class Reader {
@@ -93,7 +87,7 @@ class Reader {
 
   double number(const std::string& key, double def, double lo, double hi, bool required = false) {
     if (!has(key)) {
-      if (required) fail(key, "missing (a number in [" + num(lo) + ", " + num(hi) + "] is required)");
+      if (required) fail(key, "missing (a number in [" + exact_number(lo) + ", " + exact_number(hi) + "] is required)");
       return def;
     }
     const auto* node = t_.get(key);
@@ -102,7 +96,7 @@ class Reader {
     else if (auto i = node->value_exact<int64_t>()) v = double(*i);
     else fail(key, "expected a number");
     if (!std::isfinite(v) || v < lo || v > hi)
-      fail(key, "value " + num(v) + " is out of range; allowed: [" + num(lo) + ", " + num(hi) + "]");
+      fail(key, "value " + exact_number(v) + " is out of range; allowed: [" + exact_number(lo) + ", " + exact_number(hi) + "]");
     return v;
   }
 
@@ -204,7 +198,7 @@ FreeParameter read_parameter(Reader& r, const std::string& file) {
   const double lo = p.log ? 1e-300 : -1e300;
   p.min = r.number("min", 0, lo, 1e300, true);
   p.max = r.number("max", 0, lo, 1e300, true);
-  if (!(p.max > p.min)) r.fail("max", "value " + num(p.max) + " must exceed min = " + num(p.min));
+  if (!(p.max > p.min)) r.fail("max", "value " + exact_number(p.max) + " must exceed min = " + exact_number(p.min));
   const double mid = p.log ? std::sqrt(p.min * p.max) : 0.5 * (p.min + p.max);
   p.start = r.number("start", mid, p.min, p.max);
   r.reject_unknown();
@@ -247,11 +241,11 @@ void check_against_scene(const Study& s) {
   for (const auto& p : s.parameters) {
     for (double v : {p.min, p.max}) {
       std::vector<std::string> sets = s.fixed;
-      sets.push_back(p.key + "=" + num(v));
+      sets.push_back(p.key + "=" + exact_number(v));
       try {
         dem::load_scene(s.scene, sets);
       } catch (const InputError& e) {
-        throw context("parameter '" + p.key + "' at bound " + num(v), e);
+        throw context("parameter '" + p.key + "' at bound " + exact_number(v), e);
       }
     }
   }
