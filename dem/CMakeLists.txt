@@ -13,9 +13,13 @@ add_library(granlab_dem
   crack_growth.cc
   static_network.cc
   griffith.cc
-  uniaxial.cc)
+  uniaxial.cc
+  reorder.cc)
 target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_dem PUBLIC granlab_analysis Eigen3::Eigen GSL::gsl PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_dem PUBLIC OpenMP::OpenMP_CXX)
 endif()
+# The kernels never read errno: without this a square root keeps a library-call fallback
+# whose register saves and restores cost as much as the bond law itself.
+target_compile_options(granlab_dem PRIVATE -fno-math-errno)

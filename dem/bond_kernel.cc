@@ -16,16 +16,17 @@ inline double wrap(double a) {
   return a;
 }
 // The angle the bond line turned through since the last evaluation, from the old and new
-// unit directions: atan2(cross, dot). The line turns by far less than 0.05 rad per step,
-// where atan(z) = z - z^3/3 + z^5/5 - z^7/7 + z^9/9 is exact to 1e-15 relative; larger turns
-// (a free spinning cluster at a big step) take the library call.
+// unit directions u and n: sin(dtheta) = u x n. The line turns by far less than 0.05 rad
+// per step, where asin(s) = s + s^3/6 + 3 s^5/40 + 5 s^7/112 + 35 s^9/1152 + 63 s^11/2816
+// is exact to 1e-16 relative and needs no division; larger turns (a free spinning cluster
+// at a big step) take atan2(u x n, u . n).
 inline double turn(double ux, double uy, double nx, double ny) {
-  const double cross = ux * ny - uy * nx, dot = ux * nx + uy * ny;
-  if (dot > 0.0 && std::abs(cross) < 0.05 * dot) {
-    const double z = cross / dot, z2 = z * z;
-    return z * (1.0 - z2 * (1.0 / 3 - z2 * (1.0 / 5 - z2 * (1.0 / 7 - z2 * (1.0 / 9)))));
+  const double s = ux * ny - uy * nx, dot = ux * nx + uy * ny;
+  if (dot > 0.0 && std::abs(s) < 0.05) {
+    const double s2 = s * s;
+    return s * (1.0 + s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (5.0 / 112 + s2 * (35.0 / 1152 + s2 * (63.0 / 2816))))));
   }
-  return std::atan2(cross, dot);
+  return std::atan2(s, dot);
 }
 
 }  // namespace
@@ -54,7 +55,12 @@ BondStrain bond_strain(const Particles& p, const Bonds& b, std::size_t k) {
 namespace {
 
 // Forces of the bonds order[lo..hi) (one colour: no two share a particle); a null order
-// means the bonds lo..hi themselves.
+// means the bonds lo..hi themselves. With d = |x_j - x_i|, n = (x_j - x_i)/d, t = n rotated
+// by +90 degrees and r_s = r_i + r_j (physics.md section 3):
+//     u_n = d - d0,  u_s = r_s (theta - theta0) - (r_i phi_i + r_j phi_j),  dpsi = phi_j - phi_i,
+//     F_j = -k_n u_n n - k_s u_s (r_s / d) t = -F_i,
+//     T_i = k_s u_s r_i + k_r dpsi,  T_j = k_s u_s r_j - k_r dpsi.
+// One reciprocal and one square root per bond; every array through a restrict pointer.
 inline void bond_force_range(Particles& p, Bonds& b, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
@@ -63,31 +69,42 @@ inline void bond_force_range(Particles& p, Bonds& b, const std::uint32_t* order,
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
   double* __restrict tq = p.t.data();
+  const std::int32_t* __restrict bi = b.i.data();
+  const std::int32_t* __restrict bj = b.j.data();
+  const std::uint8_t* __restrict broken = b.broken.data();
+  const double* __restrict d0 = b.d0.data();
+  const double* __restrict theta0 = b.theta0.data();
+  const double* __restrict kn = b.kn.data();
+  const double* __restrict ks = b.ks.data();
+  const double* __restrict kr = b.kr.data();
+  double* __restrict th = b.theta.data();
+  double* __restrict ux = b.ux.data();
+  double* __restrict uy = b.uy.data();
   for (std::ptrdiff_t q = lo; q < hi; ++q) {
     const std::size_t k = order ? order[q] : std::size_t(q);
-    if (b.broken[k]) continue;
-    const int i = b.i[k], j = b.j[k];
+    if (broken[k]) continue;
+    const int i = bi[k], j = bj[k];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double nx = dx / d, ny = dy / d;
-    const double theta = b.theta[k] + turn(b.ux[k], b.uy[k], nx, ny);
-    b.theta[k] = theta;
-    b.ux[k] = nx;
-    b.uy[k] = ny;
-    const double rs = r[i] + r[j];
-    const double u_n = d - b.d0[k];
-    const double u_s = rs * (theta - b.theta0[k]) - (r[i] * phi[i] + r[j] * phi[j]);
+    const double d = std::sqrt(dx * dx + dy * dy), inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;
+    const double theta = th[k] + turn(ux[k], uy[k], nx, ny);
+    th[k] = theta;
+    ux[k] = nx;
+    uy[k] = ny;
+    const double ri = r[i], rj = r[j], rs = ri + rj;
+    const double u_n = d - d0[k];
+    const double u_s = rs * (theta - theta0[k]) - (ri * phi[i] + rj * phi[j]);
     const double dpsi = phi[j] - phi[i];
-    const double fn = -b.kn[k] * u_n;
-    const double ft = -b.ks[k] * u_s * rs / d;
+    const double fn = -kn[k] * u_n;
+    const double ts = ks[k] * u_s, ft = -ts * rs * inv_d;
     const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
     fx[j] += Fx;
     fy[j] += Fy;
     fx[i] -= Fx;
     fy[i] -= Fy;
-    const double ts = b.ks[k] * u_s, tr = b.kr[k] * dpsi;
-    tq[i] += ts * r[i] + tr;
-    tq[j] += ts * r[j] - tr;
+    const double tr = kr[k] * dpsi;
+    tq[i] += ts * ri + tr;
+    tq[j] += ts * rj - tr;
   }
 }
 
@@ -121,11 +138,13 @@ BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) {
   s.order.resize(b.size());
   std::vector<std::size_t> next(s.colour_start.begin(), s.colour_start.end() - 1);
   for (std::size_t k = 0; k < b.size(); ++k) s.order[next[colour[k]]++] = std::uint32_t(k);
+  s.contiguous = true;
+  for (std::size_t q = 0; q < s.order.size() && s.contiguous; ++q) s.contiguous = s.order[q] == q;
   return s;
 }
 
 void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
-  const std::uint32_t* order = schedule.order.data();
+  const std::uint32_t* order = schedule.contiguous ? nullptr : schedule.order.data();
   const std::size_t nc = schedule.colours();
   // Threads pay off above a few tens of thousands of bonds (a barrier per colour); below,
   // no parallel region is entered at all. Either way each colour runs in index order

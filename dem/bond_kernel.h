@@ -46,6 +46,7 @@ double bond_energy(const Particles& p, const Bonds& b);
 struct BondSchedule {
   std::vector<std::uint32_t> order;       // bond indices, colour by colour
   std::vector<std::size_t> colour_start;  // colour c is order[colour_start[c] .. colour_start[c+1])
+  bool contiguous = false;                // order is the identity (bonds stored colour by colour)
   std::size_t colours() const { return colour_start.empty() ? 0 : colour_start.size() - 1; }
 };
 // Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice).

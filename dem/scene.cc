@@ -16,6 +16,7 @@
 #include "dem/deposit.h"
 #include "dem/errors.h"
 #include "dem/hdf5_io.h"
+#include "dem/reorder.h"
 
 namespace granlab::dem {
 
@@ -201,6 +202,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
     sc.source = r.choice("source", "lattice", {"lattice", "deposit"});
     sc.radius_m = r.real("radius_m", 1e-3, 0, 1, true);
     sc.density_kg_m3 = r.real("density_kg_m3", 2650, 0, 1e6, true);
+    sc.reorder = r.choice("reorder", "auto", {"auto", "hilbert", "none"});
     if (const toml::table* lt = r.table("lattice")) {
       Reader l(path, lt, "sample.lattice");
       sc.lattice.kind = l.choice("kind", "square", {"square", "hexagonal"});
@@ -445,6 +447,14 @@ World build_world(const Scene& sc) {
     if (!found)
       throw InputError(sc.path + ": key 'bond.sever': particles " + std::to_string(pr[0]) + " and " +
                        std::to_string(pr[1]) + " are not bonded");
+  }
+  // Memory order, decided once: Hilbert curve for large samples (dem/reorder.h). After the
+  // severed pairs, which the scene names by the generator's indices; before the groups,
+  // which are chosen by position.
+  if (sc.reorder == "hilbert" || (sc.reorder == "auto" && w.p.size() >= kReorderFromParticles)) {
+    reorder_world(w, hilbert_order(w.p));
+    w.memory_order = sc.reorder == "auto" ? "hilbert curve (auto: " + std::to_string(w.p.size()) + " particles)"
+                                          : "hilbert curve (scene)";
   }
   w.gravity = sc.gravity;
   w.gx_m_s2 = sc.g_m_s2[0];

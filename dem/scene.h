@@ -48,6 +48,7 @@ struct Scene {
   std::string path;
   std::string title;
   std::string source = "lattice";  // lattice | deposit
+  std::string reorder = "auto";    // auto | hilbert | none (dem/reorder.h)
   double radius_m = 1e-3;
   double density_kg_m3 = 2650;
   LatticeSpec lattice;

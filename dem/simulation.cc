@@ -27,6 +27,7 @@ std::string RunPlan::describe() const {
   line("region velocity probe", region_probe, region_probe ? "regions requested" : "no regions");
   line("reaction probe", reaction_probe, reaction_probe ? "reaction group requested" : "no reaction group");
   line("energy ledger", true, "always (sampled with the probes)");
+  s << "  memory order: " << memory_order << "\n";
   return s.str();
 }
 
@@ -40,6 +41,7 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
   plan.evolution = bool(o.evolution.update);
   plan.region_probe = !o.region_probe.regions.empty();
   plan.reaction_probe = o.reaction_group >= 0;
+  plan.memory_order = w.memory_order;
   return plan;
 }
 

@@ -46,6 +46,8 @@ struct World {
   ContactParams contact;
   // Packing measures of a deposited sample (0 for lattices unless set by the builder).
   double box_width_m = 0, height_m = 0, porosity = 0;
+  // How particles and bonds are ordered in memory (dem/reorder.h).
+  std::string memory_order = "as generated";
 
   int group_index(const std::string& name) const;
 };
