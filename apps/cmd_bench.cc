@@ -1,4 +1,4 @@
-// granlab bench [--json] [--out DIR] [--quick]
+// granlab bench [--json] [--out DIR] [--quick] [--only kernel|plan|tradeoffs|continuum]
 // Speed and run time against error. Steps: kernel timings over sizes and threads; the run
 // plan's saving on a wave test; the trade-off curves (time step, sample size, loading rate)
 // with their Pareto fronts. Every time is the median of repeated runs.
@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +20,7 @@
 #include "dem/bond_kernel.h"
 #include "dem/crack_growth.h"
 #include "dem/griffith.h"
+#include "dem/reorder.h"
 #include "dem/scene.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
@@ -51,34 +54,92 @@ dem::World lattice(int n_particles) {
   return w;
 }
 
-// ns per bond update (the coloured kernel) and per particle step (a whole Verlet step).
+// The three memory orders of the kernel table: the lattice as generated (row by row, bonds
+// in pair-search order), shuffled (particles and bonds in random order, as a deposit leaves
+// them), and the Hilbert order that scenes get from dem::kReorderFromParticles particles up.
+void set_order(dem::World& w, const std::string& order) {
+  if (order == "generated") return;
+  if (order == "hilbert") return dem::reorder_world(w, dem::hilbert_order(w.p));
+  std::vector<std::int32_t> perm(w.p.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937_64 rng(1);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  dem::reorder_world(w, perm);
+  // reorder_world stores the bonds colour by colour; a deposit's bonds are in search order.
+  std::vector<std::size_t> bperm(w.bonds.size());
+  std::iota(bperm.begin(), bperm.end(), 0);
+  std::shuffle(bperm.begin(), bperm.end(), rng);
+  dem::Bonds b = w.bonds;
+  auto pick = [&](auto& d, const auto& src) {
+    for (std::size_t k = 0; k < bperm.size(); ++k) d[k] = src[bperm[k]];
+  };
+  pick(b.i, w.bonds.i), pick(b.j, w.bonds.j), pick(b.d0, w.bonds.d0), pick(b.theta0, w.bonds.theta0);
+  pick(b.theta, w.bonds.theta), pick(b.ux, w.bonds.ux), pick(b.uy, w.bonds.uy), pick(b.b, w.bonds.b);
+  pick(b.c, w.bonds.c), pick(b.kn, w.bonds.kn), pick(b.ks, w.bonds.ks), pick(b.kr, w.bonds.kr);
+  pick(b.broken, w.bonds.broken);
+  w.bonds = std::move(b);
+}
+
+// ns per bond update (the coloured kernel) and per particle step (a whole Verlet step),
+// for each size, memory order and thread count.
 nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
   nlohmann::json rows = nlohmann::json::array();
   const int max_threads = omp_get_max_threads();
   for (int n : sizes) {
-    dem::World w = lattice(n);
-    const dem::BondSchedule sched = dem::colour_bonds(w.bonds, w.p.size());
-    for (int threads : {1, 2}) {
-      if (threads > max_threads && threads > 1) continue;
-      omp_set_num_threads(threads);
-      const double tb = median_seconds(reps, [&] { dem::add_bond_forces(w.p, w.bonds, sched); });
-      dem::RunOptions o;
-      o.dt_s = 1e-8;
-      o.steps = n >= 1000000 ? 5 : (n >= 100000 ? 20 : 200);
-      o.sample_every = o.steps;
-      o.energy_check_every = o.steps;
-      dem::StableStep st;
-      st.dt_stable_s = 1.0;
-      const double ts = median_seconds(reps, [&] { dem::run(w, o, st); });
-      rows.push_back({{"particles", w.p.size()}, {"bonds", w.bonds.size()}, {"threads", threads},
-                      {"colours", sched.colours()},
-                      {"ns_per_bond_update", 1e9 * tb / double(w.bonds.size())},
-                      {"ns_per_particle_step", 1e9 * ts / (double(w.p.size()) * double(o.steps))},
-                      {"steps_per_second", double(o.steps) / ts}});
-      std::fprintf(stderr, "  %8zu particles, %d thread(s): %6.2f ns/bond update, %7.2f ns/particle step\n",
-                   w.p.size(), threads, rows.back()["ns_per_bond_update"].get<double>(),
-                   rows.back()["ns_per_particle_step"].get<double>());
+    for (const std::string order : {"generated", "shuffled", "hilbert"}) {
+      dem::World w = lattice(n);
+      set_order(w, order);
+      const dem::BondSchedule sched = dem::colour_bonds(w.bonds, w.p.size());
+      for (int threads : {1, 2}) {
+        if (threads > max_threads && threads > 1) continue;
+        omp_set_num_threads(threads);
+        const double tb = median_seconds(reps, [&] { dem::add_bond_forces(w.p, w.bonds, sched); });
+        // A step in steady state: the step loop's own clock, without the run's setup
+        // (colouring, the first force evaluation, the first ledger sample). The ledger is
+        // checked every 64 steps, as in every run.
+        dem::RunOptions o;
+        o.dt_s = 1e-8;
+        o.steps = n >= 1000000 ? 20 : (n >= 100000 ? 50 : 500);
+        o.sample_every = o.steps;
+        dem::StableStep st;
+        st.dt_stable_s = 1.0;
+        std::vector<double> loop;
+        for (int r = 0; r < reps; ++r) loop.push_back(dem::run(w, o, st).loop_wall_s);
+        std::sort(loop.begin(), loop.end());
+        const double ts = loop[loop.size() / 2] / double(o.steps);
+        rows.push_back({{"particles", w.p.size()}, {"bonds", w.bonds.size()}, {"order", order}, {"threads", threads},
+                        {"colours", sched.colours()},
+                        {"ns_per_bond_update", 1e9 * tb / double(w.bonds.size())},
+                        {"ns_per_particle_step", 1e9 * ts / double(w.p.size())},
+                        {"steps_per_second", 1.0 / ts}});
+        std::fprintf(stderr, "  %8zu particles, %-9s order, %d thread(s): %6.2f ns/bond update, %7.2f ns/particle step, %8.1f steps/s\n",
+                     w.p.size(), order.c_str(), threads, rows.back()["ns_per_bond_update"].get<double>(),
+                     rows.back()["ns_per_particle_step"].get<double>(), rows.back()["steps_per_second"].get<double>());
+      }
     }
+  }
+  omp_set_num_threads(max_threads);
+  return rows;
+}
+
+// The machine's memory bandwidth (a STREAM-style triad a = b + s c over arrays far larger
+// than the caches, 24 bytes moved per element): the bound on any kernel that streams.
+nlohmann::json memory_bandwidth(int reps) {
+  const std::size_t n = std::size_t(1) << 24;  // 3 x 128 MiB
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  nlohmann::json rows = nlohmann::json::array();
+  const int max_threads = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    if (threads > max_threads && threads > 1) continue;
+    omp_set_num_threads(threads);
+    const double t = median_seconds(reps, [&] {
+      const std::ptrdiff_t nn = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t k = 0; k < nn; ++k) a[k] = b[k] + 3.0 * c[k];
+    });
+    const double gbs = 24.0 * double(n) / t / 1e9;
+    rows.push_back({{"threads", threads}, {"triad_GB_s", gbs}});
+    std::fprintf(stderr, "  memory triad, %d thread(s): %.1f GB/s\n", threads, gbs);
   }
   omp_set_num_threads(max_threads);
   return rows;
@@ -273,27 +334,37 @@ nlohmann::json continuum_bench(const std::string& out, bool quick, nlohmann::jso
 
 struct BenchArgs {
   bool json = false, quick = false;
-  std::string out;
+  std::string out, only;
 };
 
 void run_bench(const BenchArgs& a) {
   if (!a.out.empty()) std::filesystem::create_directories(a.out);
   const int reps = a.quick ? 1 : 5;
+  auto want = [&](const char* part) { return a.only.empty() || a.only == part; };
   nlohmann::json j;
-  std::cerr << "bench: kernels (median of " << reps << ")\n";
-  j["kernel"] = kernel_table(a.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000, 1000000}, reps);
-  std::cerr << "bench: run plan\n";
-  j["plan_speedup"] = plan_speedup(std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml", reps);
-  std::cerr << "bench: time step against error\n";
-  j["tradeoffs"]["dt_fraction"] = dt_tradeoff(a.out, a.quick ? 1 : 3);
-  std::cerr << "bench: sample size against boundary effect\n";
-  j["tradeoffs"]["sample_size"] = size_tradeoff(a.out, 1);
-  std::cerr << "bench: loading rate against strength error\n";
-  j["tradeoffs"]["loading_rate"] = rate_tradeoff(a.out);
-  std::cerr << "bench: continuum kernel and mesh\n";
-  nlohmann::json mesh;
-  j["continuum_kernel"] = continuum_bench(a.out, a.quick, mesh);
-  j["tradeoffs"]["continuum_mesh"] = mesh;
+  if (want("kernel")) {
+    std::cerr << "bench: kernels (median of " << reps << ")\n";
+    j["kernel"] = kernel_table(a.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000, 1000000}, reps);
+    j["memory_bandwidth"] = memory_bandwidth(reps);
+  }
+  if (want("plan")) {
+    std::cerr << "bench: run plan\n";
+    j["plan_speedup"] = plan_speedup(std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml", reps);
+  }
+  if (want("tradeoffs")) {
+    std::cerr << "bench: time step against error\n";
+    j["tradeoffs"]["dt_fraction"] = dt_tradeoff(a.out, a.quick ? 1 : 3);
+    std::cerr << "bench: sample size against boundary effect\n";
+    j["tradeoffs"]["sample_size"] = size_tradeoff(a.out, 1);
+    std::cerr << "bench: loading rate against strength error\n";
+    j["tradeoffs"]["loading_rate"] = rate_tradeoff(a.out);
+  }
+  if (want("continuum")) {
+    std::cerr << "bench: continuum kernel and mesh\n";
+    nlohmann::json mesh;
+    j["continuum_kernel"] = continuum_bench(a.out, a.quick, mesh);
+    j["tradeoffs"]["continuum_mesh"] = mesh;
+  }
   j["threads_available"] = omp_get_max_threads();
   if (a.json) std::cout << j.dump(2) << "\n";
   else std::cerr << j.dump(2) << "\n";
@@ -307,6 +378,8 @@ void register_bench(CLI::App& app) {
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
   cmd->add_option("--out", a->out, "directory for the trade-off plots (PNG)");
   cmd->add_flag("--quick", a->quick, "small sizes and single repetitions (a smoke run)");
+  cmd->add_option("--only", a->only, "one part: kernel, plan, tradeoffs or continuum")
+      ->check(CLI::IsMember({"kernel", "plan", "tradeoffs", "continuum"}));
   cmd->callback([a] { run_bench(*a); });
 }
 

@@ -76,11 +76,16 @@ struct Loop {
   std::vector<double> damp_fx, damp_fy, damp_t;  // damping force of the last evaluation
   double drive_work = 0, damping_loss = 0, released = 0;
   std::size_t broken = 0;
+  bool forces_cleared = false;  // the fused kick-drift already zeroed the force arrays
 };
 
 using Stage = void (*)(Loop&);
 
 void stage_clear(Loop& L) {
+  if (L.forces_cleared) {
+    L.forces_cleared = false;
+    return;
+  }
   Particles& p = L.w.p;
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
@@ -225,6 +230,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   const double e_scale0 =
       std::abs(res.ledger.kinetic[0]) + std::abs(L.u_bond) + L.contacts.energy + std::abs(L.gravity_pe);
   const std::size_t progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
+  const auto t_loop = std::chrono::steady_clock::now();
 
   // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
   const bool big = n > 50000;
@@ -246,28 +252,68 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
       kick_range(std::min(n_free, id * chunk), std::min(n_free, (id + 1) * chunk));
     }
   };
+  // Without kinematic boundaries every particle is free, and the first kick, the drift and
+  // the clearing of the forces are one pass over the particles (F_n is not needed after
+  // the kick: the ledger sampled it already).
+  const bool fused = !res.plan.kinematics && L.free.size() == n;
+  auto kick_drift_clear_range = [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+    double* __restrict x = p.x.data();
+    double* __restrict y = p.y.data();
+    double* __restrict phi = p.phi.data();
+    double* __restrict vx = p.vx.data();
+    double* __restrict vy = p.vy.data();
+    double* __restrict w = p.w.data();
+    double* __restrict fx = p.fx.data();
+    double* __restrict fy = p.fy.data();
+    double* __restrict tq = p.t.data();
+    const double* __restrict im = p.inv_m.data();
+    const double* __restrict iI = p.inv_I.data();
+    for (std::ptrdiff_t k = lo; k < hi; ++k) {
+      vx[k] += 0.5 * dt * fx[k] * im[k];
+      vy[k] += 0.5 * dt * fy[k] * im[k];
+      w[k] += 0.5 * dt * tq[k] * iI[k];
+      fx[k] = fy[k] = tq[k] = 0.0;
+      x[k] += dt * vx[k];
+      y[k] += dt * vy[k];
+      phi[k] += dt * w[k];
+    }
+  };
+  auto kick_drift_clear = [&] {
+    const std::ptrdiff_t nn = std::ptrdiff_t(n);
+    L.forces_cleared = true;
+    if (!big) return kick_drift_clear_range(0, nn);
+#pragma omp parallel
+    {
+      const std::ptrdiff_t nt = omp_get_num_threads(), id = omp_get_thread_num(), chunk = (nn + nt - 1) / nt;
+      kick_drift_clear_range(std::min(nn, id * chunk), std::min(nn, (id + 1) * chunk));
+    }
+  };
   for (std::size_t step = 1; step <= o.steps; ++step) {
     const double t_half = (double(step) - 0.5) * dt;
-    // Kick (free), set (kinematic), drift (all).
-    kick();
-    if (res.plan.kinematics) set_kinematic_velocity(t_half);
-    // Damping work over the step, trapezoid in the force: -(F_d,n + F_d,n+1)/2 . dx.
-    if (res.plan.damping)
-      for (int k : L.free)
-        L.damping_loss -= 0.5 * dt * (L.damp_fx[k] * p.vx[k] + L.damp_fy[k] * p.vy[k] + L.damp_t[k] * p.w[k]);
-    if (big) {
-      const std::ptrdiff_t nn = std::ptrdiff_t(n);
-#pragma omp parallel for schedule(static)
-      for (std::ptrdiff_t k = 0; k < nn; ++k) {
-        p.x[k] += dt * p.vx[k];
-        p.y[k] += dt * p.vy[k];
-        p.phi[k] += dt * p.w[k];
-      }
+    if (fused && !res.plan.damping) {
+      kick_drift_clear();
     } else {
-      for (std::size_t k = 0; k < n; ++k) {
-        p.x[k] += dt * p.vx[k];
-        p.y[k] += dt * p.vy[k];
-        p.phi[k] += dt * p.w[k];
+      // Kick (free), set (kinematic), drift (all).
+      kick();
+      if (res.plan.kinematics) set_kinematic_velocity(t_half);
+      // Damping work over the step, trapezoid in the force: -(F_d,n + F_d,n+1)/2 . dx.
+      if (res.plan.damping)
+        for (int k : L.free)
+          L.damping_loss -= 0.5 * dt * (L.damp_fx[k] * p.vx[k] + L.damp_fy[k] * p.vy[k] + L.damp_t[k] * p.w[k]);
+      if (big) {
+        const std::ptrdiff_t nn = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t k = 0; k < nn; ++k) {
+          p.x[k] += dt * p.vx[k];
+          p.y[k] += dt * p.vy[k];
+          p.phi[k] += dt * p.w[k];
+        }
+      } else {
+        for (std::size_t k = 0; k < n; ++k) {
+          p.x[k] += dt * p.vx[k];
+          p.y[k] += dt * p.vy[k];
+          p.phi[k] += dt * p.w[k];
+        }
       }
     }
     forces();
@@ -326,7 +372,9 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   }
   res.bonds_broken = L.broken;
   res.contact_builds = L.contacts.builds;
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const auto t_end = std::chrono::steady_clock::now();
+  res.wall_s = std::chrono::duration<double>(t_end - t_start).count();
+  res.loop_wall_s = std::chrono::duration<double>(t_end - t_loop).count();
   return res;
 }
 

@@ -73,6 +73,7 @@ struct RunResult {
   bool stopped_on_break = false;
   std::size_t contact_builds = 0;
   double wall_s = 0;
+  double loop_wall_s = 0;  // the step loop alone (without the setup before the first step)
 };
 
 // Runs the world forward; throws UnstableError when the run blows up. `stable` is only used
