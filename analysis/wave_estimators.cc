@@ -226,6 +226,16 @@ WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& o
   //    top region, whose average keeps rising as the reflection adds to the incident front,
   //    an early t_r ends the search early and halves its own error each pass: iterate to a
   //    thousandth of a sample (a bounded number of passes).
+  // With a drive sign, the arrival reads the motion along the drive only (the other sign
+  // set to zero); the spectrum and the cycle count read the whole record.
+  std::vector<std::vector<double>> along;
+  if (rec.drive_sign != 0.0) {
+    along = rec.velocity;
+    for (auto& v : along)
+      for (double& x : v)
+        if (rec.drive_sign * x < 0.0) x = 0.0;
+  }
+  const std::vector<std::vector<double>>& front = rec.drive_sign != 0.0 ? along : rec.velocity;
   std::vector<double> t, h;
   auto fit_arrivals = [&](const std::vector<double>& t_all) {
     t.clear();
@@ -240,7 +250,7 @@ WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& o
   {
     out.arrival_time_s.assign(n_regions, kNaN);
     for (std::size_t r = 0; r < n_regions; ++r) {
-      const std::size_t k = onset_index(rec.velocity[r], opt.onset_fraction);
+      const std::size_t k = onset_index(front[r], opt.onset_fraction);
       if (k < n) out.arrival_time_s[r] = static_cast<double>(k) * rec.dt_s;
     }
     for (int pass = 0; pass < 40; ++pass) {
@@ -248,7 +258,7 @@ WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& o
       std::vector<double> next(n_regions, kNaN);
       for (std::size_t r = 0; r < n_regions; ++r) {
         const double end = c > 0.0 ? out.arrival_time_s[r] + std::max(L - rec.region_height_m[r], 0.0) / c : kNaN;
-        next[r] = first_arrival_time_s(rec.velocity[r], rec.dt_s, end, opt.onset_fraction);
+        next[r] = first_arrival_time_s(front[r], rec.dt_s, end, opt.onset_fraction);
       }
       double change = 0.0;
       for (std::size_t r = 0; r < n_regions; ++r)

@@ -31,11 +31,18 @@ struct WaveRecord {
   double drive_end_s = 0.0;                   // time at which the base drive stops
   std::vector<double> region_height_m;        // centre of each region above the driven base
   std::vector<std::vector<double>> velocity;  // velocity[r][k] at t = k * dt_s
+  // The sign of the driven motion in the records (+1, -1), or 0 for either. With a sign,
+  // the arrival estimator reads the first front moving *with* the drive: on a free-sided
+  // block a precursor moving against it (a P front running up the free sides in an S test,
+  // about 0.2 of the S peak on the paper's block) would otherwise be timed as the front
+  // whenever it crosses the onset level, a knife edge that flips with mesh, seed and height.
+  double drive_sign = 0.0;
 };
 
 struct EstimatorOptions {
   // Arrival: a region's front is detected where |v| first exceeds onset_fraction of that
-  // region's largest |v|; its arrival is where the front reaches half its first peak.
+  // region's largest |v| (with a drive sign: where s v first exceeds it of the largest s v);
+  // its arrival is where the front reaches half its first peak.
   double onset_fraction = 0.2;
   // Spectrum: the fundamental is the lowest local maximum of the summed power spectrum
   // whose power is at least peak_fraction of the largest peak.

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "analysis/wave_estimators.h"
+#include "calibrate/continuum_fit.h"
 #include "calibrate/elastic.h"
 #include "calibrate/griffith.h"
 #include "calibrate/lattice.h"
@@ -27,9 +28,14 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// Continuum wave and static meshes: 0.5 mm elements (about 4 per disk diameter; the wave
-// lab's continuum convergence tests show under 1 % speed error at this size for these pulses).
+// Continuum wave and static meshes: 0.5 mm elements (4 per disk diameter). On the paper's
+// block the arrival readings at 0.5 mm are within 0.3 % (c_l) and 0.1 % (c_s) of those at
+// 0.25 mm when the band boundaries lie on node rows (calibrate::wave_setup); 1 mm is 2 % low on c_l.
 constexpr double kElementSize_m = 0.5e-3;
+// The through-the-continuum fit reads a shorter record than the DEM's (the arrival estimator
+// needs the first transit only): this many S transits of the block at the DEM's mean c_s. The
+// same-sample check below repeats the fitted law on the full record.
+constexpr double kFitRecordTransits = 6.0;
 
 std::string kv(const std::string& key, double v) {
   char buf[64];
@@ -52,48 +58,77 @@ std::string data_path(const std::string& rel_path) { return std::string(GRANLAB_
 // 1. The wave sample: E, nu from `seeds` packings (physical, arrival speeds).
 
 struct WaveFit {
-  calibrate::Law law;
-  std::string law_path;
+  calibrate::Law law;            // through the continuum (the law the checks use)
+  calibrate::Law plane_law;      // Eqs. 2-3, the speeds read as plane-wave speeds (before issue 6)
+  std::string law_path, plane_law_path;
+  calibrate::ContinuumElasticFit fit;
   dem::WaveLabResult seed1;  // the sample the "same test" comparison uses
   json packings = json::array();
 };
 
-WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds) {
+WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds, double drive_s) {
   WaveFit f;
-  std::string csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds\n"
+  std::string csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds, front moving with the drive\n"
                     "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
+  double mean_length = 0, width = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     dem::WaveLabResult r = dem::run_wave_lab(dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(seed)}));
-    std::fprintf(stderr, "  seed %d: c_l %.0f m/s, c_s %.0f m/s (arrival), %zu bonds\n", seed, r.physical.c_l_m_s,
-                 r.physical.c_s_m_s, r.n_bonds);
+    // The same reading as the continuum's (calibrate::read_record, FrontSign::kDrive).
+    const double c_l = calibrate::read_record(r.p.record, -1.0, calibrate::FrontSign::kDrive).arrival_m_s;
+    const double c_s = calibrate::read_record(r.s.record, +1.0, calibrate::FrontSign::kDrive).arrival_m_s;
+    std::fprintf(stderr, "  seed %d: c_l %.0f m/s, c_s %.0f m/s (arrival; shared estimator %.0f, %.0f), %zu bonds\n", seed,
+                 c_l, c_s, r.p.speeds.arrival_m_s, r.s.speeds.arrival_m_s, r.n_bonds);
     char line[160];
-    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%d\n", r.physical.c_l_m_s, r.physical.c_s_m_s,
-                  r.rho_bulk_kg_m3, seed);
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%d\n", c_l, c_s, r.rho_bulk_kg_m3, seed);
     csv += line;
-    f.packings.push_back({{"seed", seed}, {"c_l_m_s", r.physical.c_l_m_s}, {"c_s_m_s", r.physical.c_s_m_s},
-                          {"n_bonds", r.n_bonds}, {"rho_bulk_kg_m3", r.rho_bulk_kg_m3}});
+    f.packings.push_back({{"seed", seed}, {"c_l_m_s", c_l}, {"c_s_m_s", c_s},
+                          {"shared_estimator", {{"c_l_m_s", r.p.speeds.arrival_m_s}, {"c_s_m_s", r.s.speeds.arrival_m_s}}},
+                          {"n_bonds", r.n_bonds}, {"rho_bulk_kg_m3", r.rho_bulk_kg_m3}, {"length_m", r.length_m}});
+    mean_length += r.length_m / seeds;
+    width = r.width_m;
     if (seed == 1) f.seed1 = std::move(r);
   }
   const std::string csv_path = out + "/elastic_waves.csv";
   calibrate::write_file_atomic(csv_path, csv);
   const calibrate::ElasticData data = calibrate::read_elastic_csv(csv_path);
-  const calibrate::ElasticFit fit = calibrate::fit_elastic(data.rows);
-  f.law = calibrate::law_from_fit(fit, calibrate::make_provenance(csv_path, "elastic", data.seeds));
+
+  // Before issue 6: the readings taken as plane-strain plane-wave speeds (Eqs. 2-3).
+  const calibrate::ElasticFit plane = calibrate::fit_elastic(data.rows);
+  f.plane_law = calibrate::law_from_fit(plane, calibrate::make_provenance(csv_path, "elastic", data.seeds));
+  f.plane_law.diagnostics.push_back("E_Pa, nu: Eqs. 2-3 with the DEM's arrival readings taken as plane-strain "
+                                    "plane-wave speeds (biased on a free-sided block: issue 6)");
+  f.plane_law_path = out + "/law_wave_plane.json";
+  calibrate::write_law(f.plane_law_path, f.plane_law);
+
+  // Through the continuum: the same block (the seeds' mean height), the same test and reading.
+  double c_s_mean = 0;
+  for (const auto& r : data.rows) c_s_mean += r.c_s_m_s / double(data.rows.size());
+  const calibrate::ContinuumWaveSetup setup = calibrate::wave_setup(
+      data_path("continuum/wave_p.toml"),
+      {width, mean_length, kElementSize_m, drive_s, kFitRecordTransits * mean_length / c_s_mean}, calibrate::FrontSign::kDrive);
+  f.fit = calibrate::fit_elastic_through_continuum(data.rows, setup);
+  if (!f.fit.nu || !f.fit.E_Pa)
+    throw std::runtime_error("compare: the elastic fit through the continuum determined nothing: " +
+                             (f.fit.summary.diagnostics.empty() ? std::string("?") : f.fit.summary.diagnostics.back()));
+  f.law = calibrate::law_from_fit(f.fit, calibrate::make_provenance(csv_path, "elastic_continuum", data.seeds));
+  f.law.provenance.fits["elastic"] = calibrate::fit_to_json(plane);
   f.law_path = out + "/law_wave.json";
   calibrate::write_law(f.law_path, f.law);
+  std::fprintf(stderr,
+               "  plane-wave fit: E %.4g Pa, nu %.4f; through the continuum: E %.4g +- %.2g Pa, nu %.4f +- %.2g "
+               "(%d continuum runs, %.1f s)\n",
+               plane.E_Pa->value, plane.nu->value, f.fit.E_Pa->value, f.fit.E_Pa->sigma.value_or(NAN), f.fit.nu->value,
+               f.fit.nu->sigma.value_or(NAN), f.fit.continuum_runs, f.fit.wall_s);
   return f;
 }
 
 // The continuum wave test on the DEM sample's block: width of the box, height from the
-// driven base to the top, the same drive and duration.
-continuum::WaveRun continuum_wave(const continuum::Law& law, const dem::WaveLabResult& d, double drive_s, bool p_wave) {
-  const int nx = std::max(8, int(std::lround(d.width_m / kElementSize_m)));
-  const int ny = std::max(12, int(std::lround(d.length_m / kElementSize_m)));
-  std::vector<std::string> ov = {kv("geometry.width_m", d.width_m), kv("geometry.height_m", d.length_m),
-                                 kv("geometry.nx", nx),           kv("geometry.ny", ny),
-                                 kv("drive.duration_s", drive_s), kv("time.duration_s", d.p.run.time_s.back())};
-  if (!p_wave) ov.push_back("experiment.kind=wave_s");
-  return continuum::run_wave(law, continuum::read_scene(data_path("continuum/wave_p.toml"), ov));
+// driven base to the top, the same drive and duration, the same reading.
+calibrate::ContinuumReading continuum_wave(const continuum::Law& law, const dem::WaveLabResult& d, double drive_s) {
+  const calibrate::ContinuumWaveSetup setup =
+      calibrate::wave_setup(data_path("continuum/wave_p.toml"),
+                            {d.width_m, d.length_m, kElementSize_m, drive_s, d.p.run.time_s.back()}, calibrate::FrontSign::kDrive);
+  return calibrate::continuum_reading({*law.nu, *law.E_Pa / law.rho_bulk_kg_m3}, law.rho_bulk_kg_m3, setup);
 }
 
 // DEM (solid) against continuum (dashed), one panel per region, top region first.
@@ -117,39 +152,54 @@ void overlay(const std::string& path, const std::string& title, const analysis::
   plot::panels_plot(path, title, panels);
 }
 
-// One wave comparison (P and S) of a DEM sample against the continuum with `law`.
-json compare_wave(const continuum::Law& law, const dem::WaveLabResult& d, double drive_s, const std::string& out,
-                  const std::string& tag, const std::string& what) {
-  const continuum::WaveRun cp = continuum_wave(law, d, drive_s, true);
-  const continuum::WaveRun cs = continuum_wave(law, d, drive_s, false);
-  const analysis::WaveSpeeds ep = analysis::estimate_wave_speeds(cp.record);
-  const analysis::WaveSpeeds es = analysis::estimate_wave_speeds(cs.record);
+json speeds_json(double c_l, double c_s) { return {{"c_l_m_s", c_l}, {"c_s_m_s", c_s}}; }
+
+// One wave comparison (P and S) of a DEM sample against the continuum with `law` (the
+// through-continuum law) and, beside it, `plane_law` (Eqs. 2-3).
+json compare_wave(const continuum::Law& law, const continuum::Law& plane_law, const dem::WaveLabResult& d, double drive_s,
+                  const std::string& out, const std::string& tag, const std::string& what) {
+  const calibrate::ContinuumReading c = continuum_wave(law, d, drive_s);
+  const calibrate::ContinuumReading c0 = continuum_wave(plane_law, d, drive_s);
+  const analysis::WaveSpeeds dp = calibrate::read_record(d.p.record, -1.0, calibrate::FrontSign::kDrive);
+  const analysis::WaveSpeeds ds = calibrate::read_record(d.s.record, +1.0, calibrate::FrontSign::kDrive);
   overlay(out + "/overlay_" + tag + "p.png", "P wave, " + what + ": DEM (solid) against continuum (dashed)", d.p.record,
-          cp.record);
+          c.p_record);
   overlay(out + "/overlay_" + tag + "s.png", "S wave, " + what + ": DEM (solid) against continuum (dashed)", d.s.record,
-          cs.record);
+          c.s_record);
   json j;
-  j["dem"] = {{"c_l_m_s", d.p.speeds.arrival_m_s}, {"c_s_m_s", d.s.speeds.arrival_m_s}};
-  j["continuum"] = {{"c_l_m_s", ep.arrival_m_s}, {"c_s_m_s", es.arrival_m_s}};
-  j["dem_spectrum"] = {{"c_l_m_s", d.p.speeds.spectrum_m_s}, {"c_s_m_s", d.s.speeds.spectrum_m_s}};
-  j["continuum_spectrum"] = {{"c_l_m_s", ep.spectrum_m_s}, {"c_s_m_s", es.spectrum_m_s}};
-  j["continuum_plane_wave"] = {{"c_l_m_s", cp.expected_m_s}, {"c_s_m_s", cs.expected_m_s}};
-  j["relative_error"] = {{"c_l", rel(ep.arrival_m_s, d.p.speeds.arrival_m_s)},
-                         {"c_s", rel(es.arrival_m_s, d.s.speeds.arrival_m_s)}};
+  j["dem"] = speeds_json(dp.arrival_m_s, ds.arrival_m_s);
+  j["continuum"] = speeds_json(c.arrival.c_l_m_s, c.arrival.c_s_m_s);
+  j["relative_error"] = {{"c_l", rel(c.arrival.c_l_m_s, dp.arrival_m_s)}, {"c_s", rel(c.arrival.c_s_m_s, ds.arrival_m_s)}};
+  j["continuum_plane_wave"] = speeds_json(c.plane_wave.c_l_m_s, c.plane_wave.c_s_m_s);
+  j["plane_wave_law"] = {{"continuum", speeds_json(c0.arrival.c_l_m_s, c0.arrival.c_s_m_s)},
+                         {"relative_error", {{"c_l", rel(c0.arrival.c_l_m_s, dp.arrival_m_s)},
+                                             {"c_s", rel(c0.arrival.c_s_m_s, ds.arrival_m_s)}}},
+                         {"continuum_plane_wave", speeds_json(c0.plane_wave.c_l_m_s, c0.plane_wave.c_s_m_s)},
+                         {"continuum_shared_estimator", speeds_json(c0.p_shared.arrival_m_s, c0.s_shared.arrival_m_s)}};
+  j["dem_shared_estimator"] = speeds_json(d.p.speeds.arrival_m_s, d.s.speeds.arrival_m_s);
+  j["continuum_shared_estimator"] = speeds_json(c.p_shared.arrival_m_s, c.s_shared.arrival_m_s);
+  j["dem_spectrum"] = speeds_json(d.p.speeds.spectrum_m_s, d.s.speeds.spectrum_m_s);
+  j["continuum_spectrum"] = speeds_json(c.p.spectrum_m_s, c.s.spectrum_m_s);
+  j["dem_arrival_time_s"] = {{"p", dp.arrival_time_s}, {"s", ds.arrival_time_s}};
+  j["continuum_arrival_time_s"] = {{"p", c.p.arrival_time_s}, {"s", c.s.arrival_time_s}};
   j["sample"] = {{"n_particles", d.n_particles}, {"n_bonds", d.n_bonds}, {"width_m", d.width_m},
                  {"length_m", d.length_m}, {"rho_bulk_kg_m3", d.rho_bulk_kg_m3}};
-  j["convention"] = "physical speeds: arrival-time regression over the six regions (spectrum: 4L/T)";
+  j["convention"] = "physical speeds: arrival-time regression over the six regions, the front moving with the drive "
+                    "(shared_estimator: a front of either sign; spectrum: 4L/T)";
   j["plots"] = {"overlay_" + tag + "p.png", "overlay_" + tag + "s.png"};
-  std::fprintf(stderr, "  %s: c_l DEM %.0f continuum %.0f (%+.1f %%), c_s DEM %.0f continuum %.0f (%+.1f %%)\n",
-               what.c_str(), d.p.speeds.arrival_m_s, ep.arrival_m_s, 100 * j["relative_error"]["c_l"].get<double>(),
-               d.s.speeds.arrival_m_s, es.arrival_m_s, 100 * j["relative_error"]["c_s"].get<double>());
+  std::fprintf(stderr,
+               "  %s: c_l DEM %.0f continuum %.0f (%+.1f %%; plane-wave law %+.1f %%), c_s DEM %.0f continuum %.0f "
+               "(%+.1f %%; plane-wave law %+.1f %%)\n",
+               what.c_str(), dp.arrival_m_s, c.arrival.c_l_m_s, 100 * j["relative_error"]["c_l"].get<double>(),
+               100 * j["plane_wave_law"]["relative_error"]["c_l"].get<double>(), ds.arrival_m_s, c.arrival.c_s_m_s,
+               100 * j["relative_error"]["c_s"].get<double>(), 100 * j["plane_wave_law"]["relative_error"]["c_s"].get<double>());
   return j;
 }
 
 // ---------------------------------------------------------------------------------------
 // 2. Quasi-static uniaxial stiffness of the wave sample (the law never saw a static test).
 
-json compare_static(const continuum::Law& law, const dem::WaveLabResult& d) {
+json compare_static(const continuum::Law& law, const continuum::Law& plane_law, const dem::WaveLabResult& d) {
   const dem::World& w = d.world;
   const std::vector<std::int32_t>& bottom = w.groups.at(w.drives.front().group).members;
   double x0 = HUGE_VAL;
@@ -159,25 +209,34 @@ json compare_static(const continuum::Law& law, const dem::WaveLabResult& d) {
   const dem::UniaxialResult u = dem::uniaxial_stiffness(w, bottom, top, d.width_m);
   if (!u.ok) throw std::runtime_error("compare: the wave sample's network is singular under grip loading");
   const int nx = int(std::lround(d.width_m / kElementSize_m)), ny = std::max(4, int(std::lround(u.grip_height_m / kElementSize_m)));
-  const continuum::StaticRun c = continuum::run_static(
-      law, continuum::read_scene(data_path("continuum/static_uniaxial.toml"),
-                                 {kv("geometry.width_m", d.width_m), kv("geometry.height_m", u.grip_height_m),
-                                  kv("geometry.nx", nx), kv("geometry.ny", ny)}));
-  const double E = *law.E_Pa, nu = *law.nu;
+  auto stiffness = [&](const continuum::Law& l) {
+    return continuum::run_static(l, continuum::read_scene(data_path("continuum/static_uniaxial.toml"),
+                                                          {kv("geometry.width_m", d.width_m), kv("geometry.height_m", u.grip_height_m),
+                                                           kv("geometry.nx", nx), kv("geometry.ny", ny)}))
+        .stiffness_Pa;
+  };
+  auto moduli = [](const continuum::Law& l) {
+    const double E = *l.E_Pa, nu = *l.nu;
+    return json{{"law_E_Pa", E}, {"law_nu", nu}, {"law_plane_strain_E_prime_Pa", E / (1 - nu * nu)},
+                {"law_uniaxial_strain_M_Pa", E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))}};
+  };
+  const double c = stiffness(law), c0 = stiffness(plane_law);
   json j = {{"dem_Pa", u.stiffness_Pa},
-            {"continuum_Pa", c.stiffness_Pa},
-            {"relative_error", rel(c.stiffness_Pa, u.stiffness_Pa)},
+            {"continuum_Pa", c},
+            {"relative_error", rel(c, u.stiffness_Pa)},
+            {"plane_wave_law", {{"continuum_Pa", c0}, {"relative_error", rel(c0, u.stiffness_Pa)}}},
             {"grip_height_m", u.grip_height_m},
             {"width_m", u.width_m},
             {"n_bottom", u.n_bottom},
             {"n_top", u.n_top},
-            {"law_E_Pa", E},
-            {"law_plane_strain_E_prime_Pa", E / (1 - nu * nu)},
-            {"law_uniaxial_strain_M_Pa", E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))},
             {"method", "DEM: one linear solve of the bonded network (bottom grip fixed, top grip displaced, no "
                        "rotation); continuum: grip loading of the block between the grips' mean heights"}};
-  std::fprintf(stderr, "  stiffness: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%); H = %.2f mm, %zu + %zu grip disks\n",
-               u.stiffness_Pa, c.stiffness_Pa, 100 * rel(c.stiffness_Pa, u.stiffness_Pa), u.grip_height_m * 1e3,
+  j.update(moduli(law));
+  j["plane_wave_law"].update(moduli(plane_law));
+  std::fprintf(stderr,
+               "  stiffness: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%; plane-wave law %.4g Pa, %+.1f %%); H = %.2f mm, "
+               "%zu + %zu grip disks\n",
+               u.stiffness_Pa, c, 100 * rel(c, u.stiffness_Pa), c0, 100 * rel(c0, u.stiffness_Pa), u.grip_height_m * 1e3,
                u.n_bottom, u.n_top);
   return j;
 }
@@ -340,22 +399,36 @@ json run_compare(const CompareOptions& opt) {
   const double drive_s = dem::load_scene(scene).drives.at(0).until_s;
   json j;
 
-  std::fprintf(stderr, "[compare 1/6] E, nu from the paper's wave sample, %d packings\n", opt.seeds);
-  WaveFit wf = fit_wave_law(scene, opt.out, opt.seeds);
+  std::fprintf(stderr, "[compare 1/6] E, nu from the paper's wave sample, %d packings, through the continuum\n", opt.seeds);
+  WaveFit wf = fit_wave_law(scene, opt.out, opt.seeds, drive_s);
   const continuum::Law wave_law = continuum::read_law(wf.law_path);
+  const continuum::Law plane_law = continuum::read_law(wf.plane_law_path);
   j["laws"]["wave"] = calibrate::law_to_json(wf.law);
   j["laws"]["wave"]["file"] = "law_wave.json";
+  j["laws"]["wave_plane"] = calibrate::law_to_json(wf.plane_law);
+  j["laws"]["wave_plane"]["file"] = "law_wave_plane.json";
   j["packings"] = wf.packings;
+  // The fit's own check (fitted, not a prediction): the continuum on the seeds' mean block
+  // against the DEM's mean readings.
+  j["wave_fit"] = {{"dem", speeds_json(wf.fit.c_l_m_s.value, wf.fit.c_s_m_s.value)},
+                   {"dem_sigma_of_mean", speeds_json(wf.fit.c_l_m_s.sigma.value_or(NAN), wf.fit.c_s_m_s.sigma.value_or(NAN))},
+                   {"continuum", speeds_json(wf.fit.continuum_at_fit.c_l_m_s, wf.fit.continuum_at_fit.c_s_m_s)},
+                   {"continuum_plane_wave_law", speeds_json(wf.fit.continuum_at_start.c_l_m_s, wf.fit.continuum_at_start.c_s_m_s)},
+                   {"law_plane_wave_speeds", speeds_json(wf.fit.plane_wave_at_fit.c_l_m_s, wf.fit.plane_wave_at_fit.c_s_m_s)},
+                   {"relative_error", {{"c_l", rel(wf.fit.continuum_at_fit.c_l_m_s, wf.fit.c_l_m_s.value)},
+                                       {"c_s", rel(wf.fit.continuum_at_fit.c_s_m_s, wf.fit.c_s_m_s.value)}}},
+                   {"continuum_runs", wf.fit.continuum_runs},
+                   {"wall_s", wf.fit.wall_s}};
 
-  std::fprintf(stderr, "[compare 2/6] the same wave test on the continuum, region by region\n");
-  j["wave"] = compare_wave(wave_law, wf.seed1, drive_s, opt.out, "", "same sample (seed 1)");
+  std::fprintf(stderr, "[compare 2/6] the same wave test on the continuum, region by region (fitted)\n");
+  j["wave"] = compare_wave(wave_law, plane_law, wf.seed1, drive_s, opt.out, "", "same sample (seed 1)");
 
   std::fprintf(stderr, "[compare 3/6] unseen: a twice-as-tall sample (540 disks, same box)\n");
   const dem::WaveLabResult tall = dem::run_wave_lab(dem::load_scene(scene, {"sample.deposit.count=540"}));
-  j["wave_tall"] = compare_wave(wave_law, tall, drive_s, opt.out, "tall_", "twice as tall");
+  j["wave_tall"] = compare_wave(wave_law, plane_law, tall, drive_s, opt.out, "tall_", "twice as tall");
 
   std::fprintf(stderr, "[compare 4/6] unseen: quasi-static uniaxial stiffness of the wave sample\n");
-  j["static_stiffness"] = compare_static(wave_law, wf.seed1);
+  j["static_stiffness"] = compare_static(wave_law, plane_law, wf.seed1);
 
   std::fprintf(stderr, "[compare 5/6] the square array: orthotropic law; K_Ic, a0 from the large sample only\n");
   const LatticeLaw L = lattice_law();
@@ -408,6 +481,12 @@ json run_compare(const CompareOptions& opt) {
       {"static_stiffness", j["static_stiffness"]["relative_error"]},
       {"paper_flat_N_ge_6_max_abs", max_abs_error(paper_rows, 6)},
       {"targets", {{"wave", 0.03}, {"static_stiffness", 0.05}, {"paper_flat_N_ge_6", 0.10}}}};
+  j["agreement_plane_wave_law"] = {
+      {"wave_c_l", j["wave"]["plane_wave_law"]["relative_error"]["c_l"]},
+      {"wave_c_s", j["wave"]["plane_wave_law"]["relative_error"]["c_s"]},
+      {"wave_tall_c_l", j["wave_tall"]["plane_wave_law"]["relative_error"]["c_l"]},
+      {"wave_tall_c_s", j["wave_tall"]["plane_wave_law"]["relative_error"]["c_s"]},
+      {"static_stiffness", j["static_stiffness"]["plane_wave_law"]["relative_error"]}};
   j["wall_s"] = seconds_since(t0);
   calibrate::write_file_atomic(opt.out + "/compare.json", j.dump(2) + "\n");
   calibrate::write_file_atomic(opt.out + "/report.md", compare_report(j));
@@ -428,29 +507,59 @@ std::string compare_report(const json& j) {
   };
   std::string r = "# DEM against continuum (granlab compare)\n\n";
   const json& lw = j["laws"]["wave"];
+  const json& lp = j["laws"]["wave_plane"];
   r += "Laws: `law_wave.json` (E = " + num(lw.value("E_Pa", NAN), "%.4g") + " Pa, nu = " + num(lw.value("nu", NAN), "%.4f") +
-       ", from " + std::to_string(j["packings"].size()) +
-       " packings of the paper's wave sample, physical arrival speeds) and `law_lattice.json` (square array: "
-       "C11 = C22 = " + num(j["lattice_checks"]["analytic"]["C22_Pa"].get<double>(), "%.4g") + " Pa, C66 = " +
-       num(j["lattice_checks"]["analytic"]["C66_Pa"].get<double>(), "%.4g") + " Pa, C12 = 0; K_Ic = " +
+       ", fitted through the continuum: the E, nu with which the continuum, on the DEM sample's block, in the same wave "
+       "test and read by the same arrival estimator, gives the mean DEM speeds of " + std::to_string(j["packings"].size()) +
+       " packings), beside `law_wave_plane.json` (E = " + num(lp.value("E_Pa", NAN), "%.4g") + " Pa, nu = " +
+       num(lp.value("nu", NAN), "%.4f") + ": the same speeds taken as plane-wave speeds, Eqs. 2-3, as before issue 6); "
+       "and `law_lattice.json` (square array: C11 = C22 = " + num(j["lattice_checks"]["analytic"]["C22_Pa"].get<double>(), "%.4g") +
+       " Pa, C66 = " + num(j["lattice_checks"]["analytic"]["C66_Pa"].get<double>(), "%.4g") + " Pa, C12 = 0; K_Ic = " +
        num(j["laws"]["lattice"].value("K_Ic_Pa_sqrt_m", NAN), "%.4g") + " Pa sqrt(m), a0 = " +
-       num(1e3 * j["laws"]["lattice"].value("a0_m", NAN), "%.3g") + " mm from the large sample only).\n\n";
-  r += "## Wave tests (physical speeds: arrival-time regression; spectrum 4L/T beside)\n\n"
-       "| test | DEM c_l | continuum c_l | err | DEM c_s | continuum c_s | err | DEM c_l, c_s spectrum | continuum spectrum |\n"
-       "|---|---|---|---|---|---|---|---|---|\n";
+       num(1e3 * j["laws"]["lattice"].value("a0_m", NAN), "%.3g") + " mm from the large sample only).\n\n"
+       "Speeds are physical: the arrival-time regression over the six regions, of the front moving with the drive "
+       "(the shared estimator takes the first excursion of either sign, and in the S test the top region's first "
+       "excursion can be a P precursor moving against the drive; its readings are in compare.json under "
+       "`*_shared_estimator`).\n\n";
+  const json& wf = j["wave_fit"];
+  r += "## Wave tests\n\n"
+       "| test | what | DEM c_l | continuum c_l | err | plane-wave law err | DEM c_s | continuum c_s | err | plane-wave law err |\n"
+       "|---|---|---|---|---|---|---|---|---|---|\n";
+  r += "| seeds' mean, their mean block | fitted | " + num(wf["dem"]["c_l_m_s"]) + " | " + num(wf["continuum"]["c_l_m_s"]) + " | " +
+       pct(wf["relative_error"]["c_l"]) + " | " +
+       pct(wf["continuum_plane_wave_law"]["c_l_m_s"].get<double>() / wf["dem"]["c_l_m_s"].get<double>() - 1) + " | " +
+       num(wf["dem"]["c_s_m_s"]) + " | " + num(wf["continuum"]["c_s_m_s"]) + " | " + pct(wf["relative_error"]["c_s"]) + " | " +
+       pct(wf["continuum_plane_wave_law"]["c_s_m_s"].get<double>() / wf["dem"]["c_s_m_s"].get<double>() - 1) + " |\n";
   for (const char* k : {"wave", "wave_tall"}) {
     const json& w = j[k];
-    r += std::string("| ") + (std::string(k) == "wave" ? "same sample (fitted)" : "twice as tall (unseen)") + " | " +
-         num(w["dem"]["c_l_m_s"]) + " | " + num(w["continuum"]["c_l_m_s"]) + " | " + pct(w["relative_error"]["c_l"]) +
-         " | " + num(w["dem"]["c_s_m_s"]) + " | " + num(w["continuum"]["c_s_m_s"]) + " | " + pct(w["relative_error"]["c_s"]) +
-         " | " + num(w["dem_spectrum"]["c_l_m_s"]) + ", " + num(w["dem_spectrum"]["c_s_m_s"]) + " | " +
-         num(w["continuum_spectrum"]["c_l_m_s"]) + ", " + num(w["continuum_spectrum"]["c_s_m_s"]) + " |\n";
+    const bool same = std::string(k) == "wave";
+    r += std::string("| ") + (same ? "seed 1, its own block" : "twice as tall (540 disks)") + " | " +
+         (same ? "fitted (one of the seeds)" : "predicted") + " | " + num(w["dem"]["c_l_m_s"]) + " | " +
+         num(w["continuum"]["c_l_m_s"]) + " | " + pct(w["relative_error"]["c_l"]) + " | " +
+         pct(w["plane_wave_law"]["relative_error"]["c_l"]) + " | " + num(w["dem"]["c_s_m_s"]) + " | " +
+         num(w["continuum"]["c_s_m_s"]) + " | " + pct(w["relative_error"]["c_s"]) + " | " +
+         pct(w["plane_wave_law"]["relative_error"]["c_s"]) + " |\n";
   }
+  double sd_l = 0, sd_s = 0, m_l = 0, m_s = 0;
+  const std::size_t np = j["packings"].size();
+  for (const auto& p : j["packings"]) m_l += p["c_l_m_s"].get<double>() / np, m_s += p["c_s_m_s"].get<double>() / np;
+  for (const auto& p : j["packings"])
+    sd_l += std::pow(p["c_l_m_s"].get<double>() - m_l, 2), sd_s += std::pow(p["c_s_m_s"].get<double>() - m_s, 2);
+  if (np > 1) sd_l = std::sqrt(sd_l / (np - 1)) / m_l, sd_s = std::sqrt(sd_s / (np - 1)) / m_s;
+  r += "\nThe seed-to-seed spread of the DEM readings (sample standard deviation, " + std::to_string(np) +
+       " packings) is " + num(100 * sd_l, "%.1f") + " % on c_l and " + num(100 * sd_s, "%.1f") +
+       " % on c_s: a single sample (seed 1, or the tall sample) differs from the law's mean by about that much. The fitted "
+       "law's own plane-wave speeds are c_l = " + num(wf["law_plane_wave_speeds"]["c_l_m_s"]) + ", c_s = " +
+       num(wf["law_plane_wave_speeds"]["c_s_m_s"]) + " m/s. Spectrum (4L/T) beside, DEM / continuum: same sample c_l " +
+       num(j["wave"]["dem_spectrum"]["c_l_m_s"]) + " / " + num(j["wave"]["continuum_spectrum"]["c_l_m_s"]) + ", c_s " +
+       num(j["wave"]["dem_spectrum"]["c_s_m_s"]) + " / " + num(j["wave"]["continuum_spectrum"]["c_s_m_s"]) + ".\n";
   r += "\nRegion histories: `overlay_p.png`, `overlay_s.png` (same sample), `overlay_tall_p.png`, `overlay_tall_s.png`.\n\n";
   const json& st = j["static_stiffness"];
-  r += "## Quasi-static uniaxial stiffness of the wave sample (unseen)\n\nDEM " + num(st["dem_Pa"], "%.4g") +
-       " Pa, continuum " + num(st["continuum_Pa"], "%.4g") + " Pa (" + pct(st["relative_error"]) + "); grips " +
-       num(1e3 * st["grip_height_m"].get<double>(), "%.2f") + " mm apart. For reference the law's E = " +
+  r += "## Quasi-static uniaxial stiffness of the wave sample (predicted)\n\nDEM " + num(st["dem_Pa"], "%.4g") +
+       " Pa; continuum " + num(st["continuum_Pa"], "%.4g") + " Pa (" + pct(st["relative_error"]) + ") with the law fitted "
+       "through the continuum, " + num(st["plane_wave_law"]["continuum_Pa"], "%.4g") + " Pa (" +
+       pct(st["plane_wave_law"]["relative_error"]) + ") with the plane-wave law; grips " +
+       num(1e3 * st["grip_height_m"].get<double>(), "%.2f") + " mm apart. For reference the fitted law's E = " +
        num(st["law_E_Pa"], "%.4g") + ", E/(1-nu^2) = " + num(st["law_plane_strain_E_prime_Pa"], "%.4g") +
        ", uniaxial-strain modulus = " + num(st["law_uniaxial_strain_M_Pa"], "%.4g") + " Pa.\n\n";
   const json& lc = j["lattice_checks"];
@@ -468,9 +577,12 @@ std::string compare_report(const json& j) {
          " |\n";
   const json& ag = j["agreement"];
   r += "\nPlots: `strength_paper.png`, `strength_large.png`.\n\n## Against the targets\n\n"
-       "- wave speeds within 3 %: same sample c_l " + pct(ag["wave_c_l"]) + ", c_s " + pct(ag["wave_c_s"]) +
-       "; twice as tall c_l " + pct(ag["wave_tall_c_l"]) + ", c_s " + pct(ag["wave_tall_c_s"]) + "\n"
-       "- static stiffness within 5 %: " + pct(ag["static_stiffness"]) + "\n"
+       "- wave speeds within 3 %: same sample (fitted) c_l " + pct(ag["wave_c_l"]) + ", c_s " + pct(ag["wave_c_s"]) +
+       "; twice as tall (predicted) c_l " + pct(ag["wave_tall_c_l"]) + ", c_s " + pct(ag["wave_tall_c_s"]) +
+       " (plane-wave law: " + pct(j["agreement_plane_wave_law"]["wave_tall_c_l"]) + ", " +
+       pct(j["agreement_plane_wave_law"]["wave_tall_c_s"]) + ")\n"
+       "- static stiffness within 5 % (predicted): " + pct(ag["static_stiffness"]) + " (plane-wave law: " +
+       pct(j["agreement_plane_wave_law"]["static_stiffness"]) + ")\n"
        "- 8 x 59 strength within 10 % for N >= 6: largest |error| " + num(100 * ag["paper_flat_N_ge_6_max_abs"].get<double>(), "%.1f") +
        " %\n\nWall time " + num(j["wall_s"], "%.1f") + " s.\n";
   return r;

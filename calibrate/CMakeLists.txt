@@ -1,8 +1,11 @@
 # granlab_calibrate: Ceres fits of the DEM results into constitutive constants, and the law file.
+# The through-the-continuum elastic fit runs the continuum (granlab_continuum, which knows
+# nothing of calibrate) and reads it with the shared estimators (granlab_analysis).
 # SHA-256 for the provenance comes from OpenSSL's libcrypto (libssl-dev; libhdf5-dev depends on it).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_library(granlab_calibrate
+  continuum_fit.cc
   csv.cc
   elastic.cc
   griffith.cc
@@ -15,5 +18,5 @@ add_library(granlab_calibrate
   study.cc)
 target_include_directories(granlab_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_calibrate
-  PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_dem
+  PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_dem granlab_continuum granlab_analysis
   PRIVATE OpenSSL::Crypto NLopt::nlopt hdf5::hdf5 tomlplusplus::tomlplusplus)

@@ -85,6 +85,7 @@ WaveRun run_wave(const Law& law, const Scene& s) {
   w.record.drive_end_s = s.drive_duration_s;
   std::vector<double> heights, times;
   const double sign = drive.value_m_s > 0 ? 1.0 : -1.0;
+  w.record.drive_sign = sign;
   for (int b = 0; b < s.region_count; ++b) {
     w.record.region_height_m.push_back(bands[b].height_m);
     w.record.velocity.push_back(h.region[b]);

@@ -42,7 +42,8 @@ WaveTest run_one(const World& sample, const Scene& sc, int component, const Stab
   for (double h : o.region_probe.region_height_m) rec.region_height_m.push_back(h - (base_y - 0.0));
   rec.velocity = t.run.region_velocity;
   // The record keeps the sign of the motion (a P drive moves down), as the continuum's
-  // does, so that the two overlay; the estimators do not depend on the sign.
+  // does, so that the two overlay; the arrival reads the front moving with the drive.
+  rec.drive_sign = component == 0 ? 1.0 : -1.0;
   t.speeds = analysis::estimate_wave_speeds(rec);
   const auto& sh = t.run.ledger.shadow;
   double ref = 0, dev = 0;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -302,4 +303,33 @@ TEST(WaveEstimatorsEdges, DeadRegionIsSkippedAndDriveBeyondRecordInvalidatesRing
 }
 
 }  // namespace
+// A region whose first excursion opposes the drive (a P precursor in an S test): without a
+// drive sign the arrival estimator takes it for the front when it exceeds the onset
+// fraction; with the sign it takes the front moving with the drive. Fronts are ramps reaching 1 at t = h / c.
+TEST(WaveEstimators, DriveSignArrivalSkipsAnOpposingPrecursor) {
+  const double c = 2000.0, L = 0.03, dt = 1e-8;
+  analysis::WaveRecord rec;
+  rec.dt_s = dt;
+  rec.length_m = L;
+  rec.drive_end_s = 2e-6;
+  const int n = 4000;
+  for (int r = 0; r < 6; ++r) {
+    const double h = L * (r + 0.5) / 6, t_front = h / c;
+    rec.region_height_m.push_back(h);
+    std::vector<double> v(n);
+    for (int k = 0; k < n; ++k) {
+      const double t = k * dt;
+      v[k] = std::clamp((t - t_front) / 1e-6 + 0.5, 0.0, 1.0);  // half height at t = h / c
+      if (r == 5 && t > 0.5 * t_front && t < t_front - 1e-6) v[k] = -0.3;  // a precursor of 0.3
+    }
+    rec.velocity.push_back(v);
+  }
+  const analysis::WaveSpeeds shared = analysis::estimate_wave_speeds(rec);
+  rec.drive_sign = +1.0;
+  const analysis::WaveSpeeds drive = analysis::estimate_wave_speeds(rec);
+  EXPECT_NEAR(drive.arrival_m_s / c, 1.0, 0.01) << drive.arrival_m_s;
+  EXPECT_GT(shared.arrival_m_s / c, 1.05) << shared.arrival_m_s;
+  EXPECT_DOUBLE_EQ(drive.spectrum_m_s, shared.spectrum_m_s);
+}
+
 }  // namespace granlab::analysis

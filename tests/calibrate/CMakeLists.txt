@@ -1,6 +1,7 @@
 # tests for calibrate
 include(GoogleTest)
 add_executable(test_calibrate
+  continuum_fit_test.cc
   csv_test.cc
   elastic_test.cc
   griffith_test.cc

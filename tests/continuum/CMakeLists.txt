@@ -7,8 +7,10 @@ add_executable(test_continuum
   scene_test.cc
   modal_wave_test.cc
   stability_test.cc
-  bench_test.cc)
-target_link_libraries(test_continuum PRIVATE granlab_continuum GTest::gtest_main)
+  bench_test.cc
+  wave_reading_test.cc)
+# granlab_analysis: the shared wave-speed estimators read the continuum's records.
+target_link_libraries(test_continuum PRIVATE granlab_continuum granlab_analysis GTest::gtest_main)
 # The command-line test runs the granlab binary (exit codes, cli.md).
 target_compile_definitions(test_continuum PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_continuum granlab)

@@ -1,0 +1,296 @@
+#include "calibrate/continuum_fit.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include <ceres/ceres.h>
+#include <Eigen/Dense>
+
+#include "calibrate/continuum_wave_residual.h"
+#include "continuum/elastic_operator.h"
+#include "continuum/experiments.h"
+#include "continuum/material.h"
+#include "continuum/mesh.h"
+#include "dem/errors.h"
+
+namespace granlab::calibrate {
+
+using nlohmann::json;
+
+const char* to_string(FrontSign f) { return f == FrontSign::kDrive ? "drive" : "estimator"; }
+
+namespace {
+
+std::string kv(const std::string& key, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string t = buf;
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // a TOML float
+  return key + "=" + t;
+}
+
+continuum::Law law_of(const IsotropicConstants& k, double rho_kg_m3) {
+  continuum::Law law;
+  law.E_Pa = k.E_over_rho_m2_s2 * rho_kg_m3;
+  law.nu = k.nu;
+  law.rho_bulk_kg_m3 = rho_kg_m3;
+  return law;
+}
+
+std::string num(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+// Covariance of the mean readings from the plane-wave fit's weights (fit_elastic): the
+// errors of the mean and, with "sample_covariance", the rows' correlation.
+Eigen::Matrix2d mean_covariance(const ElasticFit& f) {
+  const double sl = f.c_l_m_s.sigma.value_or(0.0), ss = f.c_s_m_s.sigma.value_or(0.0);
+  Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+  S(0, 0) = sl * sl;
+  S(1, 1) = ss * ss;
+  if (f.weights == "sample_covariance" && f.speed_correlation) S(0, 1) = S(1, 0) = *f.speed_correlation * sl * ss;
+  return S;
+}
+
+}  // namespace
+
+ContinuumWaveSetup wave_setup(const std::string& wave_scene_path, const BlockSpec& b, FrontSign front) {
+  if (!(b.width_m > 0 && b.height_m > 0 && b.element_m > 0 && b.drive_s > 0 && b.duration_s > b.drive_s))
+    throw InputError("continuum fit: block " + num(b.width_m) + " x " + num(b.height_m) + " m, element " +
+                     num(b.element_m) + " m, drive " + num(b.drive_s) + " s, record " + num(b.duration_s) +
+                     " s; allowed: all positive, the record longer than the drive");
+  // ny a multiple of the band count: every band boundary on a row of nodes, so each band's
+  // nodes sit at the same offset from its nominal centre (a non-integer number of rows per band
+  // moves the band centres by up to half a row, about 1 % on the speed at 0.5 mm).
+  const int bands = continuum::read_scene(wave_scene_path).region_count;
+  const int nx = std::max(4, int(std::lround(b.width_m / b.element_m)));
+  const int ny = bands * std::max(2, int(std::lround(b.height_m / (b.element_m * bands))));
+  std::vector<std::string> ov = {kv("geometry.width_m", b.width_m), kv("geometry.height_m", b.height_m),
+                                 "geometry.nx=" + std::to_string(nx), "geometry.ny=" + std::to_string(ny),
+                                 kv("drive.duration_s", b.drive_s), kv("time.duration_s", b.duration_s),
+                                 "time.sample_every=1"};
+  ContinuumWaveSetup s;
+  s.p = continuum::read_scene(wave_scene_path, ov);
+  ov.push_back("experiment.kind=wave_s");
+  s.s = continuum::read_scene(wave_scene_path, ov);
+  s.front = front;
+  return s;
+}
+
+analysis::WaveSpeeds read_record(const analysis::WaveRecord& record, double drive_sign, FrontSign front,
+                                 const analysis::EstimatorOptions& options) {
+  analysis::WaveRecord r = record;
+  r.drive_sign = front == FrontSign::kDrive ? drive_sign : 0.0;
+  return analysis::estimate_wave_speeds(r, options);
+}
+
+double wave_stable_step(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup) {
+  const continuum::Scene& s = setup.p;
+  const continuum::Mesh mesh = continuum::block_under_outline(s.width_m, s.top_outline_m, s.nx, s.ny, s.pattern);
+  return continuum::ElasticOperator(mesh, law_of(k, rho).material(s.plane)).stable_step();
+}
+
+ContinuumReading continuum_reading(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup,
+                                   double dt_s) {
+  const continuum::Law law = law_of(k, rho);
+  continuum::Scene p = setup.p, s = setup.s;
+  ContinuumReading r;
+  const double stable = wave_stable_step(k, rho, setup);
+  r.dt_fraction = dt_s > 0 ? dt_s / stable : p.dt_fraction;
+  p.dt_fraction = s.dt_fraction = r.dt_fraction;
+  const continuum::WaveRun wp = continuum::run_wave(law, p);
+  const continuum::WaveRun ws = continuum::run_wave(law, s);
+  r.dt_s = wp.dt_s;
+  r.p = read_record(wp.record, -1.0, setup.front, setup.estimator);
+  r.s = read_record(ws.record, +1.0, setup.front, setup.estimator);
+  r.p_shared = read_record(wp.record, -1.0, FrontSign::kEstimator, setup.estimator);
+  r.s_shared = read_record(ws.record, +1.0, FrontSign::kEstimator, setup.estimator);
+  r.arrival = {r.p.arrival_m_s, r.s.arrival_m_s};
+  r.plane_wave = {wp.expected_m_s, ws.expected_m_s};
+  r.p_record = wp.record;
+  r.s_record = ws.record;
+  return r;
+}
+
+ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurement>& rows,
+                                                  const ContinuumWaveSetup& setup,
+                                                  const ContinuumFitOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ContinuumElasticFit fit;
+  fit.reading = std::string("physical speeds through the continuum: E, nu such that the continuum, on the DEM "
+                            "sample's block (") +
+                num(setup.p.width_m) + " x " + num(setup.p.height_m) + " m, " + std::to_string(setup.p.nx) + " x " +
+                std::to_string(setup.p.ny) + " cells), in the same wave test, read by the same arrival estimator (" +
+                (setup.front == FrontSign::kDrive ? "front moving with the drive" : "shared estimator unchanged") +
+                "), gives the DEM's mean arrival speeds";
+  fit.plane_wave = fit_elastic(rows, options.elastic);
+  const ElasticFit& pw = fit.plane_wave;
+  FitSummary& fs = fit.summary;
+  fit.rho_bulk_kg_m3 = pw.rho_bulk_kg_m3;
+  fit.c_l_m_s = pw.c_l_m_s;
+  fit.c_s_m_s = pw.c_s_m_s;
+  if (!pw.nu || !pw.E_over_rho_m2_s2) {
+    fs.diagnostics = pw.summary.diagnostics;
+    fs.diagnostics.push_back("elastic_continuum: the plane-wave fit determines no start; nothing is determined");
+    return fit;
+  }
+  const double rho = pw.rho_bulk_kg_m3.value;
+  const IsotropicConstants start{pw.nu->value, pw.E_over_rho_m2_s2->value};
+  const double ref = start.E_over_rho_m2_s2;
+
+  // One fixed step for every run: the scenes' fraction of the start law's stable step.
+  fit.dt_s = options.dt_s > 0 ? options.dt_s : setup.p.dt_fraction * wave_stable_step(start, rho, setup);
+
+  // The continuum as a function of (nu, E/rho), remembered: Ceres asks for the same points
+  // again (the Jacobian at the solution, then the covariance).
+  auto cache = std::make_shared<std::map<std::pair<double, double>, std::optional<WaveSpeeds>>>();
+  int* runs = &fit.continuum_runs;
+  const double dt = fit.dt_s, max_fraction = options.max_dt_fraction;
+  ContinuumSpeedModel model = [cache, runs, rho, dt, max_fraction, &setup](const IsotropicConstants& k)
+      -> std::optional<WaveSpeeds> {
+    const auto key = std::make_pair(k.nu, k.E_over_rho_m2_s2);
+    if (auto it = cache->find(key); it != cache->end()) return it->second;
+    std::optional<WaveSpeeds> out;
+    if (k.nu > -1.0 && k.nu < 0.5 && k.E_over_rho_m2_s2 > 0.0 && dt <= max_fraction * wave_stable_step(k, rho, setup)) {
+      try {
+        const ContinuumReading r = continuum_reading(k, rho, setup, dt);
+        *runs += 2;
+        if (std::isfinite(r.arrival.c_l_m_s) && std::isfinite(r.arrival.c_s_m_s)) out = r.arrival;
+      } catch (const UnstableError&) {
+        *runs += 2;
+      }
+    }
+    (*cache)[key] = out;
+    return out;
+  };
+  const std::optional<WaveSpeeds> at_start = model(start);
+  if (!at_start) {
+    fs.diagnostics.push_back("elastic_continuum: the continuum gives no arrival speeds with the start law; nothing is determined");
+    return fit;
+  }
+  fit.continuum_at_start = *at_start;
+
+  const Eigen::Matrix2d Sigma = mean_covariance(pw);
+  const Eigen::Matrix2d S = Eigen::Matrix2d(Sigma.llt().matrixL()).inverse();
+  double nu = start.nu, x = 1.0;
+  ceres::Problem problem;
+  ceres::NumericDiffOptions nd;
+  nd.relative_step_size = options.relative_step;
+  problem.AddResidualBlock(new ceres::NumericDiffCostFunction<ContinuumWaveResidual, ceres::CENTRAL, 2, 1, 1>(
+                               new ContinuumWaveResidual(model, {pw.c_l_m_s.value, pw.c_s_m_s.value}, S, ref),
+                               ceres::TAKE_OWNERSHIP, 2, nd),
+                           nullptr, &nu, &x);
+  problem.SetParameterLowerBound(&nu, 0, -1.0 + 1e-9);
+  problem.SetParameterUpperBound(&nu, 0, 0.5 - 1e-9);
+  problem.SetParameterLowerBound(&x, 0, 1e-6);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = options.function_tolerance;
+  so.parameter_tolerance = 1e-8;
+  so.logging_type = ceres::SILENT;
+  struct StopAtTarget : ceres::IterationCallback {
+    double target;
+    explicit StopAtTarget(double t) : target(t) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+      return 2.0 * it.cost < target ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+    }
+  } stop(options.chi2_target);
+  so.callbacks.push_back(&stop);
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  fs.diagnostics = pw.summary.diagnostics;
+  fs.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
+  fs.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  fs.n_residuals = 2;
+  fs.n_parameters = 2;
+  fs.chi2 = 2.0 * summary.final_cost;
+  fs.sigma_basis = "weights from the DEM's spread over rows (" + pw.weights +
+                   "), errors of the mean, no chi^2 rescaling; E adds the error of the mean rho_bulk";
+  if (!fs.converged) fs.diagnostics.push_back("elastic_continuum: the solver did not converge (" + summary.message + ")");
+  if (!summary.IsSolutionUsable()) {
+    fs.diagnostics.push_back("elastic_continuum: no usable solution; nothing is determined");
+    return fit;
+  }
+  // Standard errors: C = (J^T J)^-1 of the whitened residuals at the solution (DENSE_SVD).
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  ceres::Covariance covariance(co);
+  std::vector<std::pair<const double*, const double*>> pairs = {{&nu, &nu}, {&x, &x}};
+  std::optional<double> s_nu, s_x;
+  if (covariance.Compute(pairs, &problem)) {
+    double c = 0;
+    covariance.GetCovarianceBlock(&nu, &nu, &c);
+    s_nu = std::sqrt(std::max(0.0, c));
+    covariance.GetCovarianceBlock(&x, &x, &c);
+    s_x = std::sqrt(std::max(0.0, c));
+    fs.rank = 2;
+  } else {
+    fs.diagnostics.push_back("elastic_continuum: ceres::Covariance failed (rank-deficient Jacobian); no standard errors");
+  }
+  fit.nu = Estimate{nu, s_nu};
+  fit.E_over_rho_m2_s2 = Estimate{x * ref, std::nullopt};
+  if (s_x) fit.E_over_rho_m2_s2->sigma = *s_x * ref;
+  fit.E_Pa = Estimate{x * ref * rho, std::nullopt};
+  if (fit.E_over_rho_m2_s2->sigma) {
+    const double a = rho * *fit.E_over_rho_m2_s2->sigma, b = x * ref * pw.rho_bulk_kg_m3.sigma.value_or(0.0);
+    fit.E_Pa->sigma = std::sqrt(a * a + b * b);
+  }
+  const IsotropicConstants solution{nu, x * ref};
+  if (const auto c = model(solution)) fit.continuum_at_fit = *c;
+  fit.plane_wave_at_fit = speeds_from_isotropic(solution);
+  fit.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return fit;
+}
+
+json fit_to_json(const ContinuumElasticFit& f) {
+  auto est = [](const std::optional<Estimate>& e) -> json {
+    if (!e) return nullptr;
+    json j = {{"value", e->value}};
+    if (e->sigma) j["sigma"] = *e->sigma;
+    return j;
+  };
+  auto speeds = [](const WaveSpeeds& c) { return json{{"c_l_m_s", c.c_l_m_s}, {"c_s_m_s", c.c_s_m_s}}; };
+  json summary = {{"converged", f.summary.converged}, {"iterations", f.summary.iterations},
+                  {"n_residuals", f.summary.n_residuals}, {"n_parameters", f.summary.n_parameters},
+                  {"rank", f.summary.rank},           {"chi2", f.summary.chi2},
+                  {"sigma_basis", f.summary.sigma_basis}, {"diagnostics", f.summary.diagnostics}};
+  return {{"model", "isotropic plane strain, through the continuum (calibrate/continuum_fit.h)"},
+          {"convention", f.reading},
+          {"nu", est(f.nu)},
+          {"E_over_rho_m2_s2", est(f.E_over_rho_m2_s2)},
+          {"E_Pa", est(f.E_Pa)},
+          {"rho_bulk_kg_m3", est(f.rho_bulk_kg_m3)},
+          {"dem_c_l_m_s", est(f.c_l_m_s)},
+          {"dem_c_s_m_s", est(f.c_s_m_s)},
+          {"continuum_at_start", speeds(f.continuum_at_start)},
+          {"continuum_at_fit", speeds(f.continuum_at_fit)},
+          {"plane_wave_at_fit", speeds(f.plane_wave_at_fit)},
+          {"start", {{"nu", est(f.plane_wave.nu)}, {"E_Pa", est(f.plane_wave.E_Pa)},
+                     {"what", "the plane-wave fit (Eqs. 2-3 on the same rows)"}}},
+          {"dt_s", f.dt_s},
+          {"continuum_runs", f.continuum_runs},
+          {"wall_s", f.wall_s},
+          {"summary", summary}};
+}
+
+Law law_from_fit(const ContinuumElasticFit& fit, Provenance provenance) {
+  Law law;
+  law.E_Pa = fit.E_Pa;
+  law.nu = fit.nu;
+  law.rho_bulk_kg_m3 = fit.rho_bulk_kg_m3;
+  law.diagnostics = fit.summary.diagnostics;
+  law.diagnostics.push_back("E_Pa, nu: " + fit.reading);
+  law.provenance = std::move(provenance);
+  law.provenance.fits["elastic_continuum"] = fit_to_json(fit);
+  return law;
+}
+
+}  // namespace granlab::calibrate
