@@ -131,6 +131,10 @@ void print_model(const cal::StrengthLawFit& m) {
     print_estimate("m", m.m, "");
   }
   if (m.model == "griffith" || m.model == "power_a0") print_estimate("a0", m.a0_m, "m");
+  if (m.model == "point_stress") {
+    print_estimate("C", m.C_Pa, "Pa");
+    print_estimate("r", m.r_m, "m");
+  }
   print_diagnostics(m.summary.diagnostics);
 }
 
@@ -152,7 +156,7 @@ void run_griffith(const std::string& file, const GriffithArgs& g, const Output& 
                fit.finite_width ? "Feddersen width correction" : "no width correction",
                g.loss.c_str());
   print_ignored(data.ignored_columns);
-  for (const auto* m : {&fit.griffith, &fit.griffith_pure, &fit.power, &fit.power_a0}) print_model(*m);
+  for (const auto* m : {&fit.griffith, &fit.griffith_pure, &fit.power, &fit.power_a0, &fit.point_stress}) print_model(*m);
   if (fit.regime)
     std::fprintf(stderr,
                  " Griffith regime: pure law within %s %% from a = %s m (%d points, K_Ic %s Pa m^0.5 "

@@ -341,6 +341,24 @@ double continuum_strength(const continuum::Law& law, const dem::GriffithSpec& sp
   return r.strength_Pa ? *r.strength_Pa : NAN;
 }
 
+// The point-stress (tip-bond) prediction: the continuum's opening stress a distance r ahead
+// of the tip of the crack as cut (half-length a), per unit applied stress, against the
+// critical stress C fitted with r on the large sample (calibrate point_stress):
+// sigma_c = C / (sigma_yy(a + r) / sigma). `per_spacing` must put r 10 or more elements
+// from the tip (continuum/fracture.h).
+double continuum_point_strength(const continuum::Law& law, const dem::GriffithSpec& spec, double a, double r,
+                                double C, int per_spacing) {
+  const double s = dem::spacing_m(spec);
+  const std::vector<std::string> ov = {kv("geometry.width_m", dem::width_m(spec)),
+                                       kv("geometry.height_m", (spec.rows - 1) * s),
+                                       kv("geometry.nx", spec.columns * per_spacing),
+                                       kv("geometry.ny", (spec.rows - 1) * per_spacing),
+                                       kv("crack.half_length_m", a), kv("crack.point_stress_m", r)};
+  const continuum::StaticRun run =
+      continuum::run_static(law, continuum::read_scene(data_path("continuum/griffith_paper.toml"), ov));
+  return run.point_stress_Pa ? C * run.applied_stress_Pa / *run.point_stress_Pa : NAN;
+}
+
 // `with_pure`: also the continuum without a0 (the crack as cut); `n_min`: skip shorter cracks.
 json griffith_rows(const continuum::Law& law, const dem::GriffithSpec& spec, const std::vector<Strength>& dem_pts,
                    const char* geometry, int per_spacing, int j_inner, int j_outer, bool with_pure, int n_min) {
@@ -361,17 +379,20 @@ json griffith_rows(const continuum::Law& law, const dem::GriffithSpec& spec, con
 }
 
 void strength_plot(const std::string& path, const std::string& title, const json& rows) {
-  plot::Series d, c, c0, f;
+  plot::Series d, c, c0, f, ps;
   d.label = "DEM (flat)", d.style = plot::Series::Style::Markers, d.color = 0;
   c.label = "continuum, a + a0", c.style = plot::Series::Style::LineMarkers, c.color = 1;
   c0.label = "continuum, a (no a0)", c0.style = plot::Series::Style::Dashed, c0.color = 2;
   f.label = "Feddersen formula, a + a0", f.style = plot::Series::Style::Dashed, f.color = 7;
+  ps.label = "continuum, point stress at r", ps.style = plot::Series::Style::Markers, ps.color = 3;
   for (const auto& r : rows) {
     const double a = r["half_length_m"].get<double>() * 1e3;
     d.x.push_back(a), d.y.push_back(r["dem_Pa"].get<double>() / 1e6);
     c.x.push_back(a), c.y.push_back(r["continuum_Pa"].get<double>() / 1e6);
     if (r.contains("continuum_no_a0_Pa")) c0.x.push_back(a), c0.y.push_back(r["continuum_no_a0_Pa"].get<double>() / 1e6);
     f.x.push_back(a), f.y.push_back(r["feddersen_Pa"].get<double>() / 1e6);
+    if (r.contains("continuum_point_stress_Pa"))
+      ps.x.push_back(a), ps.y.push_back(r["continuum_point_stress_Pa"].get<double>() / 1e6);
   }
   plot::Axes ax;
   ax.title = title;
@@ -380,6 +401,7 @@ void strength_plot(const std::string& path, const std::string& title, const json
   ax.logx = ax.logy = true;
   std::vector<plot::Series> series = {d, c, f};
   if (!c0.x.empty()) series.push_back(c0);
+  if (!ps.x.empty()) series.push_back(ps);
   plot::line_plot(path, ax, series);
 }
 
@@ -463,7 +485,31 @@ json run_compare(const CompareOptions& opt) {
   for (int n = 1; n <= opt.paper_max_crack; ++n) paper_cracks.push_back(n);
   const std::vector<Strength> paper_pts = dem_flat_sweep(paper, paper_cracks, "8 x 59");
   // 8 elements per spacing on the 8 x 59 array (the crack tip snapped to s/8), 2 on the large.
-  const json paper_rows = griffith_rows(lattice_claw, paper, paper_pts, "paper", 8, 2, 12, true, 1);
+  json paper_rows = griffith_rows(lattice_claw, paper, paper_pts, "paper", 8, 2, 12, true, 1);
+  // The same array by the point-stress law fitted on the large sample (C, r), at 32 elements
+  // per spacing (r about 12 elements from the tip), for a few crack lengths: the test of
+  // whether the grips, 3.5 spacings from the crack, break the K-dominance the Griffith law needs.
+  double point_max = 0.0;
+  if (gf.point_stress.C_Pa && gf.point_stress.r_m) {
+    const double C = gf.point_stress.C_Pa->value, r = gf.point_stress.r_m->value;
+    std::fprintf(stderr, "  point-stress law (large sample): C = %.4g Pa, r = %.3g mm (%.2f spacings), rms %.2f %%\n", C,
+                 1e3 * r, r / dem::spacing_m(paper), 100 * gf.point_stress.rms_log_residual.value_or(NAN));
+    for (auto& row : paper_rows) {
+      const int n = row["n_bonds"].get<int>();
+      if (n != 6 && n != 13 && n != 25) continue;
+      const double c = continuum_point_strength(lattice_claw, paper, row["half_length_m"].get<double>(), r, C, 32);
+      row["continuum_point_stress_Pa"] = c;
+      row["point_stress_relative_error"] = rel(c, row["dem_Pa"].get<double>());
+      point_max = std::max(point_max, std::abs(rel(c, row["dem_Pa"].get<double>())));
+      std::fprintf(stderr, "  paper N = %2d: DEM %.4g Pa, continuum point stress %.4g Pa (%+.1f %%)\n", n,
+                   row["dem_Pa"].get<double>(), c, 100 * rel(c, row["dem_Pa"].get<double>()));
+    }
+    j["point_stress_law"] = {{"C_Pa", C}, {"r_m", r}, {"r_spacings", r / dem::spacing_m(paper)},
+                             {"rms_log_residual", gf.point_stress.rms_log_residual.value_or(NAN)},
+                             {"fitted_on", "large sample, flat cracks"},
+                             {"law", "sigma_c = C sqrt(2 a r + r^2) / (a + r) in a wide plate; in the strip, "
+                                     "C / (continuum sigma_yy(a + r) per unit applied stress)"}};
+  }
   j["griffith"] = paper_rows;
   strength_plot(opt.out + "/strength_paper.png", "8 x 59 array, flat cracks: DEM against continuum", paper_rows);
   if (opt.large_continuum) {
@@ -480,6 +526,7 @@ json run_compare(const CompareOptions& opt) {
       {"wave_tall_c_s", j["wave_tall"]["relative_error"]["c_s"]},
       {"static_stiffness", j["static_stiffness"]["relative_error"]},
       {"paper_flat_N_ge_6_max_abs", max_abs_error(paper_rows, 6)},
+      {"paper_flat_point_stress_max_abs", point_max},
       {"targets", {{"wave", 0.03}, {"static_stiffness", 0.05}, {"paper_flat_N_ge_6", 0.10}}}};
   j["agreement_plane_wave_law"] = {
       {"wave_c_l", j["wave"]["plane_wave_law"]["relative_error"]["c_l"]},
@@ -518,8 +565,8 @@ std::string compare_report(const json& j) {
        num(j["laws"]["lattice"].value("K_Ic_Pa_sqrt_m", NAN), "%.4g") + " Pa sqrt(m), a0 = " +
        num(1e3 * j["laws"]["lattice"].value("a0_m", NAN), "%.3g") + " mm from the large sample only).\n\n"
        "Speeds are physical: the arrival-time regression over the six regions, of the front moving with the drive "
-       "(the shared estimator takes the first excursion of either sign, and in the S test the top region's first "
-       "excursion can be a P precursor moving against the drive; its readings are in compare.json under "
+       "(analysis::WaveRecord::drive_sign: in the S test the top region's first excursion can be a P precursor moving "
+       "against the drive; the readings that take the first excursion of either sign are in compare.json under "
        "`*_shared_estimator`).\n\n";
   const json& wf = j["wave_fit"];
   r += "## Wave tests\n\n"
@@ -575,6 +622,24 @@ std::string compare_report(const json& j) {
          num(g["continuum_Pa"].get<double>() / 1e6, "%.3f") + " | " + pct(g["relative_error"]) + " | " +
          (g.contains("continuum_no_a0_Pa") ? num(g["continuum_no_a0_Pa"].get<double>() / 1e6, "%.3f") : std::string("-")) + " | " + num(g["feddersen_Pa"].get<double>() / 1e6, "%.3f") +
          " |\n";
+  if (j.contains("point_stress_law")) {
+    const json& pl = j["point_stress_law"];
+    r += "\n### Why the 8 x 59 array misses: a point-stress test\n\nThe large sample's strengths also follow a "
+         "point-stress law, sigma_c = C sqrt(2 a r + r^2) / (a + r) (the opening stress a distance r ahead of the tip "
+         "reaches C): C = " + num(pl["C_Pa"].get<double>() / 1e6, "%.4g") + " MPa, r = " +
+         num(1e3 * pl["r_m"].get<double>(), "%.3g") + " mm (" + num(pl["r_spacings"], "%.2f") + " spacings), rms misfit " +
+         num(100 * pl["rms_log_residual"].get<double>(), "%.2f") + " %. Carried to the 8 x 59 array by the continuum "
+         "(its opening stress at r ahead of the tip, 32 elements per spacing):\n\n| N | DEM (MPa) | continuum, K with a0 | "
+         "continuum, point stress |\n|---|---|---|---|\n";
+    for (const auto& g : j["griffith"])
+      if (g.contains("continuum_point_stress_Pa"))
+        r += "| " + std::to_string(g["n_bonds"].get<int>()) + " | " + num(g["dem_Pa"].get<double>() / 1e6, "%.3f") + " | " +
+             pct(g["relative_error"]) + " | " + pct(g["point_stress_relative_error"]) + " |\n";
+    r += "\nBoth laws are fitted on the same large-sample data and agree there; on the strip only the point-stress law "
+         "holds. The grips sit 3.5 spacings from the crack plane, so the field a fraction of a spacing ahead of the tip "
+         "is not the K field (the non-singular terms are of order r / (H/2)): K with a0 carries a length scale that "
+         "holds only where K dominates at the tip bond.\n";
+  }
   const json& ag = j["agreement"];
   r += "\nPlots: `strength_paper.png`, `strength_large.png`.\n\n## Against the targets\n\n"
        "- wave speeds within 3 %: same sample (fitted) c_l " + pct(ag["wave_c_l"]) + ", c_s " + pct(ag["wave_c_s"]) +
@@ -584,7 +649,8 @@ std::string compare_report(const json& j) {
        "- static stiffness within 5 % (predicted): " + pct(ag["static_stiffness"]) + " (plane-wave law: " +
        pct(j["agreement_plane_wave_law"]["static_stiffness"]) + ")\n"
        "- 8 x 59 strength within 10 % for N >= 6: largest |error| " + num(100 * ag["paper_flat_N_ge_6_max_abs"].get<double>(), "%.1f") +
-       " %\n\nWall time " + num(j["wall_s"], "%.1f") + " s.\n";
+       " % (Griffith law with a0); " + num(100 * ag.value("paper_flat_point_stress_max_abs", NAN), "%.1f") +
+       " % (point-stress law, N = 6, 13, 25)\n\nWall time " + num(j["wall_s"], "%.1f") + " s.\n";
   return r;
 }
 

@@ -36,6 +36,10 @@ double griffith_strength(double K, double a0, double a, std::optional<double> W)
   return K / (feddersen_factor(a, W) * std::sqrt(kPi * (a + a0)));
 }
 
+double point_stress_strength(double C, double r, double a, std::optional<double> W) {
+  return C * std::sqrt(2.0 * a * r + r * r) / ((a + r) * feddersen_factor(a, W));
+}
+
 GriffithData read_griffith_csv(const std::string& path, std::optional<double> width_m) {
   const std::vector<CsvColumn> columns = {
       {"half_length_m", true, 0.0, false, {}, false},
@@ -202,6 +206,36 @@ StrengthLawFit fit_power_law(const std::vector<Point>& pts, bool with_a0, double
   return fit;
 }
 
+// point_stress: (log C, z = r / a_ref), r > 0; cracked rows only (an intact row has no tip).
+StrengthLawFit fit_point_stress(const std::vector<Point>& pts, double a_ref, const GriffithOptions& o) {
+  StrengthLawFit fit;
+  fit.model = "point_stress";
+  fit.n_points = static_cast<int>(pts.size());
+  if (pts.size() < 3) {
+    fit.summary.diagnostics.push_back(fit.model + ": needs at least 3 crack lengths");
+    return fit;
+  }
+  double z = 0.2, log_C = 0.0;
+  for (const auto& p : pts) log_C += p.log_sigma + p.log_F + std::log(p.a + z * a_ref) - 0.5 * std::log(2 * p.a * z * a_ref + z * z * a_ref * a_ref);
+  log_C /= double(pts.size());
+  ceres::Problem problem;
+  for (const auto& p : pts)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointStressResidual, 1, 1, 1>(
+                                 new PointStressResidual(p.a, p.strength, p.log_F, a_ref)),
+                             make_loss(o), &log_C, &z);
+  problem.SetParameterLowerBound(&z, 0, 1e-6);
+  const detail::Solved s =
+      detail::solve(problem, {&log_C, &z}, {"C", "r"}, detail::SigmaScale::kReducedChi2, fit.model);
+  fit.summary = s.summary;
+  fit.summary.sigma_basis = "ceres::Covariance (DENSE_SVD) scaled by the reduced chi^2 of the log residuals";
+  const double C = std::exp(log_C);
+  fit.C_Pa = take(s, 0, C, C);
+  fit.r_m = take(s, 1, z * a_ref, a_ref);
+  fit.rms_log_residual = rms_log(problem);
+  flag_poor(&fit, "r", fit.r_m);
+  return fit;
+}
+
 std::optional<GriffithRegime> find_regime(std::vector<Point> pts, const GriffithOptions& o) {
   std::sort(pts.begin(), pts.end(), [](const Point& x, const Point& y) { return x.a < y.a; });
   for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -260,6 +294,7 @@ GriffithFit fit_griffith(const std::vector<CrackStrength>& rows, const GriffithO
   fit.griffith_pure = fit_griffith_law(cracked, false, a_ref, a_min_cracked, o);
   fit.power = fit_power_law(cracked, false, a_ref, a_min_cracked, o, nullptr);
   fit.power_a0 = fit_power_law(all, true, a_ref, a_min, o, &fit.power);
+  fit.point_stress = fit_point_stress(cracked, a_ref, o);
   fit.regime = find_regime(cracked, o);
   if (!fit.regime)
     fit.diagnostics.push_back("griffith regime: no tail of at least " +

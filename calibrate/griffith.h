@@ -5,6 +5,8 @@
 //     griffith_pure:  the same with a0 = 0
 //     power:          sigma_c = A a^-m / F                          (power_law_residual.h)
 //     power_a0:       sigma_c = A (a + a0)^-m / F
+//     point_stress:   sigma_c = C sqrt(2 a r + r^2) / ((a + r) F)   (the opening stress at a
+//                     distance r ahead of the tip reaches C; griffith_residual.h)
 //
 // F = sqrt(sec(pi a / W)) (Feddersen) when the row has a width, else 1. The correction uses the
 // measured a, not a + a0 (a0 is a material length, not part of the geometry).
@@ -67,6 +69,7 @@ struct StrengthLawFit {
   std::optional<Estimate> A;                // power models, Pa m^m
   std::optional<Estimate> m;                // power models
   std::optional<Estimate> a0_m;             // models with a0
+  std::optional<Estimate> C_Pa, r_m;        // point_stress: critical stress and its distance
   std::optional<double> rms_log_residual;
   FitSummary summary;
 };
@@ -81,7 +84,7 @@ struct GriffithRegime {
 struct GriffithFit {
   int n_rows = 0;
   bool finite_width = false;
-  StrengthLawFit griffith, griffith_pure, power, power_a0;
+  StrengthLawFit griffith, griffith_pure, power, power_a0, point_stress;
   std::optional<GriffithRegime> regime;
   std::vector<std::string> diagnostics;  // about the data and the regime; each fit has its own
 };
@@ -94,5 +97,9 @@ double feddersen_factor(double half_length_m, std::optional<double> width_m);
 // sigma_c = K_Ic / (F(a/W) sqrt(pi (a + a0))).
 double griffith_strength(double K_Ic_Pa_sqrt_m, double a0_m, double half_length_m,
                          std::optional<double> width_m = std::nullopt);
+
+// sigma_c = C sqrt(2 a r + r^2) / ((a + r) F(a/W)).
+double point_stress_strength(double C_Pa, double r_m, double half_length_m,
+                             std::optional<double> width_m = std::nullopt);
 
 }  // namespace granlab::calibrate

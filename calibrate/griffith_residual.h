@@ -53,3 +53,33 @@ struct PureGriffithResidual {
 };
 
 }  // namespace granlab::calibrate
+
+namespace granlab::calibrate {
+
+// A point-stress (tip-bond) law: the first break happens when the opening stress a distance
+// r ahead of the tip reaches a critical stress C. For a centre crack in a wide plate the
+// crack-line stress is Westergaard's sigma_yy(x = a + r) = sigma (a + r) / sqrt(2 a r + r^2),
+// so
+//     sigma_c = C sqrt(2 a r + r^2) / ((a + r) F),
+//     r = log C + 0.5 log(2 a r + r^2) - log(a + r) - log F - log sigma_c.
+// Its log-log slope tends to -1/2 only for a >> r. Parameters: y = log(C / Pa), r = z a_ref.
+struct PointStressResidual {
+  PointStressResidual(double half_length_m, double strength_Pa, double log_F, double a_ref_m)
+      : a_m_(half_length_m), log_strength_(std::log(strength_Pa)), log_F_(log_F), a_ref_m_(a_ref_m) {}
+
+  template <typename T>
+  bool operator()(const T* const log_C, const T* const z, T* residual) const {
+    using std::log;
+    const T r = z[0] * a_ref_m_;
+    residual[0] = log_C[0] + 0.5 * log(2.0 * a_m_ * r + r * r) - log(a_m_ + r) - log_F_ - log_strength_;
+    return true;
+  }
+
+ private:
+  double a_m_;
+  double log_strength_;
+  double log_F_;
+  double a_ref_m_;
+};
+
+}  // namespace granlab::calibrate

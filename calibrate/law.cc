@@ -183,6 +183,8 @@ json fit_to_json(const GriffithFit& f) {
     put(j, "A_Pa_m_m", m.A);
     put(j, "m", m.m);
     put(j, "a0_m", m.a0_m);
+    put(j, "C_Pa", m.C_Pa);
+    put(j, "r_m", m.r_m);
     if (m.rms_log_residual) j["rms_log_residual"] = *m.rms_log_residual;
     return j;
   };
@@ -193,7 +195,8 @@ json fit_to_json(const GriffithFit& f) {
              {{"griffith", model(f.griffith)},
               {"griffith_pure", model(f.griffith_pure)},
               {"power", model(f.power)},
-              {"power_a0", model(f.power_a0)}}},
+              {"power_a0", model(f.power_a0)},
+              {"point_stress", model(f.point_stress)}}},
             {"diagnostics", f.diagnostics}};
   if (f.regime)
     j["griffith_regime"] = {{"min_half_length_m", f.regime->min_half_length_m},

@@ -184,6 +184,8 @@ StaticRun run_static(const Law& law, const Scene& s) {
   } catch (const InputError&) {
     r.K_dc.reset();  // too few face nodes: the J value stands alone
   }
+  if (s.point_stress_m > 0)
+    r.point_stress_Pa = opening_stress_at(mesh, elastic, u, mesh.x[seam.tip_right] + Eigen::Vector2d(s.point_stress_m, 0.0));
   const double pi = std::acos(-1.0);
   r.feddersen_K = r.applied_stress_Pa * std::sqrt(pi * r.half_length_m / std::cos(pi * r.half_length_m / s.width_m));
   if (law.K_Ic_Pa_sqrt_m) {

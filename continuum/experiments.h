@@ -46,6 +46,9 @@ struct StaticRun {
   std::optional<double> strength_Pa;    // sigma_c = K_Ic sigma / K_I(sigma), if the law has K_Ic
   std::optional<double> strength_dc_Pa;
   double feddersen_K = 0.0;             // sigma sqrt(pi a) sqrt(sec(pi a / W)), for reference
+  // crack.point_stress_m > 0: the opening stress sigma_yy on the crack plane that far ahead
+  // of the right tip, at the applied stress (the mean over the elements that hold the point).
+  std::optional<double> point_stress_Pa;
 };
 StaticRun run_static(const Law& law, const Scene& scene);
 

@@ -118,4 +118,24 @@ DisplacementCorrelation displacement_correlation(const Mesh& mesh, const std::ve
   return dc;
 }
 
+double opening_stress_at(const Mesh& mesh, const ElasticOperator& op, const Vec& u, const Eigen::Vector2d& q) {
+  double sum = 0.0;
+  int count = 0;
+  for (int e = 0; e < static_cast<int>(mesh.tri.size()); ++e) {
+    // q in the closed triangle: all three barycentric coordinates >= -1e-9.
+    const auto& t = mesh.tri[e];
+    const Eigen::Vector2d a = mesh.x[t[0]], b = mesh.x[t[1]], c = mesh.x[t[2]];
+    auto cross = [](const Eigen::Vector2d& p, const Eigen::Vector2d& r) { return p.x() * r.y() - p.y() * r.x(); };
+    const double det = cross(b - a, c - a);
+    const double l1 = cross(b - q, c - q) / det, l2 = cross(c - q, a - q) / det;
+    if (l1 >= -1e-9 && l2 >= -1e-9 && 1.0 - l1 - l2 >= -1e-9) {
+      sum += op.stress(e, u)(1);
+      ++count;
+    }
+  }
+  if (count == 0) throw InputError("opening stress: the point (" + std::to_string(q.x()) + ", " + std::to_string(q.y()) +
+                                   ") m lies outside the mesh");
+  return sum / count;
+}
+
 }  // namespace granlab::continuum

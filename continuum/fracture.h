@@ -53,4 +53,10 @@ DisplacementCorrelation displacement_correlation(const Mesh& mesh, const std::ve
                                                  const Eigen::Vector2d& tip, double E_prime_Pa,
                                                  double r_min_m, double r_max_m);
 
+// The opening stress sigma_yy at a point: CST stresses are constant per element, so the mean
+// over the elements whose closure holds the point (two on an element edge, more at a node).
+// Throws InputError when no element holds it. The point-stress (tip-bond) criterion reads it
+// at a distance r ahead of a crack tip (calibrate/griffith.h, point_stress).
+double opening_stress_at(const Mesh& mesh, const ElasticOperator& op, const Vec& u, const Eigen::Vector2d& point);
+
 }  // namespace granlab::continuum

@@ -66,6 +66,7 @@ nlohmann::json to_json(const Scene& s, const StaticRun& r) {
     j["K_I_feddersen_Pa_sqrt_m"] = r.feddersen_K;
     j["strength_Pa"] = optional(r.strength_Pa);
     j["strength_dc_Pa"] = optional(r.strength_dc_Pa);
+    if (s.point_stress_m > 0) j["point_stress"] = {{"distance_m", s.point_stress_m}, {"sigma_yy_Pa", optional(r.point_stress_Pa)}};
   }
   return j;
 }

@@ -262,6 +262,7 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   s.j_inner_elements = c.number("j_inner_elements", 2.0, 0.0, 1000.0, "0 <= inner ring radius in elements");
   s.j_outer_elements = c.number("j_outer_elements", 5.0, 0.5, 1000.0, "outer ring radius in elements, > inner");
   if (s.j_outer_elements <= s.j_inner_elements) c.fail("j_outer_elements", nullptr, "> j_inner_elements");
+  s.point_stress_m = c.number("point_stress_m", 0.0, 0.0, 0.5 * s.width_m, "0 (off) <= distance ahead of the tip < width/2 m");
   c.finish();
 
   Table l(path, root, "load");

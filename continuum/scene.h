@@ -51,6 +51,7 @@ struct Scene {
   // [crack] (tension): centred at mid-height and mid-width, snapped to the mesh.
   double crack_half_length_m = 0.0;
   double j_inner_elements = 2.0, j_outer_elements = 5.0;
+  double point_stress_m = 0.0;  // > 0: report the opening stress this far ahead of the tip
   // [load] (tension, static_uniaxial): "grip" (base fixed, top displaced rigidly) or
   // "traction" (uniform stress on top and base, rigid motion held minimally).
   bool grip = true;

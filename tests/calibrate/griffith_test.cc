@@ -42,6 +42,23 @@ TEST(GriffithFit, RecoversToughnessAndFlawSize) {
   EXPECT_LT(rel(f.power_a0.a0_m->value, a0), 1e-6);
 }
 
+// Noise-free data from the point-stress law give (C, r) back to 1e-8 relative; its free
+// exponent over a <= 6 r is clearly below Griffith's 1/2 (the law behind the DEM's m = 0.4).
+TEST(GriffithFit, RecoversPointStressLaw) {
+  const double C = 8.0e7, r = 1.4e-3;
+  std::vector<CrackStrength> rows;
+  for (int n = 1; n <= 25; n += 3) rows.push_back({1.05e-3 * n, point_stress_strength(C, r, 1.05e-3 * n), std::nullopt});
+  const GriffithFit f = fit_griffith(rows);
+  ASSERT_TRUE(f.point_stress.C_Pa && f.point_stress.r_m);
+  EXPECT_LT(rel(f.point_stress.C_Pa->value, C), 1e-8);
+  EXPECT_LT(rel(f.point_stress.r_m->value, r), 1e-8);
+  ASSERT_TRUE(f.power.m);
+  EXPECT_LT(f.power.m->value, 0.45);
+  // Far from the tip scale it is Griffith's law with K = C sqrt(2 pi r) (a >> r).
+  const double a = 1e4 * r;
+  EXPECT_LT(rel(point_stress_strength(C, r, a), griffith_strength(C * std::sqrt(2 * kPi * r), 0.0, a)), 1e-4);
+}
+
 // The free exponent on pure Griffith data is 1/2 to 1e-6, and A = K_Ic / sqrt(pi).
 TEST(GriffithFit, FreeExponentOfPureGriffithIsOneHalf) {
   const double K = 3.0e5;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "dem/errors.h"
+
 #include <cmath>
 #include <random>
 
@@ -82,6 +84,25 @@ TEST(Fracture, CentreCrackStressIntensity) {
   EXPECT_NEAR(plate.dc.K_Pa_sqrt_m / KJ, 1.0, 0.025);
   EXPECT_NEAR(plate.J_small / plate.J_large, 1.0, 0.02);
   EXPECT_NEAR(plate.J_left / plate.J_large, 1.0, 1e-6);
+}
+
+// The opening stress on the crack line ahead of the tip against Westergaard's exact field of
+// a centre crack, sigma_yy(a + r) = sigma (a + r) / sqrt(2 a r + r^2), scaled by Feddersen's
+// width factor (a/W = 0.1: +1.3 %), at r = 0.5 a and 0.25 a (20 and 10 elements out): within
+// 2 %. Constant-strain elements average the 1/sqrt(r) field over an element, so the point
+// must lie 10 or more elements from the tip (at 5 elements the reading is 7 % low).
+TEST(Fracture, OpeningStressAheadOfTheTipFollowsWestergaard) {
+  CentreCrackPlate plate;
+  plate.solve();
+  const ElasticOperator elastic(plate.mesh, plate.material);
+  const double pi = std::acos(-1.0), F = std::sqrt(1.0 / std::cos(pi * plate.a / plate.W));
+  for (double r : {0.5 * plate.a, 0.25 * plate.a}) {
+    const double s = opening_stress_at(plate.mesh, elastic, plate.u, plate.mesh.x[plate.seam.tip_right] + Eigen::Vector2d(r, 0));
+    const double w = F * plate.sigma * (plate.a + r) / std::sqrt(2 * plate.a * r + r * r);
+    std::printf("r = %.3f a: sigma_yy %.5g, Westergaard x F %.5g (%+.2f%%)\n", r / plate.a, s, w, 100 * (s / w - 1));
+    EXPECT_NEAR(s / w, 1.0, 0.02) << r;
+  }
+  EXPECT_THROW(opening_stress_at(plate.mesh, elastic, plate.u, {2 * plate.W, 0.0}), InputError);
 }
 
 // For a crack on a symmetry axis of an orthotropic plate, K_I of a centre crack under remote
