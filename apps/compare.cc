@@ -341,6 +341,20 @@ double continuum_strength(const continuum::Law& law, const dem::GriffithSpec& sp
   return r.strength_Pa ? *r.strength_Pa : NAN;
 }
 
+// The continuum meshes the crack between nodes, so a tip between two nodes would be snapped
+// (by up to half an element: 4 % on a at N = 4 on the large sample's 2 elements per
+// spacing). Instead solve at the two bracketing node lengths and interpolate K_I linearly in
+// a (K_I / sigma = K_Ic / sigma_c, smooth in a): 1/sigma_c(a) = (1 - t)/sigma_c(a_lo) + t/sigma_c(a_hi).
+double continuum_strength_at(const continuum::Law& law, const dem::GriffithSpec& spec, double a, int per_spacing,
+                             int j_inner, int j_outer) {
+  const double h = dem::spacing_m(spec) / per_spacing;
+  const double k = std::floor(a / h + 1e-9), t = a / h - k;
+  if (t < 1e-6) return continuum_strength(law, spec, k * h, per_spacing, j_inner, j_outer);
+  const double lo = continuum_strength(law, spec, k * h, per_spacing, j_inner, j_outer);
+  const double hi = continuum_strength(law, spec, (k + 1) * h, per_spacing, j_inner, j_outer);
+  return 1.0 / ((1.0 - t) / lo + t / hi);
+}
+
 // The point-stress (tip-bond) prediction: the continuum's opening stress a distance r ahead
 // of the tip of the crack as cut (half-length a), per unit applied stress, against the
 // critical stress C fitted with r on the large sample (calibrate point_stress):
@@ -366,11 +380,11 @@ json griffith_rows(const continuum::Law& law, const dem::GriffithSpec& spec, con
   const double a0 = law.a0_m.value_or(0.0);
   for (const auto& p : dem_pts) {
     if (p.n < n_min) continue;
-    const double c = continuum_strength(law, spec, p.a_m + a0, per_spacing, j_inner, j_outer);
+    const double c = continuum_strength_at(law, spec, p.a_m + a0, per_spacing, j_inner, j_outer);
     const double fed = calibrate::griffith_strength(*law.K_Ic_Pa_sqrt_m, a0, p.a_m, dem::width_m(spec));
     json row = {{"geometry", geometry}, {"set", "flat"}, {"n_bonds", p.n}, {"half_length_m", p.a_m},
                 {"dem_Pa", p.dem_Pa}, {"continuum_Pa", c}, {"feddersen_Pa", fed}, {"relative_error", rel(c, p.dem_Pa)}};
-    if (with_pure) row["continuum_no_a0_Pa"] = a0 > 0 ? continuum_strength(law, spec, p.a_m, per_spacing, j_inner, j_outer) : c;
+    if (with_pure) row["continuum_no_a0_Pa"] = a0 > 0 ? continuum_strength_at(law, spec, p.a_m, per_spacing, j_inner, j_outer) : c;
     rows.push_back(row);
     std::fprintf(stderr, "  %s N = %2d: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%)\n", geometry, p.n, p.dem_Pa, c,
                  100 * rel(c, p.dem_Pa));

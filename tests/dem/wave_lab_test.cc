@@ -78,6 +78,30 @@ TEST(WaveLab, EstimatorsRecoverTheLatticeSpeeds) {
   EXPECT_NEAR(r.s.speeds.arrival_m_s / c_s, 1.0, 0.05);
 }
 
+TEST(WaveLab, ArrivalLagIsDispersionAndFallsWithHeight) {
+  // The arrival lag above is the lattice's dispersion, not a bias of the regression: it
+  // grows more slowly than the distance travelled, so its share of the travel time falls as
+  // the column grows. Twice as tall (60 rows; the record just long enough for the front to
+  // reach the top), the arrival regression recovers both long-wave speeds within 2 %, and
+  // its error is below 0.6 of the 30-row error for each wave.
+  auto lab = [&](int rows, std::vector<std::string> more) {
+    more.push_back("sample.lattice.rows=" + std::to_string(rows));
+    return run_wave_lab(load_scene(kLattice, more));
+  };
+  const WaveLabResult r30 = lab(30, {}), r60 = lab(60, {"time.duration_s=5e-5"});
+  const Bonds& b = r30.world.bonds;
+  const double s = b.d0[0], m = r30.world.p.m[0], R = r30.world.p.r[0];
+  const double c_p = s * std::sqrt(b.kn[0] / m), c_s = R * std::sqrt(2.0 * b.ks[0] / m);
+  const double ep30 = std::abs(r30.p.speeds.arrival_m_s / c_p - 1), es30 = std::abs(r30.s.speeds.arrival_m_s / c_s - 1);
+  const double ep60 = std::abs(r60.p.speeds.arrival_m_s / c_p - 1), es60 = std::abs(r60.s.speeds.arrival_m_s / c_s - 1);
+  std::printf("arrival error: P %.2f %% (30 rows) -> %.2f %% (60 rows), S %.2f %% -> %.2f %%\n", 100 * ep30, 100 * ep60,
+              100 * es30, 100 * es60);
+  EXPECT_LT(ep60, 0.02);
+  EXPECT_LT(es60, 0.02);
+  EXPECT_LT(ep60, 0.6 * ep30);
+  EXPECT_LT(es60, 0.6 * es30);
+}
+
 TEST(WaveLab, Table1DirectionsOfChangeAreThePapers) {
   // Test 3 against 2: more bonds stiffen; 4 against 3: a larger initial crack softens;
   // 5 and 6 (bond Poisson's ratio 0.05 and 0.45) within 5 % of test 1. Physical speeds.
