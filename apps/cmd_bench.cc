@@ -66,18 +66,10 @@ void set_order(dem::World& w, const std::string& order) {
   std::shuffle(perm.begin(), perm.end(), rng);
   dem::reorder_world(w, perm);
   // reorder_world stores the bonds colour by colour; a deposit's bonds are in search order.
-  std::vector<std::size_t> bperm(w.bonds.size());
+  std::vector<std::int32_t> bperm(w.bonds.size());
   std::iota(bperm.begin(), bperm.end(), 0);
   std::shuffle(bperm.begin(), bperm.end(), rng);
-  dem::Bonds b = w.bonds;
-  auto pick = [&](auto& d, const auto& src) {
-    for (std::size_t k = 0; k < bperm.size(); ++k) d[k] = src[bperm[k]];
-  };
-  pick(b.i, w.bonds.i), pick(b.j, w.bonds.j), pick(b.d0, w.bonds.d0), pick(b.theta0, w.bonds.theta0);
-  pick(b.theta, w.bonds.theta), pick(b.ux, w.bonds.ux), pick(b.uy, w.bonds.uy), pick(b.b, w.bonds.b);
-  pick(b.c, w.bonds.c), pick(b.kn, w.bonds.kn), pick(b.ks, w.bonds.ks), pick(b.kr, w.bonds.kr);
-  pick(b.broken, w.bonds.broken);
-  w.bonds = std::move(b);
+  dem::permute_bonds(w.bonds, bperm);
 }
 
 // ns per bond update (the coloured kernel) and per particle step (a whole Verlet step),

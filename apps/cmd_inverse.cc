@@ -8,6 +8,10 @@
 // toughness of a K_Ic target, rerun the laboratories on fresh seeds (default 11-13): the wave
 // laboratory per seed, and the Griffith laboratory with that toughness and a fresh K_Ic fit,
 // reported beside the targets.
+// With validate_candidates in the study, the answer is the candidate chosen on the validation
+// seeds (calibrate/inverse.h); both its training and its validation numbers are reported, each
+// target with the standard error of its mean over the packings, and "reached" means reached
+// on the validation seeds.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,32 +49,78 @@ nlohmann::json outputs_json(const cal::Outputs& y) {
   return j;
 }
 
-nlohmann::json result_json(const cal::Study& s, const cal::StudyResult& r, const std::string& log) {
-  nlohmann::json params = nlohmann::json::object();
-  for (std::size_t i = 0; i < s.parameters.size(); ++i) params[s.parameters[i].key] = r.best.x[i];
+// A number, or null when it is not finite (JSON has no NaN).
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// Each target at one evaluation: the mean over its packings, the standard error of that mean
+// over the packings (null when unknown), the relative error and, with a tolerance, whether it
+// is met.
+nlohmann::json targets_json(const cal::Study& s, const cal::Evaluation& e) {
   nlohmann::json targets = nlohmann::json::array();
   for (const auto& t : s.targets) {
     nlohmann::json j = {{"quantity", cal::quantity_name(t.quantity)},
                         {"target", t.value},
-                        {"achieved", cal::output_for(t, r.best.y)},
-                        {"relative_error", cal::relative_error(t, r.best.y)},
+                        {"achieved", cal::output_for(t, e.y)},
+                        {"standard_error", number_or_null(cal::standard_error_for(t, e.se))},
+                        {"relative_error", cal::relative_error(t, e.y)},
                         {"weight", t.weight}};
     if (cal::has_convention(t.quantity)) j["convention"] = t.paper_convention ? "paper" : "physical";
     if (t.tolerance >= 0) {
       j["tolerance"] = t.tolerance;
-      j["reached"] = std::abs(cal::relative_error(t, r.best.y)) <= t.tolerance;
+      j["reached"] = std::abs(cal::relative_error(t, e.y)) <= t.tolerance;
     }
     targets.push_back(j);
   }
-  return {{"study", s.path},      {"title", s.title},
-          {"scene", s.scene},     {"algorithm", cal::algorithm_name(s.algorithm)},
-          {"packings", s.packings}, {"fixed", s.fixed},
-          {"parameters", params}, {"objective", r.best.objective},
-          {"targets", targets},   {"outputs", outputs_json(r.best.y)},
-          {"reached", r.reached}, {"stop_reason", r.stop_reason},
-          {"evaluations", r.calls}, {"runs", r.runs},
-          {"from_cache", r.cache_hits}, {"resumed_from_log", r.resumed},
-          {"log", log},           {"wall_s", r.wall_s}};
+  return targets;
+}
+
+nlohmann::json seeds_json(const cal::SeedBlock& b) {
+  return {{"first", b.first}, {"last", b.first + b.count - 1}, {"packings", b.count}};
+}
+
+nlohmann::json params_json(const cal::Study& s, const std::vector<double>& x) {
+  nlohmann::json params = nlohmann::json::object();
+  for (std::size_t i = 0; i < s.parameters.size(); ++i) params[s.parameters[i].key] = x[i];
+  return params;
+}
+
+nlohmann::json result_json(const cal::Study& s, const cal::StudyResult& r, const std::string& log) {
+  nlohmann::json j = {{"study", s.path},      {"title", s.title},
+                      {"scene", s.scene},     {"algorithm", cal::algorithm_name(s.algorithm)},
+                      {"packings", s.packings}, {"fixed", s.fixed},
+                      {"training_seeds", seeds_json(cal::training_seeds(s))},
+                      {"parameters", params_json(s, r.best.x)}, {"objective", r.best.objective},
+                      {"targets", targets_json(s, r.best)},   {"outputs", outputs_json(r.best.y)},
+                      {"reached", r.reached}, {"reached_on_training", r.reached_on_training},
+                      {"reached_on", r.validated ? "validation seeds" : "training seeds"},
+                      {"stop_reason", r.stop_reason},
+                      {"evaluations", r.calls}, {"runs", r.runs},
+                      {"from_cache", r.cache_hits}, {"resumed_from_log", r.resumed},
+                      {"log", log},           {"wall_s", r.wall_s}};
+  if (r.validated) {
+    nlohmann::json candidates = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+      const auto& c = r.candidates[i];
+      candidates.push_back({{"rank_on_training", i + 1},
+                            {"parameters", params_json(s, c.training.x)},
+                            {"training_objective", c.training.objective},
+                            {"validation_objective", c.validation.objective},
+                            {"chosen", c.training.x == r.best.x},
+                            {"training_targets", targets_json(s, c.training)},
+                            {"validation_targets", targets_json(s, c.validation)}});
+    }
+    j["validation"] = {{"seeds", seeds_json(r.validation.seeds)},
+                       {"candidates_asked", s.validate_candidates},
+                       {"objective", r.validation.objective},
+                       {"targets", targets_json(s, r.validation)},
+                       {"outputs", outputs_json(r.validation.y)},
+                       {"reached", r.reached},
+                       {"candidates", candidates},
+                       {"evaluations", r.validation_calls},
+                       {"runs", r.validation_runs},
+                       {"from_cache", r.validation_cache_hits}};
+  }
+  return j;
 }
 
 // Table 1 tests 1-6 from the fitted parameters. Test 1 is the fit itself. A case that sets
@@ -199,6 +249,8 @@ void print_targets(const nlohmann::json& targets) {
                  t["achieved"].is_number() ? t["achieved"].get<double>() : std::nan(""));
     if (t.contains("spread_sd"))
       std::fprintf(stderr, " (sd %.3g, se %.3g)", t["spread_sd"].get<double>(), t["standard_error"].get<double>());
+    else if (t.contains("standard_error") && t["standard_error"].is_number())
+      std::fprintf(stderr, " (se %.3g)", t["standard_error"].get<double>());
     std::fprintf(stderr, " error %+7.2f %%",
                  t["relative_error"].is_number() ? 100 * t["relative_error"].get<double>() : std::nan(""));
     if (t.contains("tolerance"))
@@ -216,18 +268,37 @@ void print_result(const nlohmann::json& j) {
   if (j.contains("derived"))
     for (const auto& [k, v] : j["derived"].items())
       std::fprintf(stderr, "  %-28s %.6g (derived)\n", k.c_str(), v.is_number() ? v.get<double>() : std::nan(""));
-  std::fprintf(stderr, "targets:\n");
+  const auto& ts = j["training_seeds"];
+  std::fprintf(stderr, "targets on the training seeds %d-%d (mean over packings, standard error of the mean):\n",
+               ts["first"].get<int>(), ts["last"].get<int>());
   print_targets(j["targets"]);
+  if (j.contains("validation")) {
+    const auto& v = j["validation"];
+    std::fprintf(stderr, "validation: the %d best distinct candidates on seeds %d-%d:\n",
+                 v["candidates_asked"].get<int>(), v["seeds"]["first"].get<int>(), v["seeds"]["last"].get<int>());
+    for (const auto& c : v["candidates"]) {
+      std::fprintf(stderr, "  %s #%d", c["chosen"].get<bool>() ? "*" : " ", c["rank_on_training"].get<int>());
+      for (const auto& [k, x] : c["parameters"].items()) std::fprintf(stderr, " %s=%.5g", k.c_str(), x.get<double>());
+      std::fprintf(stderr, "  f training %.3e validation %.3e\n", c["training_objective"].get<double>(),
+                   c["validation_objective"].get<double>());
+    }
+    std::fprintf(stderr, "targets on the validation seeds (the chosen candidate; %s):\n",
+                 v["reached"].get<bool>() ? "every target reached" : "NOT every target reached");
+    print_targets(v["targets"]);
+  }
   if (j.contains("range_over_evaluations")) {
     std::fprintf(stderr, "range over the evaluations run:");
     for (const auto& [k, v] : j["range_over_evaluations"].items())
       std::fprintf(stderr, "  %s [%.4g, %.4g]", k.c_str(), v[0].get<double>(), v[1].get<double>());
     std::fprintf(stderr, "\n");
   }
-  std::fprintf(stderr, "%s; %d evaluations: %d run, %d from the cache (%d read back from %s); %.1f s\n",
+  std::fprintf(stderr, "%s; %d evaluations: %d run, %d from the cache (%d read back from %s)",
                j["stop_reason"].get<std::string>().c_str(), j["evaluations"].get<int>(), j["runs"].get<int>(),
-               j["from_cache"].get<int>(), j["resumed_from_log"].get<int>(), j["log"].get<std::string>().c_str(),
-               j["wall_s"].get<double>());
+               j["from_cache"].get<int>(), j["resumed_from_log"].get<int>(), j["log"].get<std::string>().c_str());
+  if (j.contains("validation"))
+    std::fprintf(stderr, "; %d validations: %d run, %d from the cache", j["validation"]["evaluations"].get<int>(),
+                 j["validation"]["runs"].get<int>(), j["validation"]["from_cache"].get<int>());
+  std::fprintf(stderr, "; %.1f s\n", j["wall_s"].get<double>());
   if (j.contains("verification")) {
     const auto& v = j["verification"];
     std::fprintf(stderr, "\nverification on fresh seeds");

@@ -327,17 +327,23 @@ std::vector<Strength> large_sweep(const CompareOptions& opt, const dem::Griffith
 
 // The continuum strength of a centre crack of half-length a_eff in the DEM geometry: width
 // columns * s, grip separation (rows - 1) s, crack at mid-height (the DEM's middle plane).
+// The continuum twin of a Griffith array: the array's outline between the grips' centres,
+// per_spacing elements per lattice spacing, a centre crack of half-length a, plus `more`.
+continuum::StaticRun continuum_tension(const continuum::Law& law, const dem::GriffithSpec& spec, double a,
+                                       int per_spacing, std::vector<std::string> more) {
+  const double s = dem::spacing_m(spec);
+  std::vector<std::string> ov = {kv("geometry.width_m", dem::width_m(spec)), kv("geometry.height_m", (spec.rows - 1) * s),
+                                 kv("geometry.nx", spec.columns * per_spacing),
+                                 kv("geometry.ny", (spec.rows - 1) * per_spacing), kv("crack.half_length_m", a)};
+  ov.insert(ov.end(), more.begin(), more.end());
+  return continuum::run_static(law, continuum::read_scene(data_path("continuum/griffith_paper.toml"), ov));
+}
+
 double continuum_strength(const continuum::Law& law, const dem::GriffithSpec& spec, double a_eff, int per_spacing,
                           int j_inner, int j_outer) {
-  const double s = dem::spacing_m(spec);
-  const std::vector<std::string> ov = {kv("geometry.width_m", dem::width_m(spec)),
-                                       kv("geometry.height_m", (spec.rows - 1) * s),
-                                       kv("geometry.nx", spec.columns * per_spacing),
-                                       kv("geometry.ny", (spec.rows - 1) * per_spacing),
-                                       kv("crack.half_length_m", a_eff),
-                                       kv("crack.j_inner_elements", double(j_inner)),
-                                       kv("crack.j_outer_elements", double(j_outer))};
-  const continuum::StaticRun r = continuum::run_static(law, continuum::read_scene(data_path("continuum/griffith_paper.toml"), ov));
+  const continuum::StaticRun r = continuum_tension(
+      law, spec, a_eff, per_spacing,
+      {kv("crack.j_inner_elements", double(j_inner)), kv("crack.j_outer_elements", double(j_outer))});
   return r.strength_Pa ? *r.strength_Pa : NAN;
 }
 
@@ -362,14 +368,7 @@ double continuum_strength_at(const continuum::Law& law, const dem::GriffithSpec&
 // from the tip (continuum/fracture.h).
 double continuum_point_strength(const continuum::Law& law, const dem::GriffithSpec& spec, double a, double r,
                                 double C, int per_spacing) {
-  const double s = dem::spacing_m(spec);
-  const std::vector<std::string> ov = {kv("geometry.width_m", dem::width_m(spec)),
-                                       kv("geometry.height_m", (spec.rows - 1) * s),
-                                       kv("geometry.nx", spec.columns * per_spacing),
-                                       kv("geometry.ny", (spec.rows - 1) * per_spacing),
-                                       kv("crack.half_length_m", a), kv("crack.point_stress_m", r)};
-  const continuum::StaticRun run =
-      continuum::run_static(law, continuum::read_scene(data_path("continuum/griffith_paper.toml"), ov));
+  const continuum::StaticRun run = continuum_tension(law, spec, a, per_spacing, {kv("crack.point_stress_m", r)});
   return run.point_stress_Pa ? C * run.applied_stress_Pa / *run.point_stress_Pa : NAN;
 }
 

@@ -1,6 +1,7 @@
 #include "calibrate/inverse.h"
 #include "calibrate/format.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -155,11 +156,21 @@ std::vector<std::string> overrides_for(const Study& s, const std::vector<double>
   return sets;
 }
 
-Model wave_lab_model(const Study& s) {
-  std::vector<int> seeds;
-  for (int seed = 1; seed <= s.packings; ++seed) seeds.push_back(seed);
-  return [s, seeds](const std::vector<double>& x) { return evaluate_study(s, x, seeds); };
+PackingModel wave_lab_model(const Study& s) {
+  // evaluate_study on {1} keeps the scene's own seed (which a packings = 1 study may fix), and
+  // sets every other seed; averaged by the objective in seed order, the mean is bit for bit the
+  // one evaluate_study gives on the whole block.
+  return [s](const std::vector<double>& x, int seed) { return evaluate_study(s, x, {seed}); };
 }
+
+SeedBlock training_seeds(const Study& s) { return {1, s.packings}; }
+SeedBlock validation_seeds(const Study& s) {
+  return {s.validation_seed_offset + 1, s.validation_packings > 0 ? s.validation_packings : s.packings};
+}
+
+const char* stage_name(Stage s) { return s == Stage::kValidation ? "validation" : "training"; }
+
+double standard_error_for(const Target& t, const Outputs& se) { return output_for(t, se); }
 
 double output_for(const Target& t, const Outputs& y) {
   const bool p = t.paper_convention;
@@ -216,7 +227,17 @@ Objective::Objective(const Study& study, Model model, std::string log_path, bool
     : study_(study), model_(std::move(model)), log_path_(std::move(log_path)), progress_(progress) {
   if (log_path_.empty()) return;
   fingerprint_ = study_fingerprint(study_);
-  if (fresh || !std::filesystem::exists(log_path_)) return;
+  if (!fresh && std::filesystem::exists(log_path_)) resume();
+}
+
+Objective::Objective(const Study& study, PackingModel model, std::string log_path, bool fresh, bool progress)
+    : study_(study), packing_model_(std::move(model)), log_path_(std::move(log_path)), progress_(progress) {
+  if (log_path_.empty()) return;
+  fingerprint_ = study_fingerprint(study_);
+  if (!fresh && std::filesystem::exists(log_path_)) resume();
+}
+
+void Objective::resume() {
   InverseLog log = read_inverse_log(log_path_);
   if (log.fingerprint != fingerprint_)
     throw InputError(log_path_ + ": this log belongs to another study (its fingerprint:\n" + log.fingerprint +
@@ -224,8 +245,9 @@ Objective::Objective(const Study& study, Model model, std::string log_path, bool
                      ")\nallowed: a log of the same scene, fixed overrides, packings and free keys; remove it, pass "
                      "another --log, or --fresh");
   for (auto& e : log.evaluations) {
+    if (e.seeds.count <= 0) e.seeds = training_seeds(study_);  // a log from before the validation stage
     e.objective = objective_of(study_, e.y);  // the weights may have changed since
-    cache_.emplace(e.x, evals_.size());
+    cache_.emplace(key_of(e.stage, e.seeds, e.x), evals_.size());
     evals_.push_back(std::move(e));
   }
   resumed_ = int(evals_.size());
@@ -233,48 +255,135 @@ Objective::Objective(const Study& study, Model model, std::string log_path, bool
     std::cerr << "inverse: resuming from " << log_path_ << " (" << resumed_ << " evaluations in the cache)\n";
 }
 
+std::size_t Objective::evaluate(const std::vector<double>& x, Stage stage, bool& cached) {
+  const SeedBlock block = stage == Stage::kValidation ? validation_seeds(study_) : training_seeds(study_);
+  if (auto it = cache_.find(key_of(stage, block, x)); it != cache_.end()) {
+    cached = true;
+    return it->second;
+  }
+  cached = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  Evaluation e;
+  e.x = x;
+  e.stage = stage;
+  e.seeds = block;
+  e.se.fill(std::nan(""));
+  if (packing_model_) {
+    // The mean in seed order (as evaluate_study forms it); an output every packing gives alike
+    // (the derived K_Ic fields) is that value exactly, with standard error 0.
+    std::vector<Outputs> per;
+    for (int i = 0; i < block.count; ++i) per.push_back(packing_model_(x, block.first + i));
+    const double n = double(block.count);
+    for (int j = 0; j < kNumOutputs; ++j) {
+      bool alike = true;
+      double mean = 0;
+      for (const auto& y : per) {
+        mean += y[j] / n;
+        alike = alike && y[j] == per.front()[j];
+      }
+      if (alike) {
+        e.y[j] = per.front()[j];
+        e.se[j] = std::isfinite(e.y[j]) ? 0.0 : std::nan("");
+        continue;
+      }
+      e.y[j] = mean;
+      if (block.count > 1) {
+        double ss = 0;
+        for (const auto& y : per) ss += (y[j] - mean) * (y[j] - mean);
+        e.se[j] = std::sqrt(ss / (n - 1) / n);
+      }
+    }
+  } else {
+    if (stage == Stage::kValidation) throw std::logic_error("inverse: validation needs a per-packing model");
+    e.y = model_(x);
+  }
+  e.wall_s = seconds_since(t0);
+  e.objective = objective_of(study_, e.y);
+  const std::size_t index = evals_.size();
+  cache_.emplace(key_of(stage, block, x), index);
+  evals_.push_back(std::move(e));
+  if (!log_path_.empty()) {
+    std::vector<std::string> keys;
+    for (const auto& p : study_.parameters) keys.push_back(p.key);
+    write_inverse_log(log_path_, {fingerprint_, study_.path, keys, evals_});
+  }
+  return index;
+}
+
+void Objective::print(const char* what, const Evaluation& e, bool cached) const {
+  if (!progress_) return;
+  std::fprintf(stderr, "inverse: %4d %-5s %-5s", e.stage == Stage::kValidation ? validation_calls_ : calls_, what,
+               cached ? "cache" : "run");
+  for (std::size_t i = 0; i < e.x.size(); ++i)
+    std::fprintf(stderr, " %s=%.5g", study_.parameters[i].key.c_str(), e.x[i]);
+  std::fprintf(stderr, " |");
+  for (const auto& t : study_.targets) {
+    std::fprintf(stderr, " %s=%.4g", quantity_name(t.quantity), output_for(t, e.y));
+    const double se = standard_error_for(t, e.se);
+    if (std::isfinite(se) && se > 0) std::fprintf(stderr, "+-%.2g", se);
+  }
+  if (cached) std::fprintf(stderr, " | f=%.3e\n", e.objective);
+  else std::fprintf(stderr, " | f=%.3e (%.2f s)\n", e.objective, e.wall_s);
+}
+
 double Objective::operator()(const std::vector<double>& x) {
   ++calls_;
-  std::size_t index;
   bool cached = false;
-  if (auto it = cache_.find(x); it != cache_.end()) {
-    index = it->second;
-    ++cache_hits_;
-    cached = true;
-  } else {
-    const auto t0 = std::chrono::steady_clock::now();
-    Evaluation e;
-    e.x = x;
-    e.y = model_(x);
-    e.wall_s = seconds_since(t0);
-    e.objective = objective_of(study_, e.y);
-    index = evals_.size();
-    cache_.emplace(x, index);
-    evals_.push_back(std::move(e));
-    ++runs_;
-    if (!log_path_.empty()) write_inverse_log(log_path_, {fingerprint_, study_.path, [&] {
-                                                            std::vector<std::string> k;
-                                                            for (const auto& p : study_.parameters) k.push_back(p.key);
-                                                            return k;
-                                                          }(), evals_});
-  }
+  const std::size_t index = evaluate(x, Stage::kTraining, cached);
+  ++(cached ? cache_hits_ : runs_);
+  asked_.push_back(index);
   const Evaluation& e = evals_[index];
   if (best_ < 0 || e.objective < evals_[best_].objective) best_ = std::ptrdiff_t(index);
-  if (progress_) {
-    std::fprintf(stderr, "inverse: %4d %-5s", calls_, cached ? "cache" : "run");
-    for (std::size_t i = 0; i < x.size(); ++i)
-      std::fprintf(stderr, " %s=%.5g", study_.parameters[i].key.c_str(), x[i]);
-    std::fprintf(stderr, " |");
-    for (const auto& t : study_.targets) std::fprintf(stderr, " %s=%.4g", quantity_name(t.quantity), output_for(t, e.y));
-    if (cached) std::fprintf(stderr, " | f=%.3e\n", e.objective);
-    else std::fprintf(stderr, " | f=%.3e (%.2f s)\n", e.objective, e.wall_s);
-  }
+  print("train", e, cached);
   return e.objective;
+}
+
+Evaluation Objective::validate(const std::vector<double>& x) {
+  if (!packing_model_) throw std::logic_error("inverse: validation needs a per-packing model");
+  ++validation_calls_;
+  bool cached = false;
+  const std::size_t index = evaluate(x, Stage::kValidation, cached);
+  ++(cached ? validation_cache_hits_ : validation_runs_);
+  print("valid", evals_[index], cached);
+  return evals_[index];
+}
+
+std::vector<Evaluation> Objective::best_candidates(std::size_t k) const {
+  std::vector<std::size_t> order;
+  for (std::size_t i : asked_)
+    if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);  // one per x
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return evals_[a].objective < evals_[b].objective; });
+  // Distinct: at least kCandidateSeparation apart (max norm) in the optimiser's unit box, so
+  // points SBPLX has converged onto (a few ulps or 1e-5 apart) count as one candidate.
+  auto near = [&](const std::vector<double>& a, const std::vector<double>& b) {
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (std::abs(study_.parameters[i].to_unit(a[i]) - study_.parameters[i].to_unit(b[i])) >= kCandidateSeparation)
+        return false;
+    return true;
+  };
+  std::vector<Evaluation> out;
+  for (std::size_t i = 0; i < order.size() && out.size() < k; ++i) {
+    const Evaluation& e = evals_[order[i]];
+    if (std::none_of(out.begin(), out.end(), [&](const Evaluation& o) { return near(o.x, e.x); })) out.push_back(e);
+  }
+  return out;
 }
 
 const Evaluation& Objective::best() const {
   if (best_ < 0) throw std::logic_error("inverse: no evaluation yet");
   return evals_[best_];
+}
+
+Validation run_validation(Objective& objective, std::size_t k) {
+  Validation out;
+  for (const Evaluation& c : objective.best_candidates(k)) {
+    out.candidates.push_back({c, objective.validate(c.x)});
+    if (out.candidates.back().validation.objective < out.candidates[out.chosen].validation.objective)
+      out.chosen = out.candidates.size() - 1;
+  }
+  if (out.candidates.empty()) throw std::logic_error("inverse: no candidate to validate");
+  return out;
 }
 
 StudyResult run_study(Objective& objective, bool progress) {
@@ -292,12 +401,17 @@ StudyResult run_study(Objective& objective, bool progress) {
   opt.set_initial_step(std::vector<double>(n, s.initial_step));
   opt.set_xtol_abs(1e-6);
 
+  const bool validating = s.validate_candidates > 0;
+  if (validating && !objective.can_validate())
+    throw std::logic_error("inverse: validate_candidates > 0 needs a per-packing model");
   struct Context {
     Objective* objective;
     nlopt::opt* opt;
+    bool validating;
     std::exception_ptr error;
     bool reached = false;
-  } ctx{&objective, &opt, nullptr};
+    std::vector<double> last_checked;  // the last training best checked on the validation seeds
+  } ctx{&objective, &opt, validating, nullptr, false, {}};
   auto f = [](unsigned m, const double* u, double*, void* data) -> double {
     auto* c = static_cast<Context*>(data);
     const Study& st = c->objective->study();
@@ -305,9 +419,20 @@ StudyResult run_study(Objective& objective, bool progress) {
     for (unsigned i = 0; i < m; ++i) x[i] = st.parameters[i].to_value(std::min(1.0, std::max(0.0, u[i])));
     try {
       const double v = (*c->objective)(x);
-      if (st.stop_when_reached && targets_reached(st, c->objective->best().y)) {
-        c->reached = true;
-        c->opt->force_stop();
+      const Evaluation& best = c->objective->best();
+      if (st.stop_when_reached && targets_reached(st, best.y)) {
+        // With validation, a training best within the tolerances may be a lucky draw of the
+        // training seeds: stop only if it holds on the validation seeds too.
+        if (!c->validating) {
+          c->reached = true;
+          c->opt->force_stop();
+        } else if (best.x != c->last_checked) {
+          c->last_checked = best.x;  // a copy: validate() may move the evaluations `best` is in
+          if (targets_reached(st, c->objective->validate(c->last_checked).y)) {
+            c->reached = true;
+            c->opt->force_stop();
+          }
+        }
       }
       return v;
     } catch (...) {
@@ -331,21 +456,46 @@ StudyResult run_study(Objective& objective, bool progress) {
                                                     : "converged (nlopt code " + std::to_string(int(r)) + ")";
   } catch (const nlopt::forced_stop&) {
     if (ctx.error) std::rethrow_exception(ctx.error);
-    out.stop_reason = "every target within its tolerance";
+    out.stop_reason = validating ? "every target within its tolerance on the validation seeds"
+                                 : "every target within its tolerance";
   } catch (const nlopt::roundoff_limited&) {
     out.stop_reason = "round-off limited";
   }
   if (ctx.error) std::rethrow_exception(ctx.error);
   out.best = objective.best();
-  out.reached = targets_reached(s, out.best.y);
+  if (validating) {
+    // The K best distinct training candidates on the validation seeds; the answer is the one
+    // with the best validation objective (the first, in training order, on a tie).
+    if (progress)
+      std::cerr << "inverse: validating the " << s.validate_candidates << " best candidates on seeds "
+                << validation_seeds(s).first << ".." << validation_seeds(s).first + validation_seeds(s).count - 1
+                << "\n";
+    const Validation v = run_validation(objective, std::size_t(s.validate_candidates));
+    out.candidates = v.candidates;
+    out.validated = true;
+    out.best = v.candidates[v.chosen].training;
+    out.validation = v.candidates[v.chosen].validation;
+    out.reached = targets_reached(s, out.validation.y);
+  } else {
+    out.reached = targets_reached(s, out.best.y);
+  }
+  out.reached_on_training = targets_reached(s, out.best.y);
   out.calls = objective.calls();
   out.runs = objective.runs();
   out.cache_hits = objective.cache_hits();
   out.resumed = objective.resumed();
+  out.validation_calls = objective.validation_calls();
+  out.validation_runs = objective.validation_runs();
+  out.validation_cache_hits = objective.validation_cache_hits();
   out.wall_s = seconds_since(t0);
-  if (progress)
+  if (progress) {
     std::cerr << "inverse: " << out.stop_reason << "; " << out.calls << " evaluations (" << out.runs << " run, "
-              << out.cache_hits << " from the cache), " << out.wall_s << " s\n";
+              << out.cache_hits << " from the cache)";
+    if (validating)
+      std::cerr << ", " << out.validation_calls << " validations (" << out.validation_runs << " run); targets "
+                << (out.reached ? "reached" : "NOT reached") << " on the validation seeds";
+    std::cerr << ", " << out.wall_s << " s\n";
+  }
   return out;
 }
 

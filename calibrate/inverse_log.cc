@@ -92,25 +92,42 @@ void write_inverse_log(const std::string& path, const InverseLog& log) {
   if (file < 0) throw InputError(path + ": cannot create the inverse-study log");
   try {
     const hsize_t n = log.evaluations.size(), p = log.keys.size();
-    std::vector<double> x, y, f, wall;
+    std::vector<double> x, y, se, f, wall, stage, seeds;
     for (const auto& e : log.evaluations) {
       x.insert(x.end(), e.x.begin(), e.x.end());
       y.insert(y.end(), e.y.begin(), e.y.end());
+      se.insert(se.end(), e.se.begin(), e.se.end());
       f.push_back(e.objective);
       wall.push_back(e.wall_s);
+      stage.push_back(double(int(e.stage)));
+      seeds.push_back(e.seeds.first);
+      seeds.push_back(e.seeds.count);
     }
     write_matrix(file, "parameters", x, n, p);
     write_matrix(file, "outputs", y, n, kNumOutputs);
+    write_matrix(file, "standard_error", se, n, kNumOutputs);
     write_matrix(file, "objective", f, n, 0);
     write_matrix(file, "wall_s", wall, n, 0);
+    write_matrix(file, "stage", stage, n, 0);
+    write_matrix(file, "seeds", seeds, n, 2);
     write_attr(file, "fingerprint", log.fingerprint);
     write_attr(file, "study", log.study);
     const hid_t px = H5Dopen2(file, "parameters", H5P_DEFAULT);
     write_attr(px, "keys", join(log.keys));
     H5Dclose(px);
+    const std::string names = join({output_names().begin(), output_names().end()});
     const hid_t py = H5Dopen2(file, "outputs", H5P_DEFAULT);
-    write_attr(py, "names", join({output_names().begin(), output_names().end()}));
+    write_attr(py, "names", names);
     H5Dclose(py);
+    const hid_t pse = H5Dopen2(file, "standard_error", H5P_DEFAULT);
+    write_attr(pse, "names", names);
+    H5Dclose(pse);
+    const hid_t pst = H5Dopen2(file, "stage", H5P_DEFAULT);
+    write_attr(pst, "values", "0 training (seeds 1..packings, what the optimiser saw)\n1 validation");
+    H5Dclose(pst);
+    const hid_t psd = H5Dopen2(file, "seeds", H5P_DEFAULT);
+    write_attr(psd, "columns", "first seed\nnumber of packings");
+    H5Dclose(psd);
   } catch (...) {
     H5Fclose(file);
     std::remove(tmp.c_str());
@@ -141,6 +158,19 @@ InverseLog read_inverse_log(const std::string& path) {
     // outputs NaN: they come from studies without a K_Ic target (its fingerprint says so).
     if (m != n || k != n || (mc != kNumOutputs && mc != kRhoBulk + 1) || (n && p != log.keys.size()))
       throw std::runtime_error("inconsistent dataset shapes");
+    // Logs written before the validation stage have no stage, seeds or standard errors: all
+    // their rows are training evaluations (seeds filled in by the objective), errors unknown.
+    const bool staged = H5Lexists(file, "stage", H5P_DEFAULT) > 0;
+    std::vector<double> se, stage, seeds;
+    if (staged) {
+      hsize_t r = 0, c = 0;
+      se = read_matrix(file, "standard_error", r, c);
+      if (r != n || c != kNumOutputs) throw std::runtime_error("inconsistent /standard_error shape");
+      stage = read_matrix(file, "stage", r, c);
+      if (r != n) throw std::runtime_error("inconsistent /stage shape");
+      seeds = read_matrix(file, "seeds", r, c);
+      if (r != n || c != 2) throw std::runtime_error("inconsistent /seeds shape");
+    }
     for (hsize_t i = 0; i < n; ++i) {
       Evaluation e;
       e.x.assign(x.begin() + i * p, x.begin() + (i + 1) * p);
@@ -148,6 +178,13 @@ InverseLog read_inverse_log(const std::string& path) {
       for (hsize_t j = 0; j < mc; ++j) e.y[j] = y[i * mc + j];
       e.objective = f[i];
       e.wall_s = w[i];
+      e.se.fill(std::nan(""));
+      e.seeds = {1, 0};  // unknown
+      if (staged) {
+        for (hsize_t j = 0; j < hsize_t(kNumOutputs); ++j) e.se[j] = se[i * kNumOutputs + j];
+        e.stage = stage[i] == 1 ? Stage::kValidation : Stage::kTraining;
+        e.seeds = {int(seeds[2 * i]), int(seeds[2 * i + 1])};
+      }
       log.evaluations.push_back(std::move(e));
     }
   } catch (const std::runtime_error& e) {

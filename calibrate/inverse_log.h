@@ -1,7 +1,11 @@
 // The HDF5 log of an inverse study: one row per evaluation that ran.
 //   /parameters [n x p]  scene values, attribute "keys" (newline-separated)
 //   /outputs    [n x m]  attribute "names" (calibrate::output_names())
+//   /standard_error [n x m]  of each mean over its packings (NaN: unknown)
 //   /objective  [n], /wall_s [n]
+//   /stage      [n]      0 training, 1 validation (inverse.h)
+//   /seeds      [n x 2]  first seed, number of packings averaged
+//   (logs without /stage are read as training rows of unknown seeds and standard errors)
 //   root attributes "fingerprint" (study_fingerprint) and "study" (the study file).
 // Written to FILE.tmp and renamed over FILE, so an interruption leaves the previous
 // complete log, never a torn one.

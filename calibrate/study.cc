@@ -281,6 +281,9 @@ Study load_study(const std::string& path) {
   s.initial_step = r.number("initial_step", 0.1, 1e-6, 1);
   s.predict_table1 = r.boolean("predict_table1", false);
   s.verify_seeds = r.integers("verify_seeds", {}, 1, 1000000000);
+  s.validate_candidates = r.integer("validate_candidates", 0, 0, 1000);
+  s.validation_seed_offset = r.integer("validation_seed_offset", 1000, s.packings, 1000000000 - 1000);
+  s.validation_packings = r.integer("validation_packings", s.packings, s.packings, 1000);
   if (const toml::table* g = r.table("griffith")) {
     Reader gr(path, *g, "griffith");
     s.griffith.rows = gr.integer("rows", s.griffith.rows, 4, 10000);
@@ -299,6 +302,21 @@ Study load_study(const std::string& path) {
     if (f.rfind("sample.deposit.seed=", 0) == 0 && s.packings > 1)
       r.fail("fixed", "'" + f + "' conflicts with packings = " + std::to_string(s.packings) +
                           " (packings set the seeds 1..packings)");
+
+  if (s.validate_candidates > 0) {
+    const int v0 = s.validation_seed_offset + 1, v1 = s.validation_seed_offset + s.validation_packings;
+    for (int seed : s.verify_seeds)
+      if ((seed >= 1 && seed <= s.packings) || (seed >= v0 && seed <= v1))
+        r.fail("verify_seeds", "value " + std::to_string(seed) + " is a " +
+                                   (seed <= s.packings ? "training" : "validation") +
+                                   " seed; allowed: seeds outside the training block 1.." +
+                                   std::to_string(s.packings) + " and the validation block " + std::to_string(v0) +
+                                   ".." + std::to_string(v1) + " (the verification must be independent)");
+    for (const auto& f : s.fixed)
+      if (f.rfind("sample.deposit.seed=", 0) == 0)
+        r.fail("fixed", "'" + f + "' conflicts with validate_candidates = " +
+                            std::to_string(s.validate_candidates) + " (the validation stage sets its own seeds)");
+  }
 
   const toml::array* params = r.array_of_tables("parameter");
   if (!params || params->empty()) r.fail("parameter", "missing (at least one [[parameter]] table is required)");

@@ -15,6 +15,11 @@
 //     initial_step = 0.1                     # in the unit box the optimiser sees
 //     predict_table1 = false                 # afterwards, run Table 1 tests 2-6 as predictions
 //     verify_seeds = [11, 12, 13]            # afterwards, rerun the laboratories on these seeds
+//     validate_candidates = 0                # > 0: after the optimiser, re-evaluate the best K
+//                                            # distinct candidates on a disjoint seed block and
+//                                            # choose by the validation objective (inverse.h)
+//     validation_seed_offset = 1000          # validation seeds offset+1 .. offset+validation_packings
+//     validation_packings = 10               # default: packings; at least packings
 //     [griffith]                             # the Griffith laboratory behind a K_Ic target
 //     rows = 40  columns = 81  gap_m = 1e-4  cracks = [6, 10, 16, 25]
 //     [[parameter]]  key = "bond.E_Pa"  min = 2e9  max = 2e10  start = 8e9  log = true
@@ -76,6 +81,12 @@ struct Study {
   double initial_step = 0.1;
   bool predict_table1 = false;
   std::vector<int> verify_seeds;  // empty: no verification run unless asked (--verify)
+  // The validation stage (inverse.h): 0 = off. The training seeds are 1..packings, the
+  // validation seeds validation_seed_offset + 1 .. + validation_packings (disjoint: offset >=
+  // packings); verify_seeds may overlap neither block.
+  int validate_candidates = 0;
+  int validation_seed_offset = 1000;
+  int validation_packings = 0;     // resolved to packings when not given
   GriffithLabSettings griffith;
   std::vector<FreeParameter> parameters;
   std::vector<Target> targets;

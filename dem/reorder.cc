@@ -58,6 +58,13 @@ std::vector<std::int32_t> hilbert_order(const Particles& p) {
   return perm;
 }
 
+void permute_bonds(Bonds& b, const std::vector<std::int32_t>& order) {
+  permute(b.i, order), permute(b.j, order), permute(b.d0, order), permute(b.theta0, order);
+  permute(b.theta, order), permute(b.ux, order), permute(b.uy, order), permute(b.b, order);
+  permute(b.c, order), permute(b.kn, order), permute(b.ks, order), permute(b.kr, order);
+  permute(b.broken, order);
+}
+
 void reorder_world(World& w, const std::vector<std::int32_t>& perm) {
   Particles& p = w.p;
   for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.phi, &p.w, &p.fx, &p.fy, &p.t, &p.r, &p.m, &p.I, &p.inv_m, &p.inv_I})
@@ -83,29 +90,9 @@ void reorder_world(World& w, const std::vector<std::int32_t>& perm) {
   std::stable_sort(by_end.begin(), by_end.end(), [&](std::int32_t a, std::int32_t c) {
     return lower(a) != lower(c) ? lower(a) < lower(c) : upper(a) < upper(c);
   });
-  Bonds sorted = b;
-  auto apply = [&](Bonds& dst, const Bonds& src, const std::vector<std::int32_t>& order) {
-    auto pick = [&](auto& d, const auto& s) {
-      for (std::size_t k = 0; k < order.size(); ++k) d[k] = s[std::size_t(order[k])];
-    };
-    pick(dst.i, src.i);
-    pick(dst.j, src.j);
-    pick(dst.d0, src.d0);
-    pick(dst.theta0, src.theta0);
-    pick(dst.theta, src.theta);
-    pick(dst.ux, src.ux);
-    pick(dst.uy, src.uy);
-    pick(dst.b, src.b);
-    pick(dst.c, src.c);
-    pick(dst.kn, src.kn);
-    pick(dst.ks, src.ks);
-    pick(dst.kr, src.kr);
-    pick(dst.broken, src.broken);
-  };
-  apply(sorted, b, by_end);
-  const BondSchedule s = colour_bonds(sorted, p.size());
-  std::vector<std::int32_t> by_colour(s.order.begin(), s.order.end());
-  apply(b, sorted, by_colour);
+  permute_bonds(b, by_end);
+  const BondSchedule s = colour_bonds(b, p.size());
+  permute_bonds(b, std::vector<std::int32_t>(s.order.begin(), s.order.end()));
 }
 
 }  // namespace granlab::dem

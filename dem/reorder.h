@@ -25,6 +25,9 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, int order = 16);
 // perm[new] = old: the particles sorted along the Hilbert curve (ties by old index).
 std::vector<std::int32_t> hilbert_order(const Particles& p);
 
+// Reorders the bonds: bond k of the result is bond order[k] of the input (every array).
+void permute_bonds(Bonds& b, const std::vector<std::int32_t>& order);
+
 // Applies perm (perm[new] = old) to every particle array, the bonds' particle indices and
 // the groups' member lists, then sorts the bonds by colour and lower particle index.
 void reorder_world(World& w, const std::vector<std::int32_t>& perm);

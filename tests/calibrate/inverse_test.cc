@@ -3,6 +3,8 @@
 #include "calibrate/inverse.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -93,6 +95,17 @@ TEST(StudyParser, RejectsBadFilesNamingTheKey) {
       {"scene = \"" + kScene + "\"\n[[target]]\nquantity = \"nu\"\nconvention = \"paper\"\nvalue = 0.25\n", "parameter",
        "missing"},
       {"scene = \"nowhere.toml\"\n", "scene", "does not exist"},
+      // The validation stage (inverse.h).
+      {study_text("validate_candidates = -1"), "validate_candidates", "allowed: 0..1000"},
+      {study_text("validate_candidates = 2.5"), "validate_candidates", "expected an integer"},
+      {study_text("packings = 10\nvalidate_candidates = 3\nvalidation_seed_offset = 5"), "validation_seed_offset",
+       "value 5 is out of range; allowed: 10.."},
+      {study_text("packings = 4\nvalidation_packings = 2"), "validation_packings", "value 2 is out of range; allowed: 4.."},
+      {study_text("packings = 4\nvalidate_candidates = 3\nvalidation_seed_offset = 100\nverify_seeds = [11, 103]"),
+       "verify_seeds", "value 103 is a validation seed"},
+      {study_text("packings = 4\nvalidate_candidates = 3\nverify_seeds = [3]"), "verify_seeds",
+       "value 3 is a training seed"},
+      {study_text("validate_candidates = 3\nfixed = [\"sample.deposit.seed=2\"]"), "fixed", "validation stage"},
   };
   for (const auto& c : cases) {
     TempFile f(c.text, ".toml");
@@ -197,6 +210,226 @@ TEST(Objective, RefusesTheLogOfAnotherStudy) {
   EXPECT_NE(msg.find("another study"), std::string::npos) << msg;
   EXPECT_NO_THROW(Objective(load_study(g.path()), surrogate, log, /*fresh=*/true));
   std::filesystem::remove(log);
+}
+
+// ---- The validation stage (inverse.h): a synthetic rock whose packings scatter chaotically.
+//
+// E = 2 E_b and nu = 0.15 + 0.2 alpha in expectation, so the answer is E_b = 5 GPa, alpha = 0.5;
+// each packing adds noise that is a hash of the exact parameter bits and the seed (like the
+// chaotic deposition: a 1-ulp change of x is another draw), sd 15 % on E and 0.03 on nu.
+std::uint64_t splitmix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+// Roughly standard normal (the sum of 4 uniforms, scaled to unit variance), from the bits.
+double chaos(const std::vector<double>& x, int seed, int stream) {
+  std::uint64_t h = splitmix(std::uint64_t(seed) * 1000003u + std::uint64_t(stream));
+  for (double v : x) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    h = splitmix(h ^ b);
+  }
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) {
+    h = splitmix(h);
+    sum += double(h >> 11) / double(1ull << 53) - 0.5;
+  }
+  return sum * std::sqrt(3.0);
+}
+Outputs rock_expected(const std::vector<double>& x) {
+  Outputs y{};
+  y[kEPhysical] = 2 * x[0];
+  y[kNuPhysical] = 0.15 + 0.2 * x[1];
+  y[kRhoBulk] = 1;
+  return y;
+}
+Outputs rock_packing(const std::vector<double>& x, int seed) {
+  Outputs y = rock_expected(x);
+  y[kEPhysical] *= 1 + 0.15 * chaos(x, seed, 0);
+  y[kNuPhysical] += 0.03 * chaos(x, seed, 1);
+  return y;
+}
+constexpr double kRockE = 5e9, kRockAlpha = 0.5;
+
+std::string rock_study(const std::string& head) {
+  return "scene = \"" + kScene + "\"\n" + head +
+         "\n[[parameter]]\nkey = \"bond.E_Pa\"\nmin = 1e9\nmax = 5e10\nstart = 3e9\nlog = true\n"
+         "[[parameter]]\nkey = \"bond.alpha\"\nmin = 0.25\nmax = 1.0\nstart = 0.8\n"
+         "[[target]]\nquantity = \"E\"\nconvention = \"physical\"\nvalue = 10e9\ntolerance = 0.02\n"
+         "[[target]]\nquantity = \"nu\"\nconvention = \"physical\"\nvalue = 0.25\ntolerance = 0.03\n";
+}
+
+TEST(Validation, StudyKeysParseWithDefaults) {
+  TempFile a(rock_study("packings = 4"), ".toml");
+  const Study s = load_study(a.path());
+  EXPECT_EQ(s.validate_candidates, 0);
+  EXPECT_EQ(validation_seeds(s), (SeedBlock{1001, 4}));
+  TempFile b(rock_study("packings = 4\nvalidate_candidates = 5\nvalidation_seed_offset = 2000\n"
+                        "validation_packings = 16\nverify_seeds = [3001, 3002]"),
+             ".toml");
+  const Study t = load_study(b.path());
+  EXPECT_EQ(t.validate_candidates, 5);
+  EXPECT_EQ(training_seeds(t), (SeedBlock{1, 4}));
+  EXPECT_EQ(validation_seeds(t), (SeedBlock{2001, 16}));
+  const Study shipped = load_study(std::string(GRANLAB_STUDY_DATA_DIR) + "/studies/target_rock.toml");
+  EXPECT_GT(shipped.validate_candidates, 1);
+  EXPECT_GE(shipped.validation_packings, shipped.packings);
+}
+
+// The standard error is that of the mean over the packings, and an output every packing gives
+// alike keeps its exact value with standard error 0.
+TEST(Validation, EvaluationsCarryTheStandardErrorOverPackings) {
+  TempFile f(rock_study("packings = 3"), ".toml");
+  const Study s = load_study(f.path());
+  Objective objective(s, PackingModel([](const std::vector<double>& x, int seed) {
+    Outputs y = rock_expected(x);
+    y[kNuPhysical] = 0.1 * seed;  // 0.1, 0.2, 0.3: mean 0.2, sd 0.1, se 0.1 / sqrt(3)
+    y[kKIc] = 1e6 / 3;            // alike on every packing
+    return y;
+  }));
+  objective({5e9, 0.5});
+  const Evaluation& e = objective.evaluations().back();
+  EXPECT_NEAR(e.y[kNuPhysical], 0.2, 1e-15);
+  EXPECT_NEAR(e.se[kNuPhysical], 0.1 / std::sqrt(3.0), 1e-15);
+  EXPECT_EQ(e.y[kKIc], 1e6 / 3);
+  EXPECT_EQ(e.se[kKIc], 0);
+  EXPECT_EQ(e.seeds, (SeedBlock{1, 3}));
+  EXPECT_EQ(e.stage, Stage::kTraining);
+}
+
+// The winner's curse, staged by hand: a lucky point whose four training packings happen to
+// average onto the targets, and the true optimum whose training packings are unlucky. The
+// optimiser ranks the lucky point first; the validation stage must choose the true optimum.
+TEST(Validation, RejectsALuckySeedCandidateInFavourOfTheTrueOptimum) {
+  TempFile f(rock_study("packings = 4\nvalidate_candidates = 2\nvalidation_packings = 32"), ".toml");
+  const Study s = load_study(f.path());
+  const std::vector<double> lucky = {4.6e9, 0.62}, truth = {kRockE, kRockAlpha};
+  std::vector<int> training_seen, validation_seen;
+  Objective objective(s, PackingModel([&](const std::vector<double>& x, int seed) {
+    (seed <= 4 ? training_seen : validation_seen).push_back(seed);
+    Outputs y = rock_expected(x);  // lucky: E = 9.2 GPa (-8 %), nu = 0.274 (+9.6 %) in expectation
+    const double sign = seed % 2 ? 1 : -1;
+    if (seed <= 4) {  // the training draws: the lucky point's land on target, the truth's do not
+      if (x == lucky) y[kEPhysical] = 10e9, y[kNuPhysical] = 0.25;
+      else y[kEPhysical] *= 1.06, y[kNuPhysical] += 0.02;
+    } else {          // the validation draws scatter symmetrically about the expectation
+      y[kEPhysical] *= 1 + 0.03 * sign;
+      y[kNuPhysical] += 0.01 * sign;
+    }
+    return y;
+  }));
+  objective(truth);
+  objective(lucky);
+  ASSERT_EQ(objective.best().x, lucky);
+  EXPECT_TRUE(targets_reached(s, objective.best().y));  // on its own seeds, the lucky point "works"
+  const Validation v = run_validation(objective, 2);
+  ASSERT_EQ(v.candidates.size(), 2u);
+  EXPECT_EQ(v.candidates[0].training.x, lucky);  // training order: the lucky point first
+  EXPECT_EQ(v.candidates[v.chosen].training.x, truth);
+  EXPECT_TRUE(targets_reached(s, v.candidates[v.chosen].validation.y));
+  EXPECT_FALSE(targets_reached(s, v.candidates[0].validation.y));
+  EXPECT_GT(v.candidates[0].validation.objective, 100 * v.candidates[v.chosen].validation.objective);
+  // The validation seeds are the disjoint block 1001..1032, 32 packings per candidate.
+  EXPECT_EQ(training_seen.size(), 8u);
+  ASSERT_EQ(validation_seen.size(), 64u);
+  for (int seed : validation_seen) EXPECT_TRUE(seed >= 1001 && seed <= 1032) << seed;
+  EXPECT_EQ(v.candidates[v.chosen].validation.seeds, (SeedBlock{1001, 32}));
+  EXPECT_EQ(v.candidates[v.chosen].validation.stage, Stage::kValidation);
+}
+
+// The whole study on the chaotic synthetic rock: SBPLX on 4 training packings picks a lucky
+// draw (its training objective is far below what it gives on fresh seeds); the validation stage
+// on 64 fresh packings picks a candidate that is truly closer to the answer, and "reached" is
+// judged on the validation seeds. Then the study is replayed from its log without a model run.
+TEST(Validation, ChaoticStudyChoosesOnFreshSeedsAndResumes) {
+  TempFile f(rock_study("packings = 4\nmax_evaluations = 80\nstop_when_reached = false\ninitial_step = 0.2\n"
+                        "validate_candidates = 6\nvalidation_packings = 64"),
+             ".toml");
+  const Study s = load_study(f.path());
+  const std::string log = temp_log("validation");
+  Objective objective(s, PackingModel(rock_packing), log);
+  const StudyResult r = run_study(objective);
+  ASSERT_TRUE(r.validated);
+  ASSERT_EQ(r.candidates.size(), 6u);
+  const Evaluation& luckiest = r.candidates.front().training;  // the training winner
+  EXPECT_EQ(luckiest.x, objective.best().x);
+  // The curse: the training winner's objective is a lucky draw, well below its own expectation.
+  const double luckiest_true = objective_of(s, rock_expected(luckiest.x));
+  EXPECT_LT(luckiest.objective, 0.5 * luckiest_true);
+  // The validated choice is truly better than the training winner (noise-free objective).
+  const double chosen_true = objective_of(s, rock_expected(r.best.x));
+  EXPECT_LT(chosen_true, luckiest_true);
+  EXPECT_NEAR(r.best.x[0] / kRockE, 1, 0.1);
+  EXPECT_NEAR(r.best.x[1] / kRockAlpha, 1, 0.15);
+  EXPECT_EQ(r.reached, targets_reached(s, r.validation.y));
+  EXPECT_TRUE(std::isfinite(r.validation.se[kNuPhysical]) && r.validation.se[kNuPhysical] > 0);
+  EXPECT_NEAR(r.validation.se[kNuPhysical], 0.03 / 8, 0.0015);  // sd 0.03 over 64 packings
+  EXPECT_EQ(r.validation_runs, 6);
+
+  // The log holds both stages, distinguishable; a replay runs nothing and gives the same answer.
+  const InverseLog l = read_inverse_log(log);
+  int validation_rows = 0;
+  for (const auto& e : l.evaluations) {
+    if (e.stage == Stage::kValidation) {
+      ++validation_rows;
+      EXPECT_EQ(e.seeds, (SeedBlock{1001, 64}));
+    } else {
+      EXPECT_EQ(e.seeds, (SeedBlock{1, 4}));
+    }
+    EXPECT_TRUE(std::isfinite(e.se[kEPhysical]));
+  }
+  EXPECT_EQ(validation_rows, 6);
+  EXPECT_EQ(int(l.evaluations.size()), r.runs + r.validation_runs);
+  Objective replay(s, PackingModel([](const std::vector<double>&, int) -> Outputs { throw std::logic_error("must not run"); }),
+                   log);
+  const StudyResult again = run_study(replay);
+  EXPECT_EQ(again.runs + again.validation_runs, 0);
+  EXPECT_EQ(again.best.x, r.best.x);
+  EXPECT_EQ(again.validation.objective, r.validation.objective);
+  // Another validation block is another set of draws: not answered from the cache.
+  TempFile g(rock_study("packings = 4\nmax_evaluations = 80\nstop_when_reached = false\ninitial_step = 0.2\n"
+                        "validate_candidates = 6\nvalidation_packings = 64\nvalidation_seed_offset = 5000"),
+             ".toml");
+  int runs = 0;
+  Objective moved(load_study(g.path()), PackingModel([&](const std::vector<double>& x, int seed) {
+    EXPECT_GT(seed, 5000);
+    ++runs;
+    return rock_packing(x, seed);
+  }), log);
+  const StudyResult shifted = run_study(moved);
+  EXPECT_EQ(shifted.runs, 0);
+  EXPECT_EQ(runs, 6 * 64);
+  std::filesystem::remove(log);
+}
+
+// With stop_when_reached, a training best within the tolerances stops the search only if it
+// holds on the validation seeds.
+TEST(Validation, StopsOnlyWhenTheValidationSeedsAgree) {
+  TempFile f(rock_study("packings = 4\nmax_evaluations = 60\ninitial_step = 0.2\nvalidate_candidates = 3\n"
+                        "validation_packings = 64"),
+             ".toml");
+  const Study s = load_study(f.path());
+  Objective objective(s, PackingModel(rock_packing));
+  const StudyResult r = run_study(objective);
+  if (r.reached) {
+    EXPECT_EQ(r.stop_reason, "every target within its tolerance on the validation seeds");
+    EXPECT_TRUE(targets_reached(s, r.validation.y));
+  }
+  // Without validation the same study stops at the first lucky training draw (earlier or at
+  // the same call), and with it no earlier than that.
+  TempFile g(rock_study("packings = 4\nmax_evaluations = 60\ninitial_step = 0.2"), ".toml");
+  Objective naive(load_study(g.path()), PackingModel(rock_packing));
+  const StudyResult n = run_study(naive);
+  ASSERT_TRUE(n.reached) << n.stop_reason;
+  EXPECT_LE(n.calls, r.calls);
+  // The naive answer met the targets on its 4 training packings; if the validated search went
+  // on past it, that answer failed on the validation seeds.
+  if (r.calls > n.calls) {
+    EXPECT_FALSE(targets_reached(s, objective.validate(n.best.x).y));
+  }
+  EXPECT_GE(r.validation_calls, int(r.candidates.size()));
 }
 
 // One real study through the DEM: the bond modulus alone, towards a paper-convention c_l
