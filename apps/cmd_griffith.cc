@@ -1,5 +1,5 @@
 // granlab griffith [--geometry paper|large] [--set flat|irregular|connected|all]
-//                  [--cracks A:B] [--out DIR] [--json]
+//                  [--cracks A:B,N,...] [--large-scale K] [--out DIR] [--plot F.png] [--json]
 // Strength against initial crack length (physics.md section 6.2). Steps: parse, build the
 // geometry, sweep the crack sets (static event-driven path by default), fit, write, report.
 #include <chrono>
@@ -20,7 +20,7 @@ namespace granlab::app {
 namespace {
 
 struct GriffithArgs {
-  std::string geometry = "paper", set = "all", cracks = "1:25", out, method = "static", law = "stress_intensity";
+  std::string geometry = "paper", set = "all", cracks = "1:25", out, plot, method = "static", law = "stress_intensity";
   int large_scale = 2;
   double gap_m = 1e-4, m_II = 0, steps_to_break = 20000;
   bool json = false;
@@ -37,22 +37,37 @@ struct Sweep {
   std::vector<SweepPoint> points;
 };
 
-std::pair<int, int> parse_cracks(const std::string& s, int columns) {
-  const auto colon = s.find(':');
-  int a = 0, b = 0;
-  try {
-    if (colon == std::string::npos) {
-      a = b = std::stoi(s);
-    } else {
-      a = std::stoi(s.substr(0, colon));
-      b = std::stoi(s.substr(colon + 1));
+// --cracks: a comma list of items, each N or A:B (inclusive), e.g. "1:25,50,100,200"; the
+// lengths are swept in the order given.
+std::vector<int> parse_cracks(const std::string& s, int columns) {
+  std::vector<int> out;
+  const std::string allowed = "': expected a comma list of N or A:B (integers, 1 <= A <= B <= " +
+                              std::to_string(columns - 2) + ")";
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t comma = s.find(',', from);
+    const std::string item = s.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    const auto colon = item.find(':');
+    int a = 0, b = 0;
+    try {
+      std::size_t used = 0, used2 = 0;
+      if (colon == std::string::npos) {
+        a = b = std::stoi(item, &used);
+        if (used != item.size()) throw std::invalid_argument(item);
+      } else {
+        a = std::stoi(item.substr(0, colon), &used);
+        b = std::stoi(item.substr(colon + 1), &used2);
+        if (used != colon || used2 != item.size() - colon - 1) throw std::invalid_argument(item);
+      }
+    } catch (const std::exception&) {
+      throw InputError("--cracks '" + s + "': item '" + item + allowed);
     }
-  } catch (const std::exception&) {
-    throw InputError("--cracks '" + s + "': expected A:B (integers)");
+    if (a < 1 || b < a || b > columns - 2) throw InputError("--cracks '" + s + "': item '" + item + allowed);
+    for (int n = a; n <= b; ++n) out.push_back(n);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
   }
-  if (a < 1 || b < a || b > columns - 2)
-    throw InputError("--cracks '" + s + "': need 1 <= A <= B <= " + std::to_string(columns - 2));
-  return {a, b};
+  return out;
 }
 
 dem::GriffithSpec make_spec(const GriffithArgs& a) {
@@ -97,16 +112,16 @@ dem::StrengthResult strength(const GriffithArgs& a, const dem::GriffithSpec& s, 
 }
 
 std::vector<Sweep> run_sweeps(const GriffithArgs& a, const dem::GriffithSpec& s, const dem::CrackLaw& law,
-                              std::pair<int, int> range) {
+                              const std::vector<int>& lengths) {
   std::vector<dem::CrackSet> sets;
   if (a.set == "all") sets = {dem::CrackSet::Flat, dem::CrackSet::Irregular, dem::CrackSet::Connected};
   else sets = {dem::parse_crack_set(a.set)};
   std::vector<Sweep> out;
   for (dem::CrackSet set : sets) {
     Sweep sw{set, {}};
-    for (int n = range.first; n <= range.second; ++n) {
+    for (int n : lengths) {
       sw.points.push_back({n, dem::half_length_m(s, n), strength(a, s, set, n, law)});
-      std::fprintf(stderr, "  %-9s N = %2d  a = %.3f mm  strength %.4g Pa\n", dem::to_string(set), n,
+      std::fprintf(stderr, "  %-9s N = %3d  a = %.3f mm  strength %.4g Pa\n", dem::to_string(set), n,
                    sw.points.back().a_m * 1e3, sw.points.back().r.strength_Pa);
     }
     out.push_back(std::move(sw));
@@ -229,12 +244,12 @@ void run_griffith(const GriffithArgs& a) {
   const dem::GriffithSpec s = make_spec(a);
   const dem::CrackLaw law = make_law(a);
   if (a.method != "static" && a.method != "dynamic") throw InputError("--method '" + a.method + "': allowed are static, dynamic");
-  const auto range = parse_cracks(a.cracks, s.columns);
+  const std::vector<int> lengths = parse_cracks(a.cracks, s.columns);
   std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
                s.columns, s.gap_m, a.method.c_str());
   const double intact = strength(a, s, dem::CrackSet::Flat, 0, law).strength_Pa;
   std::fprintf(stderr, "  intact strength %.4g Pa\n", intact);
-  const std::vector<Sweep> sweeps = run_sweeps(a, s, law, range);
+  const std::vector<Sweep> sweeps = run_sweeps(a, s, law, lengths);
   const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json j;
@@ -263,11 +278,15 @@ void run_griffith(const GriffithArgs& a) {
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
     write_fig6(a.out + "/fig6.png", sweeps, s, intact);
-    write_crack_sets(a.out + "/crack_sets.png", dem::paper_spec(), std::min(12, range.second));
-    write_failure(a.out + "/failure.png", s, sweeps.front().set, range.second, law);
+    write_crack_sets(a.out + "/crack_sets.png", dem::paper_spec(), std::min(12, lengths.back()));
+    write_failure(a.out + "/failure.png", s, sweeps.front().set, lengths.back(), law);
     std::fprintf(stderr, "figures in %s (fig6.png, crack_sets.png, failure.png)\n", a.out.c_str());
   }
   std::fprintf(stderr, "sweep wall time %.2f s\n", sweep_s);
+  if (!a.plot.empty()) {
+    write_fig6(a.plot, sweeps, s, intact);
+    std::fprintf(stderr, "strength plot in %s\n", a.plot.c_str());
+  }
   if (a.json) std::cout << j.dump(2) << "\n";
   else std::cerr << j["fits"].dump(2) << "\n";
 }
@@ -279,15 +298,17 @@ void register_griffith(CLI::App& app) {
   auto* cmd = app.add_subcommand("griffith", "strength against initial crack length (the paper's Fig. 6)");
   cmd->add_option("--geometry", a->geometry, "paper (8 x 59) or large (boundaries do not matter)")->default_val("paper");
   cmd->add_option("--set", a->set, "flat, irregular, connected or all")->default_val("all");
-  cmd->add_option("--cracks", a->cracks, "range of crack lengths in bonds, A:B")->default_val("1:25");
+  cmd->add_option("--cracks", a->cracks, "crack lengths in bonds: a comma list of N or A:B, e.g. 1:25,50,100")->default_val("1:25");
   cmd->add_option("--out", a->out, "directory for fig6.png, crack_sets.png, failure.png");
+  cmd->add_option("--plot", a->plot, "write only the log-log strength plot (Fig. 6) to this PNG file");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
   cmd->add_option("--method", a->method, "static (event-driven, default) or dynamic (explicit run)")->default_val("static");
   cmd->add_option("--law", a->law, "stress_intensity or energy_release")->default_val("stress_intensity");
   cmd->add_option("--mII", a->m_II, "mode-II weight of the stress-intensity law")->default_val(0.0);
   cmd->add_option("--gap", a->gap_m, "lattice surface gap (m)")->default_val(1e-4);
-  cmd->add_option("--large-scale", a->large_scale, "size of the large geometry: 50+50k rows x 101+100k columns")
-      ->default_val(2)->check(CLI::Range(1, 4));
+  cmd->add_option("--large-scale", a->large_scale, "size of the large geometry: 50+50k rows x 101+100k columns "
+                 "(k = 8: 405k particles, minutes and GiB per solve)")
+      ->default_val(2)->check(CLI::Range(1, 8));
   cmd->add_option("--steps-to-break", a->steps_to_break, "dynamic path: steps to reach the static strength")
       ->default_val(20000.0);
   cmd->callback([a] { run_griffith(*a); });

@@ -133,6 +133,17 @@ TEST(Cli, BadInputExitsWith2AndWritesNoOutput) {
   EXPECT_EQ(exit_code("run --no-such-flag x"), 2);
 }
 
+TEST(Cli, GriffithCrackListAndLargeScaleAreValidated) {
+  EXPECT_EQ(exit_code("griffith --set flat --cracks 25,x"), 2);
+  EXPECT_EQ(exit_code("griffith --set flat --cracks 5:3"), 2);
+  EXPECT_EQ(exit_code("griffith --set flat --cracks 0,4"), 2);
+  EXPECT_EQ(exit_code("griffith --set flat --cracks 1:3,"), 2);
+  EXPECT_EQ(exit_code("griffith --set flat --cracks 4,58"), 2);  // above columns - 2 = 57
+  EXPECT_EQ(exit_code("griffith --geometry large --large-scale 9 --set flat --cracks 4"), 2);
+  EXPECT_EQ(exit_code("griffith --geometry large --large-scale 0 --set flat --cracks 4"), 2);
+  EXPECT_EQ(exit_code("griffith --set flat --cracks 2,5:6 --json"), 0);  // the 8 x 59 array: fast
+}
+
 TEST(Cli, UnstableRunExitsWith3AndWritesNoOutput) {
   const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "unstable.h5").string();
   std::remove(out.c_str());
