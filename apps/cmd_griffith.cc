@@ -23,7 +23,7 @@ struct GriffithArgs {
   std::string geometry = "paper", set = "all", cracks = "1:25", out, plot, method = "static", law = "stress_intensity";
   int large_scale = 2;
   double gap_m = 1e-4, m_II = 0, steps_to_break = 20000;
-  bool json = false;
+  bool json = false, peak = false;
 };
 
 struct SweepPoint {
@@ -92,7 +92,13 @@ dem::CrackLaw make_law(const GriffithArgs& a) {
 // first-break load after about `steps_to_break` steps.
 dem::StrengthResult strength(const GriffithArgs& a, const dem::GriffithSpec& s, dem::CrackSet set, int n,
                              const dem::CrackLaw& law) {
-  dem::StrengthResult st = dem::static_strength(s, set, n, law);
+  dem::StaticOptions opt;
+  if (a.peak) {
+    // Past the first break to failure (the reaction falling below a fraction of its peak).
+    opt.stop_at_first_break = false;
+    opt.max_events = 20000;
+  }
+  dem::StrengthResult st = dem::static_strength(s, set, n, law, opt);
   if (a.method == "static") return st;
   dem::World w = dem::build_tensile_sample(s);
   const double dt = 0.5 * dem::stable_step(w.p, w.bonds).dt_stable_s;
@@ -247,7 +253,8 @@ void run_griffith(const GriffithArgs& a) {
   const std::vector<int> lengths = parse_cracks(a.cracks, s.columns);
   std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
                s.columns, s.gap_m, a.method.c_str());
-  const double intact = strength(a, s, dem::CrackSet::Flat, 0, law).strength_Pa;
+  const dem::StrengthResult intact_r = strength(a, s, dem::CrackSet::Flat, 0, law);
+  const double intact = intact_r.strength_Pa;
   std::fprintf(stderr, "  intact strength %.4g Pa\n", intact);
   const std::vector<Sweep> sweeps = run_sweeps(a, s, law, lengths);
   const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -264,12 +271,15 @@ void run_griffith(const GriffithArgs& a) {
   j["half_length_convention"] = "a = N s / 2, s = 2R + gap (horizontal projection, all sets)";
   j["stress_convention"] = "reaction on the top row / (columns * s), per unit thickness";
   j["intact_strength_Pa"] = intact;
+  if (a.peak && a.method == "static") j["intact_peak_Pa"] = intact_r.peak_Pa;
   j["sets"] = nlohmann::json::object();
   for (const Sweep& sw : sweeps) {
     nlohmann::json arr = nlohmann::json::array();
-    for (const auto& p : sw.points)
+    for (const auto& p : sw.points) {
       arr.push_back({{"n_bonds", p.n}, {"half_length_m", p.a_m}, {"strength_Pa", p.r.strength_Pa},
                      {"first_break_x_m", p.r.first_x_m}, {"first_break_y_m", p.r.first_y_m}});
+      if (a.peak && a.method == "static") arr.back()["peak_Pa"] = p.r.peak_Pa;
+    }
     j["sets"][dem::to_string(sw.set)] = arr;
   }
   j["fits"] = fits_json(sweeps, s);
@@ -302,6 +312,7 @@ void register_griffith(CLI::App& app) {
   cmd->add_option("--out", a->out, "directory for fig6.png, crack_sets.png, failure.png");
   cmd->add_option("--plot", a->plot, "write only the log-log strength plot (Fig. 6) to this PNG file");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
+  cmd->add_flag("--peak", a->peak, "static path: load each sample past its first break to failure and report the peak stress");
   cmd->add_option("--method", a->method, "static (event-driven, default) or dynamic (explicit run)")->default_val("static");
   cmd->add_option("--law", a->law, "stress_intensity or energy_release")->default_val("stress_intensity");
   cmd->add_option("--mII", a->m_II, "mode-II weight of the stress-intensity law")->default_val(0.0);

@@ -160,3 +160,26 @@ TEST(Griffith, FlatCrackSlopeSteepensTowardGriffithAsTheGripsRecede) {
   EXPECT_LT(large, paper - 0.05);  // clearly steeper once the grips are far
   EXPECT_GT(large, -0.55);         // never steeper than Griffith (with its 0.05 margin)
 }
+
+namespace granlab::dem {
+namespace {
+
+TEST(Griffith, FailureRunsUnstablyFromTheFirstBreak) {
+  // Loaded past the first break to failure (static path), the 8 x 59 array never carries
+  // more than at its first break: under fixed grips each break raises the load on the next
+  // tip bond, so the peak stress is the strength (to 1e-9), and the run ends with a crack
+  // through the width (at least the 59 bonds crossing one plane broken).
+  StaticOptions opt;
+  opt.stop_at_first_break = false;
+  opt.max_events = 20000;
+  for (int n : {0, 6, 25}) {
+    World w;
+    const StrengthResult r = static_strength(paper_spec(), CrackSet::Flat, n, CrackLaw{}, opt, &w);
+    EXPECT_GT(r.strength_Pa, 0.0) << n;
+    EXPECT_NEAR(r.peak_Pa / r.strength_Pa, 1.0, 1e-9) << n;
+    EXPECT_LE(w.bonds.count_intact(), w.bonds.size() - 59) << n;
+  }
+}
+
+}  // namespace
+}  // namespace granlab::dem
