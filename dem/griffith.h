@@ -42,8 +42,10 @@ struct GriffithSpec {
   int segment_bonds = 3;  // irregular sets
 };
 GriffithSpec paper_spec();                 // 8 x 59
-// 50 + 50 k rows x 101 + 100 k columns; the default k = 2 (150 x 301) is the smallest whose
-// strength at N = 25 changes by under 2 % when grown to k = 3 (measured: 1.6 %).
+// 50 + 50 k rows x 101 + 100 k columns. The default k = 2 (150 x 301) changes its strength
+// at N = 25 by under 2 % when grown to k = 3 (1.6 %), but it is still 4 % stronger there than
+// the infinite sample (extrapolated in 1/(1+k)^2), and that excess grows as (a/H)^2: enough
+// to flatten the fitted exponent from 0.50 to 0.44 (docs/griffith_long_cracks.md).
 GriffithSpec large_spec(int scale = 2);
 
 double spacing_m(const GriffithSpec& s);
