@@ -144,9 +144,9 @@ void run_demo(const std::string& out) {
                 "| paper | 1480 | 830 | 0.271 | 1.75e6 |\n"
                 "| granlab, physical (arrival) | %.0f | %.0f | %.3f | %.3g |\n\n"
                 "E = %.3g Pa = %.1f %% of E_b (paper: 14.6 %%, in its convention).\n\n"
-                "## Fitted law (Ceres, %d packings)\n\nnu = %.4f +- %.4f, E = %.4g +- %.2g Pa, rho_bulk = %.1f kg/m3 "
-                "(`law.json`).\n\n"
-                "## DEM against continuum (same block, fitted law)\n\n"
+                "## Fitted law (Ceres, %d packings, speeds read as plane-wave speeds, Eqs. 2-3)\n\nnu = %.4f +- %.4f, "
+                "E = %.4g +- %.2g Pa, rho_bulk = %.1f kg/m3 (`law.json`).\n\n"
+                "## DEM against continuum (same block, that law)\n\n"
                 "| | c_l arrival | c_s arrival | c_l spectrum | c_s spectrum |\n|---|---|---|---|---|\n"
                 "| DEM | %.0f | %.0f | %.0f | %.0f |\n| continuum | %.0f | %.0f | %.0f | %.0f |\n\n"
                 "Region histories overlaid: `overlay_p.png`, `overlay_s.png`. Figures 2-4: `fig2_sample.png`, "
@@ -162,7 +162,24 @@ void run_demo(const std::string& out) {
                 fit.E_Pa && fit.E_Pa->sigma ? *fit.E_Pa->sigma : NAN, fit.rho_bulk_kg_m3.value,
                 dem_r.physical.c_l_m_s, dem_r.physical.c_s_m_s, dem_r.spectral.c_l_m_s, dem_r.spectral.c_s_m_s,
                 ep.arrival_m_s, es.arrival_m_s, ep.spectrum_m_s, es.spectrum_m_s, wall);
-  write_text(out + "/report.md", buf);
+  // The end-to-end check fits the law through the continuum instead (compare/law_wave.json):
+  // its numbers, and what the continuum with it reads on the same block.
+  const nlohmann::json& lw = e2e["laws"]["wave"];
+  const nlohmann::json& w1 = e2e["wave"];
+  char e2e_buf[2048];
+  std::snprintf(e2e_buf, sizeof e2e_buf,
+                "\n## End to end (`compare/report.md`)\n\nThe law fitted through the continuum on the DEM block "
+                "(`compare/law_wave.json`): nu = %.4f, E = %.4g Pa. With it the continuum reads c_l %.0f, c_s %.0f m/s "
+                "on the same block (DEM %.0f, %.0f). Predictions the law never saw: twice as tall c_l %+.1f %%, c_s %+.1f %%; "
+                "quasi-static stiffness %+.1f %%; 8 x 59 strength, Griffith law with a0, up to %+.1f %%, point-stress law "
+                "within %.1f %%.\n",
+                lw.value("nu", NAN), lw.value("E_Pa", NAN), w1["continuum"]["c_l_m_s"].get<double>(),
+                w1["continuum"]["c_s_m_s"].get<double>(), w1["dem"]["c_l_m_s"].get<double>(),
+                w1["dem"]["c_s_m_s"].get<double>(), 100 * e2e["agreement"]["wave_tall_c_l"].get<double>(),
+                100 * e2e["agreement"]["wave_tall_c_s"].get<double>(), 100 * e2e["agreement"]["static_stiffness"].get<double>(),
+                100 * e2e["agreement"]["paper_flat_N_ge_6_max_abs"].get<double>(),
+                100 * e2e["agreement"].value("paper_flat_point_stress_max_abs", NAN));
+  write_text(out + "/report.md", std::string(buf) + e2e_buf);
   std::cerr << "\ndemo done in " << wall << " s. Outputs in " << out << ":\n"
             << "  report.md          the numbers, in short\n"
             << "  summary.json       everything, for scripts\n"
@@ -173,7 +190,7 @@ void run_demo(const std::string& out) {
             << "  law.json           the fitted constitutive law (with standard errors and provenance)\n"
             << "  overlay_p.png, overlay_s.png   DEM against continuum, region by region\n"
             << "  compare/           the end-to-end check: report.md, compare.json, overlays, strength plots\n";
-  std::cout << buf;
+  std::cout << buf << e2e_buf;
 }
 
 }  // namespace
