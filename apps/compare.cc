@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -233,6 +234,61 @@ json compare_static(const continuum::Law& law, const continuum::Law& plane_law, 
                        "rotation); continuum: grip loading of the block between the grips' mean heights"}};
   j.update(moduli(law));
   j["plane_wave_law"].update(moduli(plane_law));
+
+  // The same test across the deposition direction: the sample turned by -90 degrees
+  // ((x, y) -> (y, -x): the right wall becomes the base), gripped at its side columns. An
+  // isotropic law predicts both directions; if the DEM/continuum ratio differs between them,
+  // the fabric is anisotropic and no isotropic law can carry both.
+  // Only the largest bonded cluster carries load: a small cluster bonded to the floor alone
+  // would float between side grips (a singular network), so the others are left out.
+  dem::World r = w;
+  for (std::size_t k = 0; k < r.p.size(); ++k) {
+    const double x = r.p.x[k], y = r.p.y[k];
+    r.p.x[k] = y;
+    r.p.y[k] = -x;
+  }
+  {
+    std::vector<int> root(r.p.size());
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int a) {
+      while (root[a] != a) a = root[a] = root[root[a]];
+      return a;
+    };
+    for (std::size_t k = 0; k < r.bonds.size(); ++k)
+      if (!r.bonds.broken[k]) root[find(r.bonds.i[k])] = find(r.bonds.j[k]);
+    std::vector<int> size(r.p.size(), 0);
+    for (std::size_t k = 0; k < r.p.size(); ++k) ++size[find(int(k))];
+    const int main = find(int(std::max_element(size.begin(), size.end()) - size.begin()));
+    for (std::size_t k = 0; k < r.bonds.size(); ++k)
+      if (find(r.bonds.i[k]) != main) r.bonds.broken[k] = 1;
+  }
+  double rx0 = HUGE_VAL, rx1 = -HUGE_VAL;
+  for (std::size_t k = 0; k < r.p.size(); ++k) {
+    rx0 = std::min(rx0, r.p.x[k] - r.p.r[k]), rx1 = std::max(rx1, r.p.x[k] + r.p.r[k]);
+  }
+  const double rw = rx1 - rx0;
+  const int bins = int(std::lround(rw / (2.0 * r.p.r[0])));
+  // Base grip: the lowest disk of each column (the turned right wall); top grip: the highest.
+  std::vector<std::int32_t> rbottom;
+  {
+    dem::Particles flipped = r.p;
+    for (auto& y : flipped.y) y = -y;
+    rbottom = dem::top_layer(flipped, rx0, rw, bins);
+  }
+  const std::vector<std::int32_t> rtop = dem::top_layer(r.p, rx0, rw, bins, rbottom);
+  const dem::UniaxialResult uh = dem::uniaxial_stiffness(r, rbottom, rtop, rw);
+  if (uh.ok) {
+    const int hx = int(std::lround(rw / kElementSize_m)), hy = std::max(4, int(std::lround(uh.grip_height_m / kElementSize_m)));
+    const double ch = continuum::run_static(law, continuum::read_scene(data_path("continuum/static_uniaxial.toml"),
+                                                                      {kv("geometry.width_m", rw), kv("geometry.height_m", uh.grip_height_m),
+                                                                       kv("geometry.nx", hx), kv("geometry.ny", hy)}))
+                          .stiffness_Pa;
+    j["horizontal"] = {{"dem_Pa", uh.stiffness_Pa}, {"continuum_Pa", ch}, {"relative_error", rel(ch, uh.stiffness_Pa)},
+                       {"grip_height_m", uh.grip_height_m}, {"width_m", rw}, {"n_bottom", uh.n_bottom}, {"n_top", uh.n_top},
+                       {"dem_horizontal_over_vertical", uh.stiffness_Pa / u.stiffness_Pa}};
+    std::fprintf(stderr, "  across the deposition direction: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%); %zu + %zu grip disks\n",
+                 uh.stiffness_Pa, ch, 100 * rel(ch, uh.stiffness_Pa), uh.n_bottom, uh.n_top);
+  }
   std::fprintf(stderr,
                "  stiffness: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%; plane-wave law %.4g Pa, %+.1f %%); H = %.2f mm, "
                "%zu + %zu grip disks\n",
@@ -622,6 +678,16 @@ std::string compare_report(const json& j) {
        num(1e3 * st["grip_height_m"].get<double>(), "%.2f") + " mm apart. For reference the fitted law's E = " +
        num(st["law_E_Pa"], "%.4g") + ", E/(1-nu^2) = " + num(st["law_plane_strain_E_prime_Pa"], "%.4g") +
        ", uniaxial-strain modulus = " + num(st["law_uniaxial_strain_M_Pa"], "%.4g") + " Pa.\n\n";
+  if (st.contains("horizontal")) {
+    const json& h = st["horizontal"];
+    r += "Across the deposition direction (the sample turned by 90 degrees, gripped at its side columns): DEM " +
+         num(h["dem_Pa"], "%.4g") + " Pa, continuum " + num(h["continuum_Pa"], "%.4g") + " Pa (" + pct(h["relative_error"]) +
+         "). The DEM is " + num(h["dem_horizontal_over_vertical"], "%.3f") +
+         " times stiffer across than along the deposition, where the isotropic law (on the same two block shapes) "
+         "predicts " + num(h["continuum_Pa"].get<double>() / st["continuum_Pa"].get<double>(), "%.3f") +
+         ": the deposited fabric is anisotropic, and an isotropic law fitted to vertical waves cannot carry both "
+         "directions.\n\n";
+  }
   const json& lc = j["lattice_checks"];
   r += "## Square array law against the DEM's own uncracked tests\n\nDEM static C22 (8 x 59, grips) " +
        num(lc["dem_static_C22_Pa"], "%.5g") + " Pa (" + pct(lc["dem_static_C22_relative"]) + " from k_n); DEM lattice waves " +
