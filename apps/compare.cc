@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numeric>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -209,10 +208,11 @@ json compare_static(const continuum::Law& law, const continuum::Law& plane_law, 
   const std::vector<std::int32_t> top = dem::top_layer(w.p, x0, d.width_m, int(bottom.size()), bottom);
   const dem::UniaxialResult u = dem::uniaxial_stiffness(w, bottom, top, d.width_m);
   if (!u.ok) throw std::runtime_error("compare: the wave sample's network is singular under grip loading");
-  const int nx = int(std::lround(d.width_m / kElementSize_m)), ny = std::max(4, int(std::lround(u.grip_height_m / kElementSize_m)));
-  auto stiffness = [&](const continuum::Law& l) {
+  // The continuum's grip stiffness of a W x H block between the grips.
+  auto stiffness = [](const continuum::Law& l, double W, double H) {
+    const int nx = int(std::lround(W / kElementSize_m)), ny = std::max(4, int(std::lround(H / kElementSize_m)));
     return continuum::run_static(l, continuum::read_scene(data_path("continuum/static_uniaxial.toml"),
-                                                          {kv("geometry.width_m", d.width_m), kv("geometry.height_m", u.grip_height_m),
+                                                          {kv("geometry.width_m", W), kv("geometry.height_m", H),
                                                            kv("geometry.nx", nx), kv("geometry.ny", ny)}))
         .stiffness_Pa;
   };
@@ -221,7 +221,7 @@ json compare_static(const continuum::Law& law, const continuum::Law& plane_law, 
     return json{{"law_E_Pa", E}, {"law_nu", nu}, {"law_plane_strain_E_prime_Pa", E / (1 - nu * nu)},
                 {"law_uniaxial_strain_M_Pa", E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))}};
   };
-  const double c = stiffness(law), c0 = stiffness(plane_law);
+  const double c = stiffness(law, d.width_m, u.grip_height_m), c0 = stiffness(plane_law, d.width_m, u.grip_height_m);
   json j = {{"dem_Pa", u.stiffness_Pa},
             {"continuum_Pa", c},
             {"relative_error", rel(c, u.stiffness_Pa)},
@@ -239,28 +239,11 @@ json compare_static(const continuum::Law& law, const continuum::Law& plane_law, 
   // ((x, y) -> (y, -x): the right wall becomes the base), gripped at its side columns. An
   // isotropic law predicts both directions; if the DEM/continuum ratio differs between them,
   // the fabric is anisotropic and no isotropic law can carry both.
-  // Only the largest bonded cluster carries load: a small cluster bonded to the floor alone
-  // would float between side grips (a singular network), so the others are left out.
   dem::World r = w;
   for (std::size_t k = 0; k < r.p.size(); ++k) {
     const double x = r.p.x[k], y = r.p.y[k];
     r.p.x[k] = y;
     r.p.y[k] = -x;
-  }
-  {
-    std::vector<int> root(r.p.size());
-    std::iota(root.begin(), root.end(), 0);
-    auto find = [&](int a) {
-      while (root[a] != a) a = root[a] = root[root[a]];
-      return a;
-    };
-    for (std::size_t k = 0; k < r.bonds.size(); ++k)
-      if (!r.bonds.broken[k]) root[find(r.bonds.i[k])] = find(r.bonds.j[k]);
-    std::vector<int> size(r.p.size(), 0);
-    for (std::size_t k = 0; k < r.p.size(); ++k) ++size[find(int(k))];
-    const int main = find(int(std::max_element(size.begin(), size.end()) - size.begin()));
-    for (std::size_t k = 0; k < r.bonds.size(); ++k)
-      if (find(r.bonds.i[k]) != main) r.bonds.broken[k] = 1;
   }
   double rx0 = HUGE_VAL, rx1 = -HUGE_VAL;
   for (std::size_t k = 0; k < r.p.size(); ++k) {
@@ -278,16 +261,14 @@ json compare_static(const continuum::Law& law, const continuum::Law& plane_law, 
   const std::vector<std::int32_t> rtop = dem::top_layer(r.p, rx0, rw, bins, rbottom);
   const dem::UniaxialResult uh = dem::uniaxial_stiffness(r, rbottom, rtop, rw);
   if (uh.ok) {
-    const int hx = int(std::lround(rw / kElementSize_m)), hy = std::max(4, int(std::lround(uh.grip_height_m / kElementSize_m)));
-    const double ch = continuum::run_static(law, continuum::read_scene(data_path("continuum/static_uniaxial.toml"),
-                                                                      {kv("geometry.width_m", rw), kv("geometry.height_m", uh.grip_height_m),
-                                                                       kv("geometry.nx", hx), kv("geometry.ny", hy)}))
-                          .stiffness_Pa;
+    const double ch = stiffness(law, rw, uh.grip_height_m);
     j["horizontal"] = {{"dem_Pa", uh.stiffness_Pa}, {"continuum_Pa", ch}, {"relative_error", rel(ch, uh.stiffness_Pa)},
                        {"grip_height_m", uh.grip_height_m}, {"width_m", rw}, {"n_bottom", uh.n_bottom}, {"n_top", uh.n_top},
                        {"dem_horizontal_over_vertical", uh.stiffness_Pa / u.stiffness_Pa}};
     std::fprintf(stderr, "  across the deposition direction: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%); %zu + %zu grip disks\n",
                  uh.stiffness_Pa, ch, 100 * rel(ch, uh.stiffness_Pa), uh.n_bottom, uh.n_top);
+  } else {
+    std::fprintf(stderr, "  across the deposition direction: the turned network is singular under its side grips; skipped\n");
   }
   std::fprintf(stderr,
                "  stiffness: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%; plane-wave law %.4g Pa, %+.1f %%); H = %.2f mm, "

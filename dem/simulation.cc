@@ -244,14 +244,16 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
       p.w[k] += 0.5 * dt * p.t[k] * p.inv_I[k];
     }
   };
-  auto kick = [&] {
-    if (!big) return kick_range(0, n_free);
+  // range(lo, hi) over [0, count): one call, or one contiguous chunk per thread.
+  auto over = [&](std::ptrdiff_t count, auto&& range) {
+    if (!big) return range(std::ptrdiff_t(0), count);
 #pragma omp parallel
     {
-      const std::ptrdiff_t nt = omp_get_num_threads(), id = omp_get_thread_num(), chunk = (n_free + nt - 1) / nt;
-      kick_range(std::min(n_free, id * chunk), std::min(n_free, (id + 1) * chunk));
+      const std::ptrdiff_t nt = omp_get_num_threads(), id = omp_get_thread_num(), chunk = (count + nt - 1) / nt;
+      range(std::min(count, id * chunk), std::min(count, (id + 1) * chunk));
     }
   };
+  auto kick = [&] { over(n_free, kick_range); };
   // Without kinematic boundaries every particle is free, and the first kick, the drift and
   // the clearing of the forces are one pass over the particles (F_n is not needed after
   // the kick: the ledger sampled it already).
@@ -279,14 +281,8 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     }
   };
   auto kick_drift_clear = [&] {
-    const std::ptrdiff_t nn = std::ptrdiff_t(n);
     L.forces_cleared = true;
-    if (!big) return kick_drift_clear_range(0, nn);
-#pragma omp parallel
-    {
-      const std::ptrdiff_t nt = omp_get_num_threads(), id = omp_get_thread_num(), chunk = (nn + nt - 1) / nt;
-      kick_drift_clear_range(std::min(nn, id * chunk), std::min(nn, (id + 1) * chunk));
-    }
+    over(std::ptrdiff_t(n), kick_drift_clear_range);
   };
   for (std::size_t step = 1; step <= o.steps; ++step) {
     const double t_half = (double(step) - 0.5) * dt;
