@@ -47,6 +47,8 @@ void register_compare(CLI::App& app) {
   cmd->add_flag("--reuse-large", opt->reuse_large, "reuse DIR/griffith_large_flat.csv from an earlier run");
   cmd->add_flag("--no-large-continuum", [opt](std::int64_t) { opt->large_continuum = false; },
                 "skip the continuum on the large geometry");
+  cmd->add_flag("--no-griffith", [opt](std::int64_t) { opt->griffith = false; },
+                "the wave sample's checks only (steps 1-4): no square array, no strengths");
   cmd->callback([opt, json, cracks] {
     opt->large_cracks = parse_list(*cracks);
     const nlohmann::json j = run_compare(*opt);

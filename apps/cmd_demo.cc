@@ -168,11 +168,11 @@ void run_demo(const std::string& out) {
   const nlohmann::json& w1 = e2e["wave"];
   char e2e_buf[2048];
   std::snprintf(e2e_buf, sizeof e2e_buf,
-                "\n## End to end (`compare/report.md`)\n\nThe law fitted through the continuum on the DEM block "
-                "(`compare/law_wave.json`): nu = %.4f, E = %.4g Pa. With it the continuum reads c_l %.0f, c_s %.0f m/s "
-                "on the same block (DEM %.0f, %.0f). Predictions the law never saw: twice as tall c_l %+.1f %%, c_s %+.1f %%; "
-                "quasi-static stiffness %+.1f %%; 8 x 59 strength, Griffith law with a0, up to %+.1f %%, point-stress law "
-                "within %.1f %%.\n",
+                "\n## End to end (`compare/report.md`)\n\nThe law fitted through the continuum on the DEM block, "
+                "read by the spectrum (the long-wave limit; `compare/law_wave.json`): nu = %.4f, E = %.4g Pa. With it "
+                "the continuum reads c_l %.0f, c_s %.0f m/s on the same block (DEM %.0f, %.0f). Predictions the law never "
+                "saw: twice as tall (mean of the seeds) c_l %+.1f %%, c_s %+.1f %%; quasi-static stiffness %+.1f %%; "
+                "8 x 59 strength, Griffith law with a0, up to %+.1f %%, point-stress law within %.1f %%.\n",
                 lw.value("nu", NAN), lw.value("E_Pa", NAN), w1["continuum"]["c_l_m_s"].get<double>(),
                 w1["continuum"]["c_s_m_s"].get<double>(), w1["dem"]["c_l_m_s"].get<double>(),
                 w1["dem"]["c_s_m_s"].get<double>(), 100 * e2e["agreement"]["wave_tall_c_l"].get<double>(),

@@ -30,11 +30,11 @@ void run_wave(const WaveArgs& a) {
     return;
   }
   std::fprintf(stderr,
-               "%zu disks, %zu bonds, porosity %.3f, height %.2f mm\n"
+               "%zu disks, %zu bonds, porosity %.3f (bulk %.3f), height %.2f mm\n"
                "physical (arrival):   c_l %.0f m/s  c_s %.0f m/s  nu %.3f  E/rho %.3g m2/s2  E %.3g Pa\n"
                "spectrum (4L/T):      c_l %.0f m/s  c_s %.0f m/s\n"
                "paper convention:     c_l %.0f m/s  c_s %.0f m/s  nu %.3f  E/rho %.3g m2/s2\n",
-               r.n_particles, r.n_bonds, r.porosity, r.height_m * 1e3, r.physical.c_l_m_s, r.physical.c_s_m_s,
+               r.n_particles, r.n_bonds, r.porosity, r.porosity_bulk, r.height_m * 1e3, r.physical.c_l_m_s, r.physical.c_s_m_s,
                r.physical.nu, r.physical.E_over_rho_m2_s2, r.E_Pa, r.spectral.c_l_m_s, r.spectral.c_s_m_s,
                r.paper.c_l_m_s, r.paper.c_s_m_s, r.paper.nu, r.paper.E_over_rho_m2_s2);
 }

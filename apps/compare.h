@@ -24,6 +24,7 @@ struct CompareOptions {
   int paper_max_crack = 25;            // 8 x 59 sweep N = 1..this
   bool reuse_large = false;            // read out/griffith_large_flat.csv if it is there
   bool large_continuum = true;         // continuum on the large geometry too (slowest part)
+  bool griffith = true;                // the square array's laws and strengths (steps 5-6)
 };
 
 // Runs everything, writes PNGs, law files, compare.json and report.md under opt.out, and

@@ -39,6 +39,7 @@ nlohmann::json wave_json(const dem::WaveLabResult& r) {
   j["n_particles"] = r.n_particles;
   j["n_bonds"] = r.n_bonds;
   j["porosity"] = r.porosity;
+  j["porosity_bulk"] = r.porosity_bulk;
   j["coordination"] = r.coordination;
   j["height_m"] = r.height_m;
   j["width_m"] = r.width_m;

@@ -22,6 +22,7 @@ namespace granlab::calibrate {
 using nlohmann::json;
 
 const char* to_string(FrontSign f) { return f == FrontSign::kDrive ? "drive" : "estimator"; }
+const char* to_string(WaveReading r) { return r == WaveReading::kSpectrum ? "spectrum" : "arrival"; }
 
 namespace {
 
@@ -61,7 +62,8 @@ Eigen::Matrix2d mean_covariance(const ElasticFit& f) {
 
 }  // namespace
 
-ContinuumWaveSetup wave_setup(const std::string& wave_scene_path, const BlockSpec& b, FrontSign front) {
+ContinuumWaveSetup wave_setup(const std::string& wave_scene_path, const BlockSpec& b, FrontSign front,
+                              WaveReading reading) {
   if (!(b.width_m > 0 && b.height_m > 0 && b.element_m > 0 && b.drive_s > 0 && b.duration_s > b.drive_s))
     throw InputError("continuum fit: block " + num(b.width_m) + " x " + num(b.height_m) + " m, element " +
                      num(b.element_m) + " m, drive " + num(b.drive_s) + " s, record " + num(b.duration_s) +
@@ -81,6 +83,7 @@ ContinuumWaveSetup wave_setup(const std::string& wave_scene_path, const BlockSpe
   ov.push_back("experiment.kind=wave_s");
   s.s = continuum::read_scene(wave_scene_path, ov);
   s.front = front;
+  s.reading = reading;
   return s;
 }
 
@@ -89,6 +92,13 @@ analysis::WaveSpeeds read_record(const analysis::WaveRecord& record, double driv
   analysis::WaveRecord r = record;
   r.drive_sign = front == FrontSign::kDrive ? drive_sign : 0.0;
   return analysis::estimate_wave_speeds(r, options);
+}
+
+WaveSpeeds reading_of(const analysis::WaveRecord& p, const analysis::WaveRecord& s, const ContinuumWaveSetup& setup) {
+  const analysis::WaveSpeeds rp = read_record(p, -1.0, setup.front, setup.estimator);
+  const analysis::WaveSpeeds rs = read_record(s, +1.0, setup.front, setup.estimator);
+  if (setup.reading == WaveReading::kSpectrum) return {rp.spectrum_m_s, rs.spectrum_m_s};
+  return {rp.arrival_m_s, rs.arrival_m_s};
 }
 
 double wave_stable_step(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup) {
@@ -113,6 +123,7 @@ ContinuumReading continuum_reading(const IsotropicConstants& k, double rho, cons
   r.p_shared = read_record(wp.record, -1.0, FrontSign::kEstimator, setup.estimator);
   r.s_shared = read_record(ws.record, +1.0, FrontSign::kEstimator, setup.estimator);
   r.arrival = {r.p.arrival_m_s, r.s.arrival_m_s};
+  r.spectrum = {r.p.spectrum_m_s, r.s.spectrum_m_s};
   r.plane_wave = {wp.expected_m_s, ws.expected_m_s};
   r.p_record = wp.record;
   r.s_record = ws.record;
@@ -127,9 +138,12 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
   fit.reading = std::string("physical speeds through the continuum: E, nu such that the continuum, on the DEM "
                             "sample's block (") +
                 num(setup.p.width_m) + " x " + num(setup.p.height_m) + " m, " + std::to_string(setup.p.nx) + " x " +
-                std::to_string(setup.p.ny) + " cells), in the same wave test, read by the same arrival estimator (" +
-                (setup.front == FrontSign::kDrive ? "front moving with the drive" : "shared estimator unchanged") +
-                "), gives the DEM's mean arrival speeds";
+                std::to_string(setup.p.ny) + " cells), in the same wave test, read by the same estimator (" +
+                (setup.reading == WaveReading::kSpectrum
+                     ? std::string("spectrum: c = 4 L / T of the fundamental ringing, the long-wave reading")
+                     : std::string("arrival regression, ") + (setup.front == FrontSign::kDrive ? "front moving with the drive"
+                                                                                              : "shared estimator unchanged")) +
+                "), gives the DEM's mean " + to_string(setup.reading) + " speeds";
   fit.plane_wave = fit_elastic(rows, options.elastic);
   const ElasticFit& pw = fit.plane_wave;
   FitSummary& fs = fit.summary;
@@ -162,7 +176,8 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
       try {
         const ContinuumReading r = continuum_reading(k, rho, setup, dt);
         *runs += 2;
-        if (std::isfinite(r.arrival.c_l_m_s) && std::isfinite(r.arrival.c_s_m_s)) out = r.arrival;
+        const WaveSpeeds& c = r.speeds(setup.reading);
+        if (std::isfinite(c.c_l_m_s) && std::isfinite(c.c_s_m_s)) out = c;
       } catch (const UnstableError&) {
         *runs += 2;
       }
@@ -172,14 +187,32 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
   };
   const std::optional<WaveSpeeds> at_start = model(start);
   if (!at_start) {
-    fs.diagnostics.push_back("elastic_continuum: the continuum gives no arrival speeds with the start law; nothing is determined");
+    fs.diagnostics.push_back("elastic_continuum: the continuum gives no " + std::string(to_string(setup.reading)) + " speeds with the start law; nothing is determined");
     return fit;
   }
   fit.continuum_at_start = *at_start;
 
+  // A start near the solution: the block's geometry factors g = c_cont / c_plane_wave move
+  // slowly with the law, so c_plane_wave <- c_plane_wave * c_dem / c_cont is a fixed-point
+  // iteration towards it. From the plane-wave start the spectrum reading is about 20 % off
+  // (the block's lowest S mode is not a shear column); a trial law that far away can ring in
+  // another lowest mode, and Ceres would then chase a jump. Each pass is one P + S run.
+  IsotropicConstants x0 = start;
+  std::optional<WaveSpeeds> at_x0 = at_start;
+  for (int pass = 0; pass < options.fixed_point_passes; ++pass) {
+    const WaveSpeeds pw_speeds = speeds_from_isotropic(x0);
+    const std::optional<IsotropicConstants> next = isotropic_from_speeds(
+        {pw_speeds.c_l_m_s * pw.c_l_m_s.value / at_x0->c_l_m_s, pw_speeds.c_s_m_s * pw.c_s_m_s.value / at_x0->c_s_m_s});
+    if (!next) break;
+    const std::optional<WaveSpeeds> at_next = model(*next);
+    if (!at_next) break;
+    x0 = *next;
+    at_x0 = at_next;
+  }
+
   const Eigen::Matrix2d Sigma = mean_covariance(pw);
   const Eigen::Matrix2d S = Eigen::Matrix2d(Sigma.llt().matrixL()).inverse();
-  double nu = start.nu, x = 1.0;
+  double nu = x0.nu, x = x0.E_over_rho_m2_s2 / ref;
   ceres::Problem problem;
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = options.relative_step;

@@ -48,12 +48,23 @@ namespace granlab::calibrate {
 enum class FrontSign { kEstimator, kDrive };
 const char* to_string(FrontSign f);
 
+// Which of the estimator's physical speeds the fit matches (analysis/wave_estimators.h).
+// kArrival: the arrival regression of the first front, a short-wavelength reading (the 2 us
+// drive's pulse is about two particle spacings long on the paper block at 5000 m/s), so on a
+// dispersive packing it carries the lattice's lag (4 % on the regular lattice's 30-row block,
+// WaveLab.ArrivalLagIsDispersionAndFallsWithHeight). kSpectrum: c = 4 L / T of the block's
+// fundamental ringing, the long-wave limit a dispersion-free continuum is a law for (and what
+// a static test sees). Either way DEM and continuum are read alike on the same block.
+enum class WaveReading { kArrival, kSpectrum };
+const char* to_string(WaveReading r);
+
 // The wave test the continuum repeats: P and S scenes of one block (same geometry, drive and
 // record), the estimator's options and the reading.
 struct ContinuumWaveSetup {
   continuum::Scene p, s;
   analysis::EstimatorOptions estimator;
   FrontSign front = FrontSign::kDrive;
+  WaveReading reading = WaveReading::kArrival;
 };
 
 // A block W x H meshed with square-ish cells of about element_m (nx = round(W/h), ny a
@@ -63,7 +74,8 @@ struct ContinuumWaveSetup {
 struct BlockSpec {
   double width_m = 0.0, height_m = 0.0, element_m = 0.0, drive_s = 0.0, duration_s = 0.0;
 };
-ContinuumWaveSetup wave_setup(const std::string& wave_scene_path, const BlockSpec& block, FrontSign front);
+ContinuumWaveSetup wave_setup(const std::string& wave_scene_path, const BlockSpec& block, FrontSign front,
+                              WaveReading reading = WaveReading::kArrival);
 
 // The estimator on one record. drive_sign: the sign of the driven motion in the record (P:
 // -1, the base moves down; S: +1). kDrive zeroes the samples of the other sign first, so the
@@ -74,13 +86,17 @@ analysis::WaveSpeeds read_record(const analysis::WaveRecord& record, double driv
 
 // The continuum's readings of an isotropic plane-strain law on the setup's block.
 struct ContinuumReading {
-  WaveSpeeds arrival;                 // c_l (P test), c_s (S test): the setup's reading
+  WaveSpeeds arrival;                 // c_l (P test), c_s (S test): arrival regression
+  WaveSpeeds spectrum;                // c_l, c_s: 4 L / T of the P and S ringing
   WaveSpeeds plane_wave;              // the law's plane-wave speeds, sqrt(M/rho), sqrt(G/rho)
   analysis::WaveSpeeds p, s;          // every estimator's numbers (under the setup's reading)
   analysis::WaveSpeeds p_shared, s_shared;  // the shared estimator unchanged (FrontSign::kEstimator)
   double dt_s = 0.0, dt_fraction = 0.0;     // the step used, and its fraction of the stable step
   analysis::WaveRecord p_record, s_record;  // the bands' histories (for overlays)
+  const WaveSpeeds& speeds(WaveReading reading) const { return reading == WaveReading::kSpectrum ? spectrum : arrival; }
 };
+// A DEM (or any) record pair read as the setup reads the continuum's: (c_l, c_s).
+WaveSpeeds reading_of(const analysis::WaveRecord& p, const analysis::WaveRecord& s, const ContinuumWaveSetup& setup);
 // dt_s > 0 fixes the step; dt_s = 0 takes the scenes' dt_fraction of the law's stable step.
 ContinuumReading continuum_reading(const IsotropicConstants& law, double rho_kg_m3, const ContinuumWaveSetup& setup,
                                    double dt_s = 0.0);
@@ -101,6 +117,7 @@ struct ContinuumFitOptions {
   // Stop once chi^2 = |r|^2 is below this: the continuum then matches the DEM's mean to
   // 1e-2 of its error of the mean, far inside the estimator's sample-scale steps.
   double chi2_target = 1e-4;
+  int fixed_point_passes = 2;      // geometry-factor passes before Ceres (continuum_fit.cc)
   double dt_s = 0.0;               // the fixed step; 0: the scenes' fraction of the start law's
   ElasticOptions elastic;          // the weights of the plane-wave fit, shared
 };

@@ -28,7 +28,7 @@ const std::array<const char*, kNumOutputs>& output_names() {
       "c_l_paper_m_s", "c_s_paper_m_s", "nu_paper", "E_paper_Pa",
       "c_l_physical_m_s", "c_s_physical_m_s", "nu_physical", "E_physical_Pa",
       "n_bonds", "porosity", "rho_bulk_kg_m3",
-      "K_Ic_Pa_sqrt_m", "K_Ic_per_bond_K_Ic", "bond_K_Ic_Pa_sqrt_m", "a0_m"};
+      "K_Ic_Pa_sqrt_m", "K_Ic_per_bond_K_Ic", "bond_K_Ic_Pa_sqrt_m", "a0_m", "porosity_bulk"};
   return names;
 }
 
@@ -51,6 +51,7 @@ Outputs outputs_of(const dem::WaveLabResult& r) {
   y[kNBonds] = double(r.n_bonds);
   y[kPorosity] = r.porosity;
   y[kRhoBulk] = r.rho_bulk_kg_m3;
+  y[kPorosityBulk] = r.porosity_bulk;
   y[kKIc] = y[kKIcPerBondKIc] = y[kBondKIc] = y[kA0] = std::nan("");
   return y;
 }
@@ -181,6 +182,7 @@ double output_for(const Target& t, const Outputs& y) {
     case Quantity::kE: return y[p ? kEPaper : kEPhysical];
     case Quantity::kNBonds: return y[kNBonds];
     case Quantity::kPorosity: return y[kPorosity];
+    case Quantity::kPorosityBulk: return y[kPorosityBulk];
     case Quantity::kKIc: return y[kKIc];
   }
   return 0;

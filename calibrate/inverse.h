@@ -67,6 +67,7 @@ enum Output : int {
   kKIcPerBondKIc,   // k = K_Ic / K_Ic_b (dimensionless); NaN without a K_Ic target
   kBondKIc,         // the bond toughness: derived (target / k) in a study, the scene's in a verification
   kA0,              // the fitted intrinsic flaw half-length a0 (m)
+  kPorosityBulk,    // porosity inside a window clear of the walls, floor and free surface (dem/porosity.h)
   kNumOutputs
 };
 using Outputs = std::array<double, kNumOutputs>;

@@ -155,8 +155,10 @@ InverseLog read_inverse_log(const std::string& path) {
     const auto f = read_matrix(file, "objective", k, kc);
     const auto w = read_matrix(file, "wall_s", k, kc);
     // Logs written before the K_Ic outputs (kRhoBulk was the last of 11) are read with those
-    // outputs NaN: they come from studies without a K_Ic target (its fingerprint says so).
-    if (m != n || k != n || (mc != kNumOutputs && mc != kRhoBulk + 1) || (n && p != log.keys.size()))
+    // outputs NaN: they come from studies without a K_Ic target (its fingerprint says so);
+    // likewise logs from before the bulk porosity (kA0 the last).
+    const bool known_width = mc == kNumOutputs || mc == kRhoBulk + 1 || mc == kA0 + 1;
+    if (m != n || k != n || !known_width || (n && p != log.keys.size()))
       throw std::runtime_error("inconsistent dataset shapes");
     // Logs written before the validation stage have no stage, seeds or standard errors: all
     // their rows are training evaluations (seeds filled in by the objective), errors unknown.
@@ -165,7 +167,7 @@ InverseLog read_inverse_log(const std::string& path) {
     if (staged) {
       hsize_t r = 0, c = 0;
       se = read_matrix(file, "standard_error", r, c);
-      if (r != n || c != kNumOutputs) throw std::runtime_error("inconsistent /standard_error shape");
+      if (r != n || c != mc) throw std::runtime_error("inconsistent /standard_error shape");
       stage = read_matrix(file, "stage", r, c);
       if (r != n) throw std::runtime_error("inconsistent /stage shape");
       seeds = read_matrix(file, "seeds", r, c);
@@ -181,7 +183,7 @@ InverseLog read_inverse_log(const std::string& path) {
       e.se.fill(std::nan(""));
       e.seeds = {1, 0};  // unknown
       if (staged) {
-        for (hsize_t j = 0; j < hsize_t(kNumOutputs); ++j) e.se[j] = se[i * kNumOutputs + j];
+        for (hsize_t j = 0; j < mc; ++j) e.se[j] = se[i * mc + j];
         e.stage = stage[i] == 1 ? Stage::kValidation : Stage::kTraining;
         e.seeds = {int(seeds[2 * i]), int(seeds[2 * i + 1])};
       }

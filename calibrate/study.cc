@@ -30,6 +30,7 @@ const char* quantity_name(Quantity q) {
     case Quantity::kE: return "E";
     case Quantity::kNBonds: return "n_bonds";
     case Quantity::kPorosity: return "porosity";
+    case Quantity::kPorosityBulk: return "porosity_bulk";
     case Quantity::kKIc: return "K_Ic";
   }
   return "?";
@@ -211,7 +212,8 @@ Target read_target(Reader& r) {
   t.quantity = choose<Quantity>(r, "quantity", r.string("quantity", "", true),
                                 {{"c_l", Quantity::kCl}, {"c_s", Quantity::kCs}, {"nu", Quantity::kNu},
                                  {"E", Quantity::kE}, {"n_bonds", Quantity::kNBonds},
-                                 {"porosity", Quantity::kPorosity}, {"K_Ic", Quantity::kKIc}});
+                                 {"porosity", Quantity::kPorosity}, {"porosity_bulk", Quantity::kPorosityBulk},
+                                 {"K_Ic", Quantity::kKIc}});
   if (has_convention(t.quantity)) {
     t.paper_convention = choose<bool>(r, "convention", r.string("convention", "", true),
                                       {{"paper", true}, {"physical", false}});

@@ -48,7 +48,7 @@ struct FreeParameter {
 // (physics.md 6.1): the paper's cycle count c = 2 L cycles / time, and the physical arrival
 // speeds; E = (E / rho) rho_bulk in the chosen convention. K_Ic is the Griffith laboratory's
 // macroscopic toughness (fit_griffith with a0 and the width correction; inverse.h).
-enum class Quantity { kCl, kCs, kNu, kE, kNBonds, kPorosity, kKIc };
+enum class Quantity { kCl, kCs, kNu, kE, kNBonds, kPorosity, kPorosityBulk, kKIc };
 const char* quantity_name(Quantity q);
 bool has_convention(Quantity q);
 

@@ -8,6 +8,7 @@ add_library(granlab_dem
   simulation.cc
   scene.cc
   deposit.cc
+  porosity.cc
   hdf5_io.cc
   wave_lab.cc
   crack_growth.cc

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "dem/errors.h"
+#include "dem/porosity.h"
 
 namespace granlab::dem {
 
@@ -89,6 +90,7 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
   res.n_particles = w.p.size();
   res.n_bonds = w.bonds.count_intact();
   res.porosity = w.porosity;
+  res.porosity_bulk = sc.source == "deposit" ? bulk_porosity(w.p, w.box_width_m) : std::nan("");
   res.height_m = w.height_m;
   res.width_m = w.box_width_m;
   res.coordination = 2.0 * double(res.n_bonds) / double(res.n_particles);

@@ -10,7 +10,8 @@ add_executable(test_dem
   crack_growth_test.cc
   griffith_test.cc
   uniaxial_test.cc
-  reorder_test.cc)
+  reorder_test.cc
+  porosity_test.cc)
 target_link_libraries(test_dem PRIVATE granlab_dem GTest::gtest_main)
 target_compile_definitions(test_dem PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_dem granlab)
