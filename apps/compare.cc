@@ -9,6 +9,7 @@
 
 #include "analysis/wave_estimators.h"
 #include "calibrate/continuum_fit.h"
+#include "calibrate/orthotropic_fit.h"
 #include "calibrate/elastic.h"
 #include "calibrate/griffith.h"
 #include "calibrate/lattice.h"
@@ -73,8 +74,10 @@ struct WaveFit {
   calibrate::Law law;            // spectrum through the continuum (the law the checks use)
   calibrate::Law arrival_law;    // arrival through the continuum (session 2's law)
   calibrate::Law plane_law;      // Eqs. 2-3, the arrival speeds read as plane-wave speeds (before issue 6)
-  std::string law_path, arrival_law_path, plane_law_path;
+  calibrate::Law orthotropic_law;  // C11..C66 from the spectrum along and across the deposition
+  std::string law_path, arrival_law_path, plane_law_path, orthotropic_law_path;
   calibrate::ContinuumElasticFit fit, arrival_fit;
+  calibrate::ContinuumOrthotropicFit orthotropic_fit;
   dem::WaveLabResult seed1;  // the sample the "same test" comparison uses
   json packings = json::array();
 };
@@ -103,14 +106,24 @@ WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds
   const std::string head = "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
   std::string csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds, front moving with the drive\n" + head;
   std::string csv_spectrum = "# DEM wave tests of data/scenes/paper_wave.toml, physical speeds 4 L / T (spectrum)\n" + head;
-  double mean_length = 0, width = 0, duration = 0;
+  double mean_length = 0, width = 0, duration = 0, across_length = 0, across_width = 0;
+  std::vector<calibrate::WaveMeasurement> across;
   for (int seed = 1; seed <= seeds; ++seed) {
-    dem::WaveLabResult r = dem::run_wave_lab(dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(seed)}));
+    const dem::Scene sc = dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(seed)});
+    dem::WaveLabResult r = dem::run_wave_lab(sc);
+    // The same tests across the deposition direction: the sample turned, its wall the base.
+    const dem::WaveLabResult t = dem::run_wave_tests(dem::turned_sample(r.world), sc);
+    across.push_back({t.p.speeds.spectrum_m_s, t.s.speeds.spectrum_m_s, r.rho_bulk_kg_m3});
+    across_length += t.length_m / seeds;
+    across_width += t.width_m / seeds;
     // The same reading as the continuum's (calibrate::read_record, FrontSign::kDrive).
     const analysis::WaveSpeeds p = calibrate::read_record(r.p.record, -1.0, calibrate::FrontSign::kDrive);
     const analysis::WaveSpeeds s = calibrate::read_record(r.s.record, +1.0, calibrate::FrontSign::kDrive);
-    std::fprintf(stderr, "  seed %d: arrival c_l %.0f, c_s %.0f m/s; spectrum c_l %.0f, c_s %.0f m/s; %zu bonds\n", seed,
-                 p.arrival_m_s, s.arrival_m_s, p.spectrum_m_s, s.spectrum_m_s, r.n_bonds);
+    std::fprintf(stderr,
+                 "  seed %d: arrival c_l %.0f, c_s %.0f m/s; spectrum c_l %.0f, c_s %.0f m/s; across (spectrum) c_l %.0f, "
+                 "c_s %.0f m/s; %zu bonds\n",
+                 seed, p.arrival_m_s, s.arrival_m_s, p.spectrum_m_s, s.spectrum_m_s, t.p.speeds.spectrum_m_s,
+                 t.s.speeds.spectrum_m_s, r.n_bonds);
     char line[160];
     std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%d\n", p.arrival_m_s, s.arrival_m_s, r.rho_bulk_kg_m3, seed);
     csv += line;
@@ -118,6 +131,7 @@ WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds
     csv_spectrum += line;
     f.packings.push_back({{"seed", seed}, {"c_l_m_s", p.arrival_m_s}, {"c_s_m_s", s.arrival_m_s},
                           {"spectrum", {{"c_l_m_s", p.spectrum_m_s}, {"c_s_m_s", s.spectrum_m_s}}},
+                          {"across_spectrum", {{"c_l_m_s", t.p.speeds.spectrum_m_s}, {"c_s_m_s", t.s.speeds.spectrum_m_s}}},
                           {"shared_estimator", {{"c_l_m_s", r.p.speeds.arrival_m_s}, {"c_s_m_s", r.s.speeds.arrival_m_s}}},
                           {"n_bonds", r.n_bonds}, {"rho_bulk_kg_m3", r.rho_bulk_kg_m3}, {"length_m", r.length_m}});
     mean_length += r.length_m / seeds;
@@ -157,6 +171,25 @@ WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds
   f.law_path = out + "/law_wave.json";
   f.fit = fit_through(data_spectrum.rows, spectrum_setup, csv_spectrum_path, data_spectrum.seeds, f.law_path,
                       calibrate::fit_elastic(data_spectrum.rows), f.law);
+
+  // Orthotropic: the spectrum along and across, each on its own block, from the isotropic law.
+  const calibrate::ContinuumWaveSetup across_setup = calibrate::wave_setup(
+      data_path("continuum/wave_p.toml"), {across_width, across_length, kSpectrumFitElement_m, drive_s, duration},
+      calibrate::FrontSign::kDrive, calibrate::WaveReading::kSpectrum);
+  f.orthotropic_fit = calibrate::fit_orthotropic_through_continuum(data_spectrum.rows, across, spectrum_setup, across_setup,
+                                                                   {f.fit.nu->value, f.fit.E_over_rho_m2_s2->value});
+  const calibrate::ContinuumOrthotropicFit& o = f.orthotropic_fit;
+  if (!o.C11_Pa || !o.C22_Pa || !o.C12_Pa || !o.C66_Pa)
+    throw std::runtime_error("compare: the orthotropic fit through the continuum determined nothing: " +
+                             (o.summary.diagnostics.empty() ? std::string("?") : o.summary.diagnostics.back()));
+  f.orthotropic_law =
+      calibrate::law_from_fit(o, calibrate::make_provenance(csv_spectrum_path, "orthotropic_continuum", data_spectrum.seeds));
+  f.orthotropic_law_path = out + "/law_wave_orthotropic.json";
+  calibrate::write_law(f.orthotropic_law_path, f.orthotropic_law);
+  std::fprintf(stderr,
+               "  orthotropic through the continuum (spectrum along and across): C11 %.4g, C22 %.4g, C12 %.4g (tied), "
+               "C66 %.4g Pa (%d continuum runs, %.1f s)\n",
+               o.C11_Pa->value, o.C22_Pa->value, o.C12_Pa->value, o.C66_Pa->value, o.continuum_runs, o.wall_s);
   return f;
 }
 
@@ -262,7 +295,7 @@ json compare_wave(const continuum::Law& law, const continuum::Law& arrival_law, 
 // 2. Quasi-static uniaxial stiffness of the wave sample (the law never saw a static test).
 
 json compare_static(const continuum::Law& law, const continuum::Law& arrival_law, const continuum::Law& plane_law,
-                    const dem::WaveLabResult& d) {
+                    const continuum::Law& ortho_law, const dem::WaveLabResult& d) {
   const dem::World& w = d.world;
   const std::vector<std::int32_t>& bottom = w.groups.at(w.drives.front().group).members;
   double x0 = HUGE_VAL;
@@ -286,11 +319,13 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
   };
   const double c = stiffness(law, d.width_m, u.grip_height_m), c0 = stiffness(plane_law, d.width_m, u.grip_height_m);
   const double ca = stiffness(arrival_law, d.width_m, u.grip_height_m);
+  const double co = stiffness(ortho_law, d.width_m, u.grip_height_m);
   json j = {{"dem_Pa", u.stiffness_Pa},
             {"continuum_Pa", c},
             {"relative_error", rel(c, u.stiffness_Pa)},
             {"plane_wave_law", {{"continuum_Pa", c0}, {"relative_error", rel(c0, u.stiffness_Pa)}}},
             {"arrival_law", {{"continuum_Pa", ca}, {"relative_error", rel(ca, u.stiffness_Pa)}}},
+            {"orthotropic_law", {{"continuum_Pa", co}, {"relative_error", rel(co, u.stiffness_Pa)}}},
             {"grip_height_m", u.grip_height_m},
             {"width_m", u.width_m},
             {"n_bottom", u.n_bottom},
@@ -305,42 +340,35 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
   // ((x, y) -> (y, -x): the right wall becomes the base), gripped at its side columns. An
   // isotropic law predicts both directions; if the DEM/continuum ratio differs between them,
   // the fabric is anisotropic and no isotropic law can carry both.
-  dem::World r = w;
-  for (std::size_t k = 0; k < r.p.size(); ++k) {
-    const double x = r.p.x[k], y = r.p.y[k];
-    r.p.x[k] = y;
-    r.p.y[k] = -x;
-  }
-  double rx0 = HUGE_VAL, rx1 = -HUGE_VAL;
-  for (std::size_t k = 0; k < r.p.size(); ++k) {
-    rx0 = std::min(rx0, r.p.x[k] - r.p.r[k]), rx1 = std::max(rx1, r.p.x[k] + r.p.r[k]);
-  }
-  const double rw = rx1 - rx0;
+  const dem::World r = dem::turned_sample(w);
+  const double rw = r.box_width_m;
   const int bins = int(std::lround(rw / (2.0 * r.p.r[0])));
-  // Base grip: the lowest disk of each column (the turned right wall); top grip: the highest.
-  std::vector<std::int32_t> rbottom;
-  {
-    dem::Particles flipped = r.p;
-    for (auto& y : flipped.y) y = -y;
-    rbottom = dem::top_layer(flipped, rx0, rw, bins);
-  }
-  const std::vector<std::int32_t> rtop = dem::top_layer(r.p, rx0, rw, bins, rbottom);
+  // Base grip: the turned sample's base (the lowest disk of each column); top grip: the highest.
+  const std::vector<std::int32_t>& rbottom = r.groups.at(r.drives.front().group).members;
+  const std::vector<std::int32_t> rtop = dem::top_layer(r.p, 0.0, rw, bins, rbottom);
   const dem::UniaxialResult uh = dem::uniaxial_stiffness(r, rbottom, rtop, rw);
   if (uh.ok) {
     const double ch = stiffness(law, rw, uh.grip_height_m), cha = stiffness(arrival_law, rw, uh.grip_height_m);
+    const double cho = stiffness(calibrate::turned(ortho_law), rw, uh.grip_height_m);
     j["horizontal"] = {{"dem_Pa", uh.stiffness_Pa}, {"continuum_Pa", ch}, {"relative_error", rel(ch, uh.stiffness_Pa)},
                        {"arrival_law", {{"continuum_Pa", cha}, {"relative_error", rel(cha, uh.stiffness_Pa)}}},
+                       {"orthotropic_law", {{"continuum_Pa", cho}, {"relative_error", rel(cho, uh.stiffness_Pa)},
+                                            {"horizontal_over_vertical", cho / co}}},
                        {"grip_height_m", uh.grip_height_m}, {"width_m", rw}, {"n_bottom", uh.n_bottom}, {"n_top", uh.n_top},
                        {"dem_horizontal_over_vertical", uh.stiffness_Pa / u.stiffness_Pa}};
-    std::fprintf(stderr, "  across the deposition direction: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%); %zu + %zu grip disks\n",
-                 uh.stiffness_Pa, ch, 100 * rel(ch, uh.stiffness_Pa), uh.n_bottom, uh.n_top);
+    std::fprintf(stderr,
+                 "  across the deposition direction: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%; orthotropic law %.4g Pa, "
+                 "%+.1f %%); %zu + %zu grip disks\n",
+                 uh.stiffness_Pa, ch, 100 * rel(ch, uh.stiffness_Pa), cho, 100 * rel(cho, uh.stiffness_Pa), uh.n_bottom,
+                 uh.n_top);
   } else {
     std::fprintf(stderr, "  across the deposition direction: the turned network is singular under its side grips; skipped\n");
   }
   std::fprintf(stderr,
-               "  stiffness: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%; arrival law %.4g Pa, %+.1f %%; plane-wave law %.4g Pa, "
-               "%+.1f %%); H = %.2f mm, %zu + %zu grip disks\n",
-               u.stiffness_Pa, c, 100 * rel(c, u.stiffness_Pa), ca, 100 * rel(ca, u.stiffness_Pa), c0,
+               "  stiffness: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%; orthotropic law %.4g Pa, %+.1f %%; arrival law %.4g Pa, "
+               "%+.1f %%; plane-wave law %.4g Pa, %+.1f %%); H = %.2f mm, %zu + %zu grip disks\n",
+               u.stiffness_Pa, c, 100 * rel(c, u.stiffness_Pa), co, 100 * rel(co, u.stiffness_Pa), ca,
+               100 * rel(ca, u.stiffness_Pa), c0,
                100 * rel(c0, u.stiffness_Pa), u.grip_height_m * 1e3,
                u.n_bottom, u.n_top);
   return j;
@@ -573,6 +601,7 @@ json run_compare(const CompareOptions& opt) {
   const continuum::Law wave_law = continuum::read_law(wf.law_path);
   const continuum::Law plane_law = continuum::read_law(wf.plane_law_path);
   const continuum::Law arrival_law = continuum::read_law(wf.arrival_law_path);
+  const continuum::Law ortho_law = continuum::read_law(wf.orthotropic_law_path);
   j["laws"]["wave"] = calibrate::law_to_json(wf.law);
   j["laws"]["wave"]["file"] = "law_wave.json";
   j["laws"]["wave_plane"] = calibrate::law_to_json(wf.plane_law);
@@ -580,6 +609,9 @@ json run_compare(const CompareOptions& opt) {
   j["packings"] = wf.packings;
   j["laws"]["wave_arrival"] = calibrate::law_to_json(wf.arrival_law);
   j["laws"]["wave_arrival"]["file"] = "law_wave_arrival.json";
+  j["laws"]["wave_orthotropic"] = calibrate::law_to_json(wf.orthotropic_law);
+  j["laws"]["wave_orthotropic"]["file"] = "law_wave_orthotropic.json";
+  j["wave_fit_orthotropic"] = calibrate::fit_to_json(wf.orthotropic_fit);
   // The fits' own checks (fitted, not predictions): the continuum on the seeds' mean block
   // against the DEM's mean readings.
   auto fit_check = [](const calibrate::ContinuumElasticFit& f) {
@@ -616,7 +648,7 @@ json run_compare(const CompareOptions& opt) {
   j["wave_tall_mean"] = mean_wave(tall_runs);
 
   std::fprintf(stderr, "[compare 4/6] unseen: quasi-static uniaxial stiffness of the wave sample\n");
-  j["static_stiffness"] = compare_static(wave_law, arrival_law, plane_law, wf.seed1);
+  j["static_stiffness"] = compare_static(wave_law, arrival_law, plane_law, ortho_law, wf.seed1);
 
   double point_max = NAN, paper_max = NAN;
   if (opt.griffith) {
@@ -701,6 +733,11 @@ json run_compare(const CompareOptions& opt) {
       {"wave_tall_arrival_c_l", j["wave_tall_mean"]["arrival_relative_error"]["c_l"]},
       {"wave_tall_arrival_c_s", j["wave_tall_mean"]["arrival_relative_error"]["c_s"]},
       {"static_stiffness", j["static_stiffness"]["relative_error"]},
+      {"static_stiffness_orthotropic_law", j["static_stiffness"]["orthotropic_law"]["relative_error"]},
+      {"static_stiffness_across", j["static_stiffness"].contains("horizontal") ? j["static_stiffness"]["horizontal"]["relative_error"] : json(nullptr)},
+      {"static_stiffness_across_orthotropic_law",
+       j["static_stiffness"].contains("horizontal") ? j["static_stiffness"]["horizontal"]["orthotropic_law"]["relative_error"]
+                                                    : json(nullptr)},
       {"reading", calibrate::to_string(kLawReading)},
       {"paper_flat_N_ge_6_max_abs", std::isfinite(paper_max) ? json(paper_max) : json(nullptr)},
       {"paper_flat_point_stress_max_abs", std::isfinite(point_max) ? json(point_max) : json(nullptr)},
@@ -813,8 +850,25 @@ std::string compare_report(const json& j) {
          "). The DEM is " + num(h["dem_horizontal_over_vertical"], "%.3f") +
          " times stiffer across the deposition than along it. The isotropic law, on the same two block shapes, "
          "predicts " + num(h["continuum_Pa"].get<double>() / st["continuum_Pa"].get<double>(), "%.3f") +
-         ". The deposited fabric is anisotropic, and an isotropic law fitted to vertical waves cannot carry both "
-         "directions.\n\n";
+         ".\n\n";
+  }
+  if (j["laws"].contains("wave_orthotropic") && st.contains("orthotropic_law")) {
+    const json& o = j["laws"]["wave_orthotropic"];
+    const json& fo = j["wave_fit_orthotropic"];
+    r += "The orthotropic law `law_wave_orthotropic.json`, fitted through the continuum to the spectrum along and across "
+         "(the sample turned, its right wall the driven base): C11 (across) = " + num(o.value("C11_Pa", NAN), "%.4g") +
+         ", C22 (along) = " + num(o.value("C22_Pa", NAN), "%.4g") + ", C66 = " + num(o.value("C66_Pa", NAN), "%.4g") +
+         ", C12 = " + num(o.value("C12_Pa", NAN), "%.4g") + " Pa (tied: four wave readings do not determine C12). DEM "
+         "across the deposition: c_l " + num(fo["dem"]["c_l_across_m_s"]) + ", c_s " + num(fo["dem"]["c_s_across_m_s"]) +
+         " m/s. It predicts the static stiffness along " + pct(st["orthotropic_law"]["relative_error"]);
+    if (st.contains("horizontal") && st["horizontal"].contains("orthotropic_law"))
+      r += " and across " + pct(st["horizontal"]["orthotropic_law"]["relative_error"]) +
+           ". The DEM's two tests across disagree with each other. Its waves, by spectrum and by arrival alike, say the "
+           "sample is softer across (C11 / C22 = " + num(o.value("C11_Pa", NAN) / o.value("C22_Pa", NAN), "%.2f") +
+           "). Its static test says stiffer. No orthotropic law carries both: in uniaxial stress "
+           "E_across / E_along = (C11 - C12^2 / C22) / (C22 - C12^2 / C11) = C11 / C22, whatever C12. Half of the turned sample's base grip is not on the wall row, so a rigid grip there "
+           "reaches into the sample; that grip is the first suspect. Not tested";
+    r += ".\n\n";
   }
   if (j.contains("griffith")) {
     const json& lc = j["lattice_checks"];

@@ -6,6 +6,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_library(granlab_calibrate
   continuum_fit.cc
+  orthotropic_fit.cc
   csv.cc
   elastic.cc
   griffith.cc

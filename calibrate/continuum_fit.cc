@@ -94,25 +94,20 @@ analysis::WaveSpeeds read_record(const analysis::WaveRecord& record, double driv
   return analysis::estimate_wave_speeds(r, options);
 }
 
-WaveSpeeds reading_of(const analysis::WaveRecord& p, const analysis::WaveRecord& s, const ContinuumWaveSetup& setup) {
-  const analysis::WaveSpeeds rp = read_record(p, -1.0, setup.front, setup.estimator);
-  const analysis::WaveSpeeds rs = read_record(s, +1.0, setup.front, setup.estimator);
-  if (setup.reading == WaveReading::kSpectrum) return {rp.spectrum_m_s, rs.spectrum_m_s};
-  return {rp.arrival_m_s, rs.arrival_m_s};
+double wave_stable_step(const continuum::Law& law, const ContinuumWaveSetup& setup) {
+  const continuum::Scene& s = setup.p;
+  const continuum::Mesh mesh = continuum::block_under_outline(s.width_m, s.top_outline_m, s.nx, s.ny, s.pattern);
+  return continuum::ElasticOperator(mesh, law.material(s.plane)).stable_step();
 }
 
 double wave_stable_step(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup) {
-  const continuum::Scene& s = setup.p;
-  const continuum::Mesh mesh = continuum::block_under_outline(s.width_m, s.top_outline_m, s.nx, s.ny, s.pattern);
-  return continuum::ElasticOperator(mesh, law_of(k, rho).material(s.plane)).stable_step();
+  return wave_stable_step(law_of(k, rho), setup);
 }
 
-ContinuumReading continuum_reading(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup,
-                                   double dt_s) {
-  const continuum::Law law = law_of(k, rho);
+ContinuumReading continuum_reading(const continuum::Law& law, const ContinuumWaveSetup& setup, double dt_s) {
   continuum::Scene p = setup.p, s = setup.s;
   ContinuumReading r;
-  const double stable = wave_stable_step(k, rho, setup);
+  const double stable = wave_stable_step(law, setup);
   r.dt_fraction = dt_s > 0 ? dt_s / stable : p.dt_fraction;
   p.dt_fraction = s.dt_fraction = r.dt_fraction;
   const continuum::WaveRun wp = continuum::run_wave(law, p);
@@ -128,6 +123,11 @@ ContinuumReading continuum_reading(const IsotropicConstants& k, double rho, cons
   r.p_record = wp.record;
   r.s_record = ws.record;
   return r;
+}
+
+ContinuumReading continuum_reading(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup,
+                                   double dt_s) {
+  return continuum_reading(law_of(k, rho), setup, dt_s);
 }
 
 ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurement>& rows,

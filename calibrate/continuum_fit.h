@@ -95,14 +95,16 @@ struct ContinuumReading {
   analysis::WaveRecord p_record, s_record;  // the bands' histories (for overlays)
   const WaveSpeeds& speeds(WaveReading reading) const { return reading == WaveReading::kSpectrum ? spectrum : arrival; }
 };
-// A DEM (or any) record pair read as the setup reads the continuum's: (c_l, c_s).
-WaveSpeeds reading_of(const analysis::WaveRecord& p, const analysis::WaveRecord& s, const ContinuumWaveSetup& setup);
 // dt_s > 0 fixes the step; dt_s = 0 takes the scenes' dt_fraction of the law's stable step.
 ContinuumReading continuum_reading(const IsotropicConstants& law, double rho_kg_m3, const ContinuumWaveSetup& setup,
                                    double dt_s = 0.0);
 
 // The element-bound stable step of the setup's mesh for a law (the same for P and S).
 double wave_stable_step(const IsotropicConstants& law, double rho_kg_m3, const ContinuumWaveSetup& setup);
+
+// The same for any continuum law (isotropic or orthotropic, continuum/scene.h).
+ContinuumReading continuum_reading(const continuum::Law& law, const ContinuumWaveSetup& setup, double dt_s = 0.0);
+double wave_stable_step(const continuum::Law& law, const ContinuumWaveSetup& setup);
 
 // The estimator's reading is piecewise smooth: its peak search ends on a whole sample, so the
 // reading steps (by up to about h / L, 0.2-0.7 % on the paper block) as the law moves the

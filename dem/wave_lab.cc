@@ -7,6 +7,7 @@
 
 #include "dem/errors.h"
 #include "dem/porosity.h"
+#include "dem/uniaxial.h"
 
 namespace granlab::dem {
 
@@ -61,21 +62,26 @@ WaveTest run_one(const World& sample, const Scene& sc, int component, const Stab
   return t;
 }
 
-}  // namespace
-
-WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Scene sc = scene_in;
+// A wave test needs no contacts, damping, gravity, crack growth or initial agitation.
+Scene wave_scene(const Scene& scene) {
+  Scene sc = scene;
   sc.contacts = false;
   sc.local_damping = 0;
   sc.gravity = false;
   sc.crack_growth = false;
   sc.random_velocity_m_s = sc.random_spin_rad_s = 0;
+  return sc;
+}
+
+}  // namespace
+
+WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scene sc = wave_scene(scene_in);
   if (sc.drives.empty())
     throw InputError(sc.path + ": a wave test needs a [[drive]] on the base group (speed and until_s)");
   if (sc.drives.front().until_s <= 0)
     throw InputError(sc.path + ": key 'drive[0].until_s': a wave test drives the base for a short time; give until_s > 0");
-  WaveLabResult res;
   if (progress) std::fprintf(stderr, "  building the sample (%s)\n", sc.source.c_str());
   World w = build_world(sc);
   if (w.bonds.count_intact() == 0) {
@@ -86,11 +92,23 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
              " m leaves settled neighbours about that far apart); allowed: a gap above the inflation";
     throw InputError(why);
   }
+  WaveLabResult res = run_wave_tests(std::move(w), sc, progress);
+  res.porosity_bulk = sc.source == "deposit" ? bulk_porosity(res.world.p, res.world.box_width_m) : std::nan("");
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scene sc = wave_scene(scene);
+  w.contacts = w.gravity = false;
+  w.local_damping = 0;
+  if (w.drives.empty()) throw InputError(sc.path + ": a wave test needs a [[drive]] on the base group (speed and until_s)");
+  WaveLabResult res;
   const StableStep st = stable_step(w.p, w.bonds);
   res.n_particles = w.p.size();
   res.n_bonds = w.bonds.count_intact();
   res.porosity = w.porosity;
-  res.porosity_bulk = sc.source == "deposit" ? bulk_porosity(w.p, w.box_width_m) : std::nan("");
   res.height_m = w.height_m;
   res.width_m = w.box_width_m;
   res.coordination = 2.0 * double(res.n_bonds) / double(res.n_particles);
@@ -123,6 +141,51 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
   res.world = std::move(w);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
+}
+
+World turned_sample(const World& in) {
+  World w = in;
+  // The old base moves freely again; the new one is made kinematic below.
+  for (const Drive& d : w.drives)
+    for (int k : w.groups.at(d.group).members) {
+      w.p.inv_m[k] = 1.0 / w.p.m[k];
+      w.p.inv_I[k] = 1.0 / w.p.I[k];
+    }
+  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, rmax = 0;
+  for (std::size_t k = 0; k < w.p.size(); ++k) {
+    const double x = w.p.x[k], y = w.p.y[k];
+    w.p.x[k] = y;
+    w.p.y[k] = -x;
+    std::swap(w.p.vx[k], w.p.vy[k]);
+    w.p.vy[k] = -w.p.vy[k];
+    x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
+    y0 = std::min(y0, w.p.y[k] - w.p.r[k]);
+    x1 = std::max(x1, w.p.x[k] + w.p.r[k]);
+    rmax = std::max(rmax, w.p.r[k]);
+  }
+  for (std::size_t k = 0; k < w.p.size(); ++k) w.p.x[k] -= x0, w.p.y[k] -= y0;
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) {
+    w.bonds.theta0[b] -= M_PI / 2;
+    w.bonds.theta[b] -= M_PI / 2;
+    const double ux = w.bonds.ux[b], uy = w.bonds.uy[b];
+    w.bonds.ux[b] = uy;
+    w.bonds.uy[b] = -ux;
+  }
+  const double width = x1 - x0;
+  // The base: the lowest disk of each column (top_layer of the sample mirrored in y).
+  Particles mirrored = w.p;
+  for (auto& y : mirrored.y) y = -y;
+  std::vector<std::int32_t> base = top_layer(mirrored, 0.0, width, int(std::lround(width / (2.0 * rmax))));
+  if (w.drives.empty()) throw std::invalid_argument("turned_sample: the sample has no drive (no base group)");
+  Group g{w.groups.at(w.drives.front().group).name, std::move(base)};
+  std::fill(w.p.group.begin(), w.p.group.end(), -1);
+  w.groups = {g};
+  for (int k : w.groups[0].members) w.p.group[k] = 0;
+  for (Drive& d : w.drives) d.group = 0;
+  w.drives.resize(1);
+  apply_kinematics(w);
+  w.box_width_m = width;
+  return w;
 }
 
 }  // namespace granlab::dem

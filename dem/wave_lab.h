@@ -53,4 +53,16 @@ struct WaveLabResult {
 // crack growth are switched off whatever the scene says (a wave test needs none of them).
 WaveLabResult run_wave_lab(const Scene& scene, bool progress = false);
 
+// Both tests on a sample already built (its first drive's group is the driven base), with
+// the scene's drive, time and material settings: what run_wave_lab runs after build_world.
+WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress = false);
+
+// The sample turned by -90 degrees, (x, y) -> (y, -x), shifted onto x, y >= 0: the box's
+// right wall becomes the base and the deposition direction horizontal, so the same tests
+// probe the fabric across the deposition. The bonds turn with it (bond-line angles by
+// -pi/2, directions likewise), so the turned sample is at rest and unstressed. The first
+// drive's group becomes the lowest disk of each column of width 2 r_max (the turned wall's
+// row); the other groups are dropped. box_width_m is the turned width.
+World turned_sample(const World& w);
+
 }  // namespace granlab::dem

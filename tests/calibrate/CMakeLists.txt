@@ -7,6 +7,7 @@ add_executable(test_calibrate
   griffith_test.cc
   inverse_test.cc
   lattice_test.cc
+  orthotropic_fit_test.cc
   law_test.cc
   sha256_test.cc)
 target_link_libraries(test_calibrate PRIVATE granlab_calibrate GTest::gtest_main)

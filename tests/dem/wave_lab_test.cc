@@ -2,6 +2,8 @@
 // ringing, reproducible samples, and the estimators on a lattice with known speeds.
 #include "dem/wave_lab.h"
 
+#include "dem/bond_kernel.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -142,4 +144,49 @@ TEST(WaveLab, CachedSampleIsTheFreshSampleBitForBit) {
   EXPECT_EQ(fresh.bonds.size(), cached.bonds.size());
   EXPECT_EQ(fresh.porosity, cached.porosity);
   fs::remove_all(dir);
+}
+
+// The sample turned across the deposition direction (turned_sample): the bonds turn with it,
+// so it is unstrained (were the bond-line angles left unturned, every bond would read a
+// relative rotation of pi/2), and its base is the turned wall's row of disks.
+TEST(WaveLab, TurnedSampleIsUnstrainedAndStandsOnTheTurnedWall) {
+  const Scene sc = load_scene(kPaper);
+  const WaveLabResult r = run_wave_lab(sc);
+  const World t = turned_sample(r.world);
+  ASSERT_EQ(t.p.size(), r.world.p.size());
+  ASSERT_EQ(t.bonds.count_intact(), r.world.bonds.count_intact());
+  const double R = sc.radius_m;
+  for (std::size_t k = 0; k < t.bonds.size(); ++k) {
+    const BondStrain e = bond_strain(t.p, t.bonds, k);
+    ASSERT_LT(std::abs(e.u_n) + std::abs(e.u_s), 1e-12 * R) << k;
+    ASSERT_LT(std::abs(e.dpsi), 1e-12) << k;
+  }
+  // Its strain energy is round-off: below that of every bond stretched by 1e-9 R.
+  double U_ref = 0;
+  for (std::size_t k = 0; k < t.bonds.size(); ++k) U_ref += 0.5 * t.bonds.kn[k] * 1e-18 * R * R;
+  EXPECT_LT(bond_energy(t.p, t.bonds), U_ref);
+  // The base: one disk per 2 R column of the turned width (the box's height), the lowest of
+  // each; at least half of them rest on the turned wall (the deposit's right wall, gap below
+  // the deposition's inflation: the others sit in columns whose wall-side disk is missing).
+  const std::vector<std::int32_t>& base = t.groups.at(t.drives.at(0).group).members;
+  double x1 = 0;
+  for (std::size_t k = 0; k < t.p.size(); ++k) x1 = std::max(x1, t.p.x[k] + t.p.r[k]);
+  EXPECT_NEAR(double(base.size()), std::round(x1 / (2 * R)), 1.0);
+  std::size_t on_wall = 0;
+  for (int k : base) {
+    EXPECT_EQ(t.p.inv_m[k], 0.0);
+    if (t.p.y[k] - t.p.r[k] < sc.deposit.inflate_m) ++on_wall;
+  }
+  EXPECT_GE(on_wall, base.size() / 2);
+  std::size_t kinematic = 0;
+  for (std::size_t k = 0; k < t.p.size(); ++k) kinematic += t.p.inv_m[k] == 0.0;
+  EXPECT_EQ(kinematic, base.size());  // the old base moves freely again
+  // The wave tests run on it: the P front crosses it, the ringing is undamped.
+  const WaveLabResult h = run_wave_tests(t, sc);
+  EXPECT_TRUE(h.p.speeds.spectrum_valid && h.s.speeds.spectrum_valid);
+  EXPECT_LT(h.p.shadow_drift, 1e-5);
+  std::printf("along: c_l %.0f c_s %.0f (spectrum), %.0f %.0f (arrival); across: c_l %.0f c_s %.0f (spectrum), %.0f %.0f "
+              "(arrival)\n",
+              r.p.speeds.spectrum_m_s, r.s.speeds.spectrum_m_s, r.p.speeds.arrival_m_s, r.s.speeds.arrival_m_s,
+              h.p.speeds.spectrum_m_s, h.s.speeds.spectrum_m_s, h.p.speeds.arrival_m_s, h.s.speeds.arrival_m_s);
 }
