@@ -305,12 +305,21 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
   const dem::UniaxialResult u = dem::uniaxial_stiffness(w, bottom, top, d.width_m);
   if (!u.ok) throw std::runtime_error("compare: the wave sample's network is singular under grip loading");
   // The continuum's grip stiffness of a W x H block between the grips.
-  auto stiffness = [](const continuum::Law& l, double W, double H) {
+  auto grip_run = [](const continuum::Law& l, double W, double H) {
     const int nx = int(std::lround(W / kElementSize_m)), ny = std::max(4, int(std::lround(H / kElementSize_m)));
     return continuum::run_static(l, continuum::read_scene(data_path("continuum/static_uniaxial.toml"),
                                                           {kv("geometry.width_m", W), kv("geometry.height_m", H),
-                                                           kv("geometry.nx", nx), kv("geometry.ny", ny)}))
-        .stiffness_Pa;
+                                                           kv("geometry.nx", nx), kv("geometry.ny", ny)}));
+  };
+  auto stiffness = [&grip_run](const continuum::Law& l, double W, double H) { return grip_run(l, W, H).stiffness_Pa; };
+  // The extensometer reading (dem/uniaxial.h): the strain between the quarter-height bands.
+  auto gauge = [&grip_run](const dem::UniaxialResult& dem_run, const continuum::Law& l, const continuum::Law& o,
+                           double W) {
+    const double c = grip_run(l, W, dem_run.grip_height_m).gauge_stiffness_Pa;
+    const double co = grip_run(o, W, dem_run.grip_height_m).gauge_stiffness_Pa;
+    return json{{"dem_Pa", dem_run.gauge_stiffness_Pa}, {"continuum_Pa", c},
+                {"relative_error", rel(c, dem_run.gauge_stiffness_Pa)}, {"gauge_length_m", dem_run.gauge_length_m},
+                {"orthotropic_law", {{"continuum_Pa", co}, {"relative_error", rel(co, dem_run.gauge_stiffness_Pa)}}}};
   };
   auto moduli = [](const continuum::Law& l) {
     const double E = *l.E_Pa, nu = *l.nu;
@@ -332,6 +341,7 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
             {"n_top", u.n_top},
             {"method", "DEM: one linear solve of the bonded network (bottom grip fixed, top grip displaced, no "
                        "rotation); continuum: grip loading of the block between the grips' mean heights"}};
+  j["gauge"] = gauge(u, law, ortho_law, d.width_m);
   j.update(moduli(law));
   j["plane_wave_law"].update(moduli(plane_law));
   j["arrival_law"].update(moduli(arrival_law));
@@ -354,8 +364,17 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
                        {"arrival_law", {{"continuum_Pa", cha}, {"relative_error", rel(cha, uh.stiffness_Pa)}}},
                        {"orthotropic_law", {{"continuum_Pa", cho}, {"relative_error", rel(cho, uh.stiffness_Pa)},
                                             {"horizontal_over_vertical", cho / co}}},
+                       {"gauge", gauge(uh, law, calibrate::turned(ortho_law), rw)},
                        {"grip_height_m", uh.grip_height_m}, {"width_m", rw}, {"n_bottom", uh.n_bottom}, {"n_top", uh.n_top},
                        {"dem_horizontal_over_vertical", uh.stiffness_Pa / u.stiffness_Pa}};
+    const json& g = j["horizontal"]["gauge"];
+    const json& gv = j["gauge"];
+    std::fprintf(stderr,
+                 "  gauge (quarter-height bands): along DEM %.4g Pa, continuum %+.1f %%, orthotropic %+.1f %%; across DEM "
+                 "%.4g Pa, continuum %+.1f %%, orthotropic %+.1f %%\n",
+                 gv["dem_Pa"].get<double>(), 100 * gv["relative_error"].get<double>(),
+                 100 * gv["orthotropic_law"]["relative_error"].get<double>(), g["dem_Pa"].get<double>(),
+                 100 * g["relative_error"].get<double>(), 100 * g["orthotropic_law"]["relative_error"].get<double>());
     std::fprintf(stderr,
                  "  across the deposition direction: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%; orthotropic law %.4g Pa, "
                  "%+.1f %%); %zu + %zu grip disks\n",

@@ -163,6 +163,15 @@ StaticRun run_static(const Law& law, const Scene& s) {
     r.applied_stress_Pa = s.stress_Pa;
     r.applied_strain = delta * scale / s.height_m;
     r.stiffness_Pa = r.applied_stress_Pa / r.applied_strain;
+    const int j1 = int(std::lround(0.25 * s.ny)), j2 = int(std::lround(0.75 * s.ny));
+    double u1 = 0, u2 = 0;
+    int n1 = 0, n2 = 0;
+    for (int n = 0; n < mesh.num_nodes(); ++n) {
+      if (std::abs(mesh.x[n].y() - j1 * hy) < tol) u1 += u[2 * n + 1], ++n1;
+      if (std::abs(mesh.x[n].y() - j2 * hy) < tol) u2 += u[2 * n + 1], ++n2;
+    }
+    if (!cracked && n1 > 0 && n2 > 0 && j2 > j1)
+      r.gauge_stiffness_Pa = r.applied_stress_Pa / ((u2 / n2 - u1 / n1) / ((j2 - j1) * hy));
   } else {
     r.applied_stress_Pa = s.stress_Pa;
   }

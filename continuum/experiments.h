@@ -37,6 +37,9 @@ struct StaticRun {
   double applied_stress_Pa = 0.0;  // reaction on the top / width (grip) or the traction
   double applied_strain = 0.0;     // grip displacement / height (grip loading)
   double stiffness_Pa = 0.0;       // applied stress / applied strain (grip loading)
+  // Applied stress over the strain between the node rows nearest a quarter and three quarters
+  // of the height (mean u_y of each row): an extensometer, free of the grips' end zones.
+  double gauge_stiffness_Pa = 0.0;
   // Crack (tension with a crack): as meshed, after snapping the tips to nodes.
   double half_length_m = 0.0;
   double E_prime_Pa = 0.0;

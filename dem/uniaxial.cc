@@ -33,6 +33,22 @@ UniaxialResult uniaxial_stiffness(const World& w, const std::vector<std::int32_t
   r.ok = s.ok && r.grip_height_m > 0 && width_m > 0;
   r.reaction_N_m = s.reaction_y_N_m;
   if (r.ok) r.stiffness_Pa = s.reaction_y_N_m * r.grip_height_m / width_m;
+  if (r.ok) {
+    // The gauge: bands of particles within one radius of y_b + H/4 and y_b + 3H/4.
+    const double yb = mean_y(w.p, bottom), y1 = yb + 0.25 * r.grip_height_m, y2 = yb + 0.75 * r.grip_height_m;
+    double u1 = 0, u2 = 0, h1 = 0, h2 = 0;
+    int n1 = 0, n2 = 0;
+    for (std::size_t k = 0; k < w.p.size(); ++k) {
+      const double uy = s.u[3 * k + 1];
+      if (std::abs(w.p.y[k] - y1) < w.p.r[k]) u1 += uy, h1 += w.p.y[k], ++n1;
+      if (std::abs(w.p.y[k] - y2) < w.p.r[k]) u2 += uy, h2 += w.p.y[k], ++n2;
+    }
+    if (n1 > 0 && n2 > 0) {
+      r.gauge_length_m = h2 / n2 - h1 / n1;  // between the bands' mean heights
+      if (r.gauge_length_m > 0 && u2 / n2 != u1 / n1)
+        r.gauge_stiffness_Pa = (s.reaction_y_N_m / width_m) / ((u2 / n2 - u1 / n1) / r.gauge_length_m);
+    }
+  }
   return r;
 }
 

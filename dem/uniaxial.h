@@ -12,6 +12,14 @@
 // with W the sample width and H the grip separation: the mean height of the top group's
 // centres minus that of the bottom group's. For the regular square array (rows bonded to
 // rows only through their vertical bonds, no Poisson coupling) this is exactly C22 = k_n.
+//
+// A rigid grip of disks reaches into the sample wherever a gripped disk sits off the grip's
+// line, and constrains the sample's lateral contraction. The gauge stiffness leaves both
+// out, as an extensometer does: the strain between two bands at a quarter and three
+// quarters of the grip separation (the particles within one radius of each line),
+//
+//     eps_g = (mean u_y(band 2) - mean u_y(band 1)) / (mean y(band 2) - mean y(band 1)),
+//     gauge = sigma / eps_g.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -24,6 +32,8 @@ struct UniaxialResult {
   double stiffness_Pa = 0;     // sigma / eps
   double reaction_N_m = 0;     // F_top per unit top displacement (N/m per m)
   double grip_height_m = 0;    // H
+  double gauge_stiffness_Pa = 0;  // sigma over the strain between the quarter-height bands (0 if a band is empty)
+  double gauge_length_m = 0;      // between the bands' mean heights, about H / 2
   double width_m = 0;          // W
   std::size_t n_bottom = 0, n_top = 0;
   bool ok = false;             // false: the network is singular (a loose cluster)

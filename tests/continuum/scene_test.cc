@@ -85,6 +85,32 @@ TEST(Experiments, WavePSceneMatchesClWithRollers) {
   EXPECT_LT(w.max_ledger_error, 1e-9);
 }
 
+// The gauge stiffness (strain between the quarter-height node rows): without Poisson coupling
+// (orthotropic, C12 = 0) the strain between rigid grips is uniform and the gauge reads C22 as
+// the grips do; on a slender isotropic strip (H = 6 W) the middle is in uniaxial stress and
+// the gauge reads the plane-strain E' = E / (1 - nu^2), where the grips, restraining the
+// lateral contraction at the ends, read more.
+TEST(Experiments, GaugeStiffnessReadsTheMiddleOfTheSample) {
+  Law ortho;
+  ortho.C_Pa = Eigen::Vector4d(6e10, 5e10, 0.0, 2e10);
+  ortho.rho_bulk_kg_m3 = 2000;
+  const StaticRun o = run_static(ortho, read_scene(kData + "static_uniaxial.toml",
+                                                   {"geometry.width_m=0.03", "geometry.height_m=0.02", "geometry.nx=30",
+                                                    "geometry.ny=20"}));
+  EXPECT_NEAR(o.stiffness_Pa / 5e10, 1.0, 1e-9);
+  EXPECT_NEAR(o.gauge_stiffness_Pa / 5e10, 1.0, 1e-9);
+  Law iso;
+  iso.E_Pa = 4e10;
+  iso.nu = 0.25;
+  iso.rho_bulk_kg_m3 = 2000;
+  const StaticRun strip = run_static(iso, read_scene(kData + "static_uniaxial.toml",
+                                                     {"geometry.width_m=0.01", "geometry.height_m=0.06", "geometry.nx=10",
+                                                      "geometry.ny=60"}));
+  const double E_prime = 4e10 / (1 - 0.25 * 0.25);
+  EXPECT_NEAR(strip.gauge_stiffness_Pa / E_prime, 1.0, 0.005);
+  EXPECT_GT(strip.stiffness_Pa, strip.gauge_stiffness_Pa * 1.005);
+}
+
 // Static experiments: between lateral grips a thin strip tends to the constrained modulus C22;
 // with a crack the two tips agree, and J and displacement correlation agree within 5%.
 TEST(Experiments, StaticStiffnessAndCrack) {

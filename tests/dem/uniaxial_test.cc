@@ -30,6 +30,10 @@ TEST(Uniaxial, SquareArrayStiffnessIsTheBondNormalStiffness) {
   EXPECT_NEAR(r.grip_height_m, (s.rows - 1) * spacing_m(s), 1e-12);
   EXPECT_EQ(r.n_bottom, std::size_t(s.columns));
   EXPECT_NEAR(r.stiffness_Pa / vertical_kn(s), 1.0, 1e-9);
+  // Uniform strain in the columns: the gauge between the quarter-height rows reads the same.
+  // (8 rows: the bands are rows 2 and 5 from the bottom, 3 spacings apart.)
+  EXPECT_NEAR(r.gauge_length_m, 3 * spacing_m(s), 1e-12);
+  EXPECT_NEAR(r.gauge_stiffness_Pa / vertical_kn(s), 1.0, 1e-9);
 }
 
 TEST(Uniaxial, StiffnessIsAMaterialPropertyNotOfTheSampleSize) {
