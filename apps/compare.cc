@@ -753,6 +753,7 @@ json run_compare(const CompareOptions& opt) {
       {"wave_tall_arrival_c_s", j["wave_tall_mean"]["arrival_relative_error"]["c_s"]},
       {"static_stiffness", j["static_stiffness"]["relative_error"]},
       {"static_stiffness_orthotropic_law", j["static_stiffness"]["orthotropic_law"]["relative_error"]},
+      {"static_gauge", j["static_stiffness"]["gauge"]["relative_error"]},
       {"static_stiffness_across", j["static_stiffness"].contains("horizontal") ? j["static_stiffness"]["horizontal"]["relative_error"] : json(nullptr)},
       {"static_stiffness_across_orthotropic_law",
        j["static_stiffness"].contains("horizontal") ? j["static_stiffness"]["horizontal"]["orthotropic_law"]["relative_error"]
@@ -885,8 +886,24 @@ std::string compare_report(const json& j) {
            ". The DEM's two tests across disagree with each other. Its waves, by spectrum and by arrival alike, say the "
            "sample is softer across (C11 / C22 = " + num(o.value("C11_Pa", NAN) / o.value("C22_Pa", NAN), "%.2f") +
            "). Its static test says stiffer. No orthotropic law carries both: in uniaxial stress "
-           "E_across / E_along = (C11 - C12^2 / C22) / (C22 - C12^2 / C11) = C11 / C22, whatever C12. Half of the turned sample's base grip is not on the wall row, so a rigid grip there "
-           "reaches into the sample; that grip is the first suspect. Not tested";
+           "E_across / E_along = (C11 - C12^2 / C22) / (C22 - C12^2 / C11) = C11 / C22, whatever C12. It is not the "
+           "grips: the gauge below, free of them, says the same. The waves carry something the static test does not: "
+           "the mass of the weakly bonded disks of the deposit's rough free surface, which in the turned sample runs "
+           "along the whole column. That is untested";
+    r += ".\n\n";
+  }
+  if (st.contains("gauge")) {
+    const json& g = st["gauge"];
+    r += "Gauge stiffness (an extensometer: stress over the strain between the bands at a quarter and three quarters "
+         "of the grip separation, free of the grips' end zones; dem/uniaxial.h): along DEM " +
+         num(g["dem_Pa"], "%.4g") + " Pa, continuum " + pct(g["relative_error"]) + ", orthotropic law " +
+         pct(g["orthotropic_law"]["relative_error"]);
+    if (st.contains("horizontal") && st["horizontal"].contains("gauge")) {
+      const json& h = st["horizontal"]["gauge"];
+      r += "; across DEM " + num(h["dem_Pa"], "%.4g") + " Pa, continuum " + pct(h["relative_error"]) + ", orthotropic law " +
+           pct(h["orthotropic_law"]["relative_error"]) + ". The DEM's gauge across / along is " +
+           num(h["dem_Pa"].get<double>() / g["dem_Pa"].get<double>(), "%.2f");
+    }
     r += ".\n\n";
   }
   if (j.contains("griffith")) {
