@@ -15,6 +15,7 @@
 #include "continuum/experiments.h"
 #include "continuum/material.h"
 #include "continuum/mesh.h"
+#include "calibrate/solve.h"
 #include "dem/errors.h"
 
 namespace granlab::calibrate {
@@ -223,22 +224,8 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
   problem.SetParameterLowerBound(&nu, 0, -1.0 + 1e-9);
   problem.SetParameterUpperBound(&nu, 0, 0.5 - 1e-9);
   problem.SetParameterLowerBound(&x, 0, 1e-6);
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = options.function_tolerance;
-  so.parameter_tolerance = 1e-8;
-  so.logging_type = ceres::SILENT;
-  struct StopAtTarget : ceres::IterationCallback {
-    double target;
-    explicit StopAtTarget(double t) : target(t) {}
-    ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
-      return 2.0 * it.cost < target ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
-    }
-  } stop(options.chi2_target);
-  so.callbacks.push_back(&stop);
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  const ceres::Solver::Summary summary =
+      detail::solve_until(problem, options.max_iterations, options.function_tolerance, options.chi2_target);
   fs.diagnostics = pw.summary.diagnostics;
   fs.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
   fs.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;

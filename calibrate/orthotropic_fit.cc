@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 
 #include "calibrate/orthotropic_wave_residual.h"
+#include "calibrate/solve.h"
 #include "dem/errors.h"
 
 namespace granlab::calibrate {
@@ -142,22 +143,8 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
                                ceres::TAKE_OWNERSHIP, 4, nd),
                            nullptr, x);
   if (!options.free_c12) problem.SetManifold(x, new ceres::SubsetManifold(4, {2}));
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = options.function_tolerance;
-  so.parameter_tolerance = 1e-8;
-  so.logging_type = ceres::SILENT;
-  struct StopAtTarget : ceres::IterationCallback {
-    double target;
-    explicit StopAtTarget(double t) : target(t) {}
-    ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
-      return 2.0 * it.cost < target ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
-    }
-  } stop(options.chi2_target);
-  so.callbacks.push_back(&stop);
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  const ceres::Solver::Summary summary =
+      detail::solve_until(problem, options.max_iterations, options.function_tolerance, options.chi2_target);
   fs.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
   fs.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
   fs.n_residuals = 4;

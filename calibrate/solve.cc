@@ -132,4 +132,25 @@ Solved solve(ceres::Problem& problem, const std::vector<double*>& blocks,
   return out;
 }
 
+ceres::Solver::Summary solve_until(ceres::Problem& problem, int max_iterations, double function_tolerance,
+                                   double chi2_target) {
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = max_iterations;
+  so.function_tolerance = function_tolerance;
+  so.parameter_tolerance = 1e-8;
+  so.logging_type = ceres::SILENT;
+  struct StopAtTarget : ceres::IterationCallback {
+    double target;
+    explicit StopAtTarget(double t) : target(t) {}
+    ceres::CallbackReturnType operator()(const ceres::IterationSummary& it) override {
+      return 2.0 * it.cost < target ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+    }
+  } stop(chi2_target);
+  so.callbacks.push_back(&stop);
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  return summary;
+}
+
 }  // namespace granlab::calibrate::detail

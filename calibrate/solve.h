@@ -33,4 +33,9 @@ struct Solved {
 Solved solve(ceres::Problem& problem, const std::vector<double*>& blocks,
              const std::vector<std::string>& names, SigmaScale scale, const std::string& what);
 
+// The fits through a simulation (numeric differences, a few expensive residuals): DENSE_QR,
+// silent, parameter tolerance 1e-8, stopping early once chi^2 = 2 cost is below chi2_target.
+ceres::Solver::Summary solve_until(ceres::Problem& problem, int max_iterations, double function_tolerance,
+                                   double chi2_target);
+
 }  // namespace granlab::calibrate::detail
