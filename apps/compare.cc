@@ -873,18 +873,18 @@ std::string compare_report(const json& j) {
          ".\n\n";
   }
   if (j["laws"].contains("wave_orthotropic") && st.contains("orthotropic_law")) {
-    const json& o = j["laws"]["wave_orthotropic"];
+    const json& o = j["laws"]["wave_orthotropic"]["C_Pa"];
     const json& fo = j["wave_fit_orthotropic"];
     r += "The orthotropic law `law_wave_orthotropic.json`, fitted through the continuum to the spectrum along and across "
-         "(the sample turned, its right wall the driven base): C11 (across) = " + num(o.value("C11_Pa", NAN), "%.4g") +
-         ", C22 (along) = " + num(o.value("C22_Pa", NAN), "%.4g") + ", C66 = " + num(o.value("C66_Pa", NAN), "%.4g") +
-         ", C12 = " + num(o.value("C12_Pa", NAN), "%.4g") + " Pa (tied: four wave readings do not determine C12). DEM "
+         "(the sample turned, its right wall the driven base): C11 (across) = " + num(o.value("C11", NAN), "%.4g") +
+         ", C22 (along) = " + num(o.value("C22", NAN), "%.4g") + ", C66 = " + num(o.value("C66", NAN), "%.4g") +
+         ", C12 = " + num(o.value("C12", NAN), "%.4g") + " Pa (tied: four wave readings do not determine C12). DEM "
          "across the deposition: c_l " + num(fo["dem"]["c_l_across_m_s"]) + ", c_s " + num(fo["dem"]["c_s_across_m_s"]) +
          " m/s. It predicts the static stiffness along " + pct(st["orthotropic_law"]["relative_error"]);
     if (st.contains("horizontal") && st["horizontal"].contains("orthotropic_law"))
       r += " and across " + pct(st["horizontal"]["orthotropic_law"]["relative_error"]) +
            ". The DEM's two tests across disagree with each other. Its waves, by spectrum and by arrival alike, say the "
-           "sample is softer across (C11 / C22 = " + num(o.value("C11_Pa", NAN) / o.value("C22_Pa", NAN), "%.2f") +
+           "sample is softer across (C11 / C22 = " + num(o.value("C11", NAN) / o.value("C22", NAN), "%.2f") +
            "). Its static test says stiffer. No orthotropic law carries both: in uniaxial stress "
            "E_across / E_along = (C11 - C12^2 / C22) / (C22 - C12^2 / C11) = C11 / C22, whatever C12. It is not the "
            "grips: the gauge below, free of them, says the same. The waves carry something the static test does not: "
