@@ -9,6 +9,7 @@ add_executable(granlab
   cmd_continuum.cc
   cmd_compare.cc
   compare.cc
+  crack_list.cc
   cmd_demo.cc
   cmd_bench.cc
   wave_report.cc)

@@ -2,35 +2,13 @@
 // Steps: parse, run the end-to-end check (apps/compare.h), write, print.
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "apps/commands.h"
 #include "apps/compare.h"
-#include "dem/errors.h"
+#include "apps/crack_list.h"
+#include "dem/griffith.h"
 
 namespace granlab::app {
-
-namespace {
-
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string tok;
-  while (std::getline(ss, tok, ',')) {
-    try {
-      std::size_t used = 0;
-      const int n = std::stoi(tok, &used);
-      if (used != tok.size() || n < 1 || n > 299) throw std::invalid_argument(tok);
-      out.push_back(n);
-    } catch (const std::exception&) {
-      throw InputError("--large-cracks '" + s + "': expected a comma-separated list of integers in 1..299");
-    }
-  }
-  if (out.size() < 3) throw InputError("--large-cracks '" + s + "': the K_Ic, a0 fit needs at least 3 crack lengths");
-  return out;
-}
-
-}  // namespace
 
 void register_compare(CLI::App& app) {
   auto opt = std::make_shared<CompareOptions>();
@@ -50,7 +28,8 @@ void register_compare(CLI::App& app) {
   cmd->add_flag("--no-griffith", [opt](std::int64_t) { opt->griffith = false; },
                 "the wave sample's checks only (steps 1-4): no square array, no strengths");
   cmd->callback([opt, json, cracks] {
-    opt->large_cracks = parse_list(*cracks);
+    // The large sample compare sweeps (dem::large_spec(2)); the K_Ic, a0 fit needs 3 lengths.
+    opt->large_cracks = parse_crack_list("--large-cracks", *cracks, dem::large_spec(2).columns - 2, 3);
     const nlohmann::json j = run_compare(*opt);
     if (*json) std::cout << j.dump(2) << "\n";
     else std::cout << compare_report(j);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "apps/crack_list.h"
 #include "dem/errors.h"
 #include "dem/griffith.h"
 #include "dem/stable_step.h"
@@ -36,39 +37,6 @@ struct Sweep {
   dem::CrackSet set;
   std::vector<SweepPoint> points;
 };
-
-// --cracks: a comma list of items, each N or A:B (inclusive), e.g. "1:25,50,100,200"; the
-// lengths are swept in the order given.
-std::vector<int> parse_cracks(const std::string& s, int columns) {
-  std::vector<int> out;
-  const std::string allowed = "': expected a comma list of N or A:B (integers, 1 <= A <= B <= " +
-                              std::to_string(columns - 2) + ")";
-  std::size_t from = 0;
-  while (true) {
-    const std::size_t comma = s.find(',', from);
-    const std::string item = s.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-    const auto colon = item.find(':');
-    int a = 0, b = 0;
-    try {
-      std::size_t used = 0, used2 = 0;
-      if (colon == std::string::npos) {
-        a = b = std::stoi(item, &used);
-        if (used != item.size()) throw std::invalid_argument(item);
-      } else {
-        a = std::stoi(item.substr(0, colon), &used);
-        b = std::stoi(item.substr(colon + 1), &used2);
-        if (used != colon || used2 != item.size() - colon - 1) throw std::invalid_argument(item);
-      }
-    } catch (const std::exception&) {
-      throw InputError("--cracks '" + s + "': item '" + item + allowed);
-    }
-    if (a < 1 || b < a || b > columns - 2) throw InputError("--cracks '" + s + "': item '" + item + allowed);
-    for (int n = a; n <= b; ++n) out.push_back(n);
-    if (comma == std::string::npos) break;
-    from = comma + 1;
-  }
-  return out;
-}
 
 dem::GriffithSpec make_spec(const GriffithArgs& a) {
   dem::GriffithSpec s;
@@ -250,7 +218,7 @@ void run_griffith(const GriffithArgs& a) {
   const dem::GriffithSpec s = make_spec(a);
   const dem::CrackLaw law = make_law(a);
   if (a.method != "static" && a.method != "dynamic") throw InputError("--method '" + a.method + "': allowed are static, dynamic");
-  const std::vector<int> lengths = parse_cracks(a.cracks, s.columns);
+  const std::vector<int> lengths = parse_crack_list("--cracks", a.cracks, s.columns - 2);
   std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
                s.columns, s.gap_m, a.method.c_str());
   const dem::StrengthResult intact_r = strength(a, s, dem::CrackSet::Flat, 0, law);

@@ -229,6 +229,12 @@ json errors_json(const calibrate::WaveSpeeds& c, const calibrate::WaveSpeeds& re
   return {{"c_l", rel(c.c_l_m_s, ref.c_l_m_s)}, {"c_s", rel(c.c_s_m_s, ref.c_s_m_s)}};
 }
 
+// The continuum's arrival speeds by the shared estimator unchanged (a front of either sign).
+json shared_arrival(const calibrate::ContinuumReading& c) {
+  return speeds_json(calibrate::read_record(c.p_record, -1.0, calibrate::FrontSign::kEstimator).arrival_m_s,
+                     calibrate::read_record(c.s_record, +1.0, calibrate::FrontSign::kEstimator).arrival_m_s);
+}
+
 // One wave comparison (P and S) of a DEM sample against the continuum with `law` (spectrum
 // through the continuum, read by the spectrum) and, beside it, `arrival_law` (arrival through
 // the continuum, read by arrival) and `plane_law` (Eqs. 2-3, read by arrival). Every law is
@@ -267,9 +273,9 @@ json compare_wave(const continuum::Law& law, const continuum::Law& arrival_law, 
                       {"continuum_plane_wave", speeds_json(ca.plane_wave)}};
   j["plane_wave_law"] = {{"continuum", speeds_json(c0.arrival)}, {"relative_error", errors_json(c0.arrival, dem_arrival)},
                          {"continuum_plane_wave", speeds_json(c0.plane_wave)},
-                         {"continuum_shared_estimator", speeds_json(c0.p_shared.arrival_m_s, c0.s_shared.arrival_m_s)}};
+                         {"continuum_shared_estimator", shared_arrival(c0)}};
   j["dem_shared_estimator"] = speeds_json(d.p.speeds.arrival_m_s, d.s.speeds.arrival_m_s);
-  j["continuum_shared_estimator"] = speeds_json(c.p_shared.arrival_m_s, c.s_shared.arrival_m_s);
+  j["continuum_shared_estimator"] = shared_arrival(c);
   j["dem_arrival_time_s"] = {{"p", dp.arrival_time_s}, {"s", ds.arrival_time_s}};
   j["continuum_arrival_time_s"] = {{"p", c.p.arrival_time_s}, {"s", c.s.arrival_time_s}};
   j["sample"] = {{"n_particles", d.n_particles}, {"n_bonds", d.n_bonds}, {"width_m", d.width_m},
@@ -311,24 +317,25 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
                                                           {kv("geometry.width_m", W), kv("geometry.height_m", H),
                                                            kv("geometry.nx", nx), kv("geometry.ny", ny)}));
   };
-  auto stiffness = [&grip_run](const continuum::Law& l, double W, double H) { return grip_run(l, W, H).stiffness_Pa; };
-  // The extensometer reading (dem/uniaxial.h): the strain between the quarter-height bands.
-  auto gauge = [&grip_run](const dem::UniaxialResult& dem_run, const continuum::Law& l, const continuum::Law& o,
-                           double W) {
-    const double c = grip_run(l, W, dem_run.grip_height_m).gauge_stiffness_Pa;
-    const double co = grip_run(o, W, dem_run.grip_height_m).gauge_stiffness_Pa;
-    return json{{"dem_Pa", dem_run.gauge_stiffness_Pa}, {"continuum_Pa", c},
-                {"relative_error", rel(c, dem_run.gauge_stiffness_Pa)}, {"gauge_length_m", dem_run.gauge_length_m},
-                {"orthotropic_law", {{"continuum_Pa", co}, {"relative_error", rel(co, dem_run.gauge_stiffness_Pa)}}}};
+  // The extensometer reading (dem/uniaxial.h): the strain between the quarter-height bands,
+  // from the same continuum runs as the grip stiffness.
+  auto gauge = [](const dem::UniaxialResult& dem_run, const continuum::StaticRun& c, const continuum::StaticRun& co) {
+    const double dem_Pa = dem_run.gauge_stiffness_Pa;
+    return json{{"dem_Pa", dem_Pa}, {"continuum_Pa", c.gauge_stiffness_Pa},
+                {"relative_error", rel(c.gauge_stiffness_Pa, dem_Pa)}, {"gauge_length_m", dem_run.gauge_length_m},
+                {"orthotropic_law", {{"continuum_Pa", co.gauge_stiffness_Pa},
+                                     {"relative_error", rel(co.gauge_stiffness_Pa, dem_Pa)}}}};
   };
   auto moduli = [](const continuum::Law& l) {
     const double E = *l.E_Pa, nu = *l.nu;
     return json{{"law_E_Pa", E}, {"law_nu", nu}, {"law_plane_strain_E_prime_Pa", E / (1 - nu * nu)},
                 {"law_uniaxial_strain_M_Pa", E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))}};
   };
-  const double c = stiffness(law, d.width_m, u.grip_height_m), c0 = stiffness(plane_law, d.width_m, u.grip_height_m);
-  const double ca = stiffness(arrival_law, d.width_m, u.grip_height_m);
-  const double co = stiffness(ortho_law, d.width_m, u.grip_height_m);
+  const continuum::StaticRun run = grip_run(law, d.width_m, u.grip_height_m);
+  const continuum::StaticRun run_o = grip_run(ortho_law, d.width_m, u.grip_height_m);
+  const double c = run.stiffness_Pa, co = run_o.stiffness_Pa;
+  const double c0 = grip_run(plane_law, d.width_m, u.grip_height_m).stiffness_Pa;
+  const double ca = grip_run(arrival_law, d.width_m, u.grip_height_m).stiffness_Pa;
   json j = {{"dem_Pa", u.stiffness_Pa},
             {"continuum_Pa", c},
             {"relative_error", rel(c, u.stiffness_Pa)},
@@ -341,7 +348,7 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
             {"n_top", u.n_top},
             {"method", "DEM: one linear solve of the bonded network (bottom grip fixed, top grip displaced, no "
                        "rotation); continuum: grip loading of the block between the grips' mean heights"}};
-  j["gauge"] = gauge(u, law, ortho_law, d.width_m);
+  j["gauge"] = gauge(u, run, run_o);
   j.update(moduli(law));
   j["plane_wave_law"].update(moduli(plane_law));
   j["arrival_law"].update(moduli(arrival_law));
@@ -358,13 +365,15 @@ json compare_static(const continuum::Law& law, const continuum::Law& arrival_law
   const std::vector<std::int32_t> rtop = dem::top_layer(r.p, 0.0, rw, bins, rbottom);
   const dem::UniaxialResult uh = dem::uniaxial_stiffness(r, rbottom, rtop, rw);
   if (uh.ok) {
-    const double ch = stiffness(law, rw, uh.grip_height_m), cha = stiffness(arrival_law, rw, uh.grip_height_m);
-    const double cho = stiffness(calibrate::turned(ortho_law), rw, uh.grip_height_m);
+    const continuum::StaticRun run_h = grip_run(law, rw, uh.grip_height_m);
+    const continuum::StaticRun run_ho = grip_run(calibrate::turned(ortho_law), rw, uh.grip_height_m);
+    const double ch = run_h.stiffness_Pa, cho = run_ho.stiffness_Pa;
+    const double cha = grip_run(arrival_law, rw, uh.grip_height_m).stiffness_Pa;
     j["horizontal"] = {{"dem_Pa", uh.stiffness_Pa}, {"continuum_Pa", ch}, {"relative_error", rel(ch, uh.stiffness_Pa)},
                        {"arrival_law", {{"continuum_Pa", cha}, {"relative_error", rel(cha, uh.stiffness_Pa)}}},
                        {"orthotropic_law", {{"continuum_Pa", cho}, {"relative_error", rel(cho, uh.stiffness_Pa)},
                                             {"horizontal_over_vertical", cho / co}}},
-                       {"gauge", gauge(uh, law, calibrate::turned(ortho_law), rw)},
+                       {"gauge", gauge(uh, run_h, run_ho)},
                        {"grip_height_m", uh.grip_height_m}, {"width_m", rw}, {"n_bottom", uh.n_bottom}, {"n_top", uh.n_top},
                        {"dem_horizontal_over_vertical", uh.stiffness_Pa / u.stiffness_Pa}};
     const json& g = j["horizontal"]["gauge"];
@@ -949,8 +958,9 @@ std::string compare_report(const json& j) {
        pct(ag["wave_tall_c_s"]) + ". By arrival: the arrival law " + pct(aa["wave_tall_c_l"]) + ", " +
        pct(aa["wave_tall_c_s"]) + "; the plane-wave law " + pct(ap["wave_tall_c_l"]) + ", " + pct(ap["wave_tall_c_s"]) +
        " on the tall samples\n"
-       "- static stiffness within 5 % (predicted): " + pct(ag["static_stiffness"]) + " (arrival law: " +
-       pct(aa["static_stiffness"]) + "; plane-wave law: " + pct(ap["static_stiffness"]) + ")\n";
+       "- static stiffness within 5 % (predicted): " + pct(ag["static_stiffness"]) + " grip to grip, " +
+       pct(ag["static_gauge"]) + " by the extensometer (arrival law: " + pct(aa["static_stiffness"]) +
+       "; plane-wave law: " + pct(ap["static_stiffness"]) + ", grip to grip)\n";
   if (!ag["paper_flat_N_ge_6_max_abs"].is_null())
     r += "- 8 x 59 strength within 10 % for N >= 6: largest |error| " +
          num(100 * ag["paper_flat_N_ge_6_max_abs"].get<double>(), "%.1f") + " % (Griffith law with a0); " +

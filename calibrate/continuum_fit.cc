@@ -116,8 +116,6 @@ ContinuumReading continuum_reading(const continuum::Law& law, const ContinuumWav
   r.dt_s = wp.dt_s;
   r.p = read_record(wp.record, -1.0, setup.front, setup.estimator);
   r.s = read_record(ws.record, +1.0, setup.front, setup.estimator);
-  r.p_shared = read_record(wp.record, -1.0, FrontSign::kEstimator, setup.estimator);
-  r.s_shared = read_record(ws.record, +1.0, FrontSign::kEstimator, setup.estimator);
   r.arrival = {r.p.arrival_m_s, r.s.arrival_m_s};
   r.spectrum = {r.p.spectrum_m_s, r.s.spectrum_m_s};
   r.plane_wave = {wp.expected_m_s, ws.expected_m_s};

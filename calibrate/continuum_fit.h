@@ -90,7 +90,6 @@ struct ContinuumReading {
   WaveSpeeds spectrum;                // c_l, c_s: 4 L / T of the P and S ringing
   WaveSpeeds plane_wave;              // the law's plane-wave speeds, sqrt(M/rho), sqrt(G/rho)
   analysis::WaveSpeeds p, s;          // every estimator's numbers (under the setup's reading)
-  analysis::WaveSpeeds p_shared, s_shared;  // the shared estimator unchanged (FrontSign::kEstimator)
   double dt_s = 0.0, dt_fraction = 0.0;     // the step used, and its fraction of the stable step
   analysis::WaveRecord p_record, s_record;  // the bands' histories (for overlays)
   const WaveSpeeds& speeds(WaveReading reading) const { return reading == WaveReading::kSpectrum ? spectrum : arrival; }

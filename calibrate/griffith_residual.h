@@ -52,10 +52,6 @@ struct PureGriffithResidual {
   double log_F_;
 };
 
-}  // namespace granlab::calibrate
-
-namespace granlab::calibrate {
-
 // A point-stress (tip-bond) law: the first break happens when the opening stress a distance
 // r ahead of the tip reaches a critical stress C. For a centre crack in a wide plate the
 // crack-line stress is Westergaard's sigma_yy(x = a + r) = sigma (a + r) / sqrt(2 a r + r^2),

@@ -9,6 +9,7 @@
 
 #include "calibrate/orthotropic_wave_residual.h"
 #include "calibrate/solve.h"
+#include "calibrate/stats.h"
 #include "dem/errors.h"
 
 namespace granlab::calibrate {
@@ -17,16 +18,13 @@ using nlohmann::json;
 
 namespace {
 
-// Mean and standard error of the mean of one column of rows.
+// Mean and standard error of the mean of one column of rows. One row (or identical rows)
+// has no spread to weigh by: 1 % of the reading stands in.
 std::pair<double, double> mean_se(const std::vector<WaveMeasurement>& rows, double WaveMeasurement::*field) {
-  double m = 0;
-  for (const auto& r : rows) m += r.*field / double(rows.size());
-  double v = 0;
-  for (const auto& r : rows) v += (r.*field - m) * (r.*field - m);
-  const double n = double(rows.size());
-  // One row (or identical rows): no spread to weigh by; 1 % of the reading stands in.
-  const double se = n > 1 && v > 0 ? std::sqrt(v / (n - 1) / n) : 0.01 * std::abs(m);
-  return {m, se};
+  std::vector<double> v;
+  for (const auto& r : rows) v.push_back(r.*field);
+  const double m = detail::mean(v), sd = detail::sample_std(v);
+  return {m, sd > 0 ? sd / std::sqrt(double(v.size())) : 0.01 * std::abs(m)};
 }
 
 bool positive_definite(const std::array<double, 4>& C) {
@@ -63,10 +61,10 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
   fit.reading = std::string("C11 (across), C22 (along), C12, C66 such that the continuum, on each test's block, read "
                             "by the same estimator (") + to_string(along_setup.reading) +
                 "), gives the DEM's mean speeds along and across the deposition";
-  double rho = 0, rho_v = 0;
-  for (const auto& r : along) rho += r.rho_bulk_kg_m3 / double(along.size());
-  for (const auto& r : along) rho_v += (r.rho_bulk_kg_m3 - rho) * (r.rho_bulk_kg_m3 - rho);
-  fit.rho_bulk_kg_m3 = {rho, along.size() > 1 ? std::optional<double>(std::sqrt(rho_v / (along.size() - 1) / along.size()))
+  std::vector<double> rhos;
+  for (const auto& r : along) rhos.push_back(r.rho_bulk_kg_m3);
+  const double rho = detail::mean(rhos);
+  fit.rho_bulk_kg_m3 = {rho, along.size() > 1 ? std::optional<double>(detail::sample_std(rhos) / std::sqrt(double(along.size())))
                                               : std::nullopt};
   const auto [vl, vl_se] = mean_se(along, &WaveMeasurement::c_l_m_s);
   const auto [vs, vs_se] = mean_se(along, &WaveMeasurement::c_s_m_s);

@@ -254,6 +254,14 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     }
   };
   auto kick = [&] { over(n_free, kick_range); };
+  auto drift_range = [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+    for (std::ptrdiff_t k = lo; k < hi; ++k) {
+      p.x[k] += dt * p.vx[k];
+      p.y[k] += dt * p.vy[k];
+      p.phi[k] += dt * p.w[k];
+    }
+  };
+  auto drift = [&] { over(std::ptrdiff_t(n), drift_range); };
   // Without kinematic boundaries every particle is free, and the first kick, the drift and
   // the clearing of the forces are one pass over the particles (F_n is not needed after
   // the kick: the ledger sampled it already).
@@ -296,21 +304,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
       if (res.plan.damping)
         for (int k : L.free)
           L.damping_loss -= 0.5 * dt * (L.damp_fx[k] * p.vx[k] + L.damp_fy[k] * p.vy[k] + L.damp_t[k] * p.w[k]);
-      if (big) {
-        const std::ptrdiff_t nn = std::ptrdiff_t(n);
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t k = 0; k < nn; ++k) {
-          p.x[k] += dt * p.vx[k];
-          p.y[k] += dt * p.vy[k];
-          p.phi[k] += dt * p.w[k];
-        }
-      } else {
-        for (std::size_t k = 0; k < n; ++k) {
-          p.x[k] += dt * p.vx[k];
-          p.y[k] += dt * p.vy[k];
-          p.phi[k] += dt * p.w[k];
-        }
-      }
+      drift();
     }
     forces();
     if (res.plan.damping)
