@@ -40,6 +40,7 @@ nlohmann::json wave_json(const dem::WaveLabResult& r) {
   j["n_bonds"] = r.n_bonds;
   j["porosity"] = r.porosity;
   j["porosity_bulk"] = r.porosity_bulk;
+  j["porosity_profile"] = {{"slab_m", 4e-3}, {"from", "the floor"}, {"porosity", r.porosity_profile}};
   j["coordination"] = r.coordination;
   j["height_m"] = r.height_m;
   j["width_m"] = r.width_m;

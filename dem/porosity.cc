@@ -55,4 +55,13 @@ double bulk_porosity(const Particles& p, double width_m) {
   return window_porosity(p, {d, width_m - d, d, top - 2.0 * d});
 }
 
+std::vector<double> porosity_profile(const Particles& p, double width_m, double slab_m) {
+  double top = 0.0, rmax = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) top = std::max(top, p.y[k] + p.r[k]), rmax = std::max(rmax, p.r[k]);
+  std::vector<double> out;
+  for (double y = 0.0; y < top - 1e-12 * slab_m; y += slab_m)
+    out.push_back(window_porosity(p, {2.0 * rmax, width_m - 2.0 * rmax, y, std::min(top, y + slab_m)}));
+  return out;
+}
+
 }  // namespace granlab::dem

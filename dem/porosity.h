@@ -12,6 +12,8 @@
 // each disk's clipped area by adaptive quadrature (GSL CQUAD: the integrand has kinks where
 // the chord meets the window's edges and a square-root end at x = xc +- r).
 #pragma once
+#include <vector>
+
 #include "dem/world.h"
 
 namespace granlab::dem {
@@ -30,5 +32,10 @@ double window_porosity(const Particles& p, const Window& w);
 // two largest radii (one diameter) from the walls and the floor and by two diameters from
 // the highest disk's top, where the free surface is rough.
 double bulk_porosity(const Particles& p, double width_m);
+
+// The window porosity of horizontal slabs slab_m high from the floor (y = 0) up to the
+// highest top (the last slab may be shorter), one diameter clear of the walls: how the
+// packing's density varies with height.
+std::vector<double> porosity_profile(const Particles& p, double width_m, double slab_m);
 
 }  // namespace granlab::dem

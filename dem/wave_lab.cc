@@ -94,6 +94,7 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
   }
   WaveLabResult res = run_wave_tests(std::move(w), sc, progress);
   res.porosity_bulk = sc.source == "deposit" ? bulk_porosity(res.world.p, res.world.box_width_m) : std::nan("");
+  if (sc.source == "deposit") res.porosity_profile = porosity_profile(res.world.p, res.world.box_width_m, 4e-3);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -34,6 +34,7 @@ struct WaveLabResult {
   std::size_t n_particles = 0, n_bonds = 0;
   double porosity = 0, height_m = 0, width_m = 0, length_m = 0, coordination = 0;
   double porosity_bulk = 0;  // inside a window clear of walls, floor and free surface (dem/porosity.h); NaN unless deposited
+  std::vector<double> porosity_profile;  // 4 mm slabs from the floor up (dem/porosity.h); empty unless deposited
   double rho_bulk_kg_m3 = 0;
   double dt_s = 0, dt_stable_s = 0;
   std::string stable_method;

@@ -41,6 +41,10 @@ TEST(Porosity, SquareArrayWindowGivesOneMinusPiOverFour) {
   EXPECT_NEAR(window_porosity(p, {2 * s, 12 * s, 3 * s, 9 * s}), 1 - M_PI / 4, 1e-9);
   EXPECT_NEAR(window_porosity(p, {2.5 * s, 12.5 * s, 3.5 * s, 9.5 * s}), 1 - M_PI / 4, 1e-9);
   EXPECT_THROW(window_porosity(p, {1, 1, 0, 1}), std::invalid_argument);
+  // Slabs of whole cells from the floor: every one 1 - pi/4 (the walls' margin is whole cells too).
+  const std::vector<double> prof = porosity_profile(p, 20 * s, 2 * s);
+  ASSERT_EQ(prof.size(), 10u);
+  for (double v : prof) EXPECT_NEAR(v, 1 - M_PI / 4, 1e-9);
 }
 
 // On the paper's deposit the bulk window leaves out the looser boundary layers, so its
@@ -49,6 +53,8 @@ TEST(Porosity, SquareArrayWindowGivesOneMinusPiOverFour) {
 TEST(Porosity, BulkPorosityOfThePaperSampleIsBelowTheBoxPorosity) {
   const WaveLabResult r = run_wave_lab(load_scene(std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml"));
   std::printf("porosity: box %.4f, bulk %.4f\n", r.porosity, r.porosity_bulk);
+  ASSERT_FALSE(r.porosity_profile.empty());
+  EXPECT_GT(r.porosity_profile.back(), r.porosity_bulk);  // the rough free surface is the loosest slab
   EXPECT_LT(r.porosity_bulk, r.porosity - 0.01);
   EXPECT_GT(r.porosity_bulk, 1 - M_PI / (2 * std::sqrt(3.0)));
 }
