@@ -37,6 +37,7 @@ endif()
 add_compile_definitions(GRANLAB_VERSION="${PROJECT_VERSION}"
                         GRANLAB_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
+add_subdirectory(core)
 add_subdirectory(dem)
 add_subdirectory(analysis)
 add_subdirectory(plot)

@@ -2,7 +2,7 @@
 // Speed and run time against error. Steps: kernel timings over sizes and threads; the run
 // plan's saving on a wave test; the trade-off curves (time step, sample size, loading rate)
 // with their Pareto fronts. Every time is the median of repeated runs.
-#include <omp.h>
+#include "core/threads.h"
 
 #include <algorithm>
 #include <chrono>
@@ -76,7 +76,7 @@ void set_order(dem::World& w, const std::string& order) {
 // for each size, memory order and thread count.
 nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
   nlohmann::json rows = nlohmann::json::array();
-  const int max_threads = omp_get_max_threads();
+  const int max_threads = threads::max_threads();
   for (int n : sizes) {
     for (const std::string order : {"generated", "shuffled", "hilbert"}) {
       dem::World w = lattice(n);
@@ -84,7 +84,7 @@ nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
       const dem::BondSchedule sched = dem::colour_bonds(w.bonds, w.p.size());
       for (int threads : {1, 2}) {
         if (threads > max_threads && threads > 1) continue;
-        omp_set_num_threads(threads);
+        threads::set_max_threads(threads);
         const double tb = median_seconds(reps, [&] { dem::add_bond_forces(w.p, w.bonds, sched); });
         // A step in steady state: the step loop's own clock, without the run's setup
         // (colouring, the first force evaluation, the first ledger sample). The ledger is
@@ -110,7 +110,7 @@ nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
       }
     }
   }
-  omp_set_num_threads(max_threads);
+  threads::set_max_threads(max_threads);
   return rows;
 }
 
@@ -120,10 +120,10 @@ nlohmann::json memory_bandwidth(int reps) {
   const std::size_t n = std::size_t(1) << 24;  // 3 x 128 MiB
   std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
   nlohmann::json rows = nlohmann::json::array();
-  const int max_threads = omp_get_max_threads();
+  const int max_threads = threads::max_threads();
   for (int threads : {1, 2}) {
     if (threads > max_threads && threads > 1) continue;
-    omp_set_num_threads(threads);
+    threads::set_max_threads(threads);
     const double t = median_seconds(reps, [&] {
       const std::ptrdiff_t nn = std::ptrdiff_t(n);
 #pragma omp parallel for schedule(static)
@@ -133,7 +133,7 @@ nlohmann::json memory_bandwidth(int reps) {
     rows.push_back({{"threads", threads}, {"triad_GB_s", gbs}});
     std::fprintf(stderr, "  memory triad, %d thread(s): %.1f GB/s\n", threads, gbs);
   }
-  omp_set_num_threads(max_threads);
+  threads::set_max_threads(max_threads);
   return rows;
 }
 
@@ -357,7 +357,7 @@ void run_bench(const BenchArgs& a) {
     j["continuum_kernel"] = continuum_bench(a.out, a.quick, mesh);
     j["tradeoffs"]["continuum_mesh"] = mesh;
   }
-  j["threads_available"] = omp_get_max_threads();
+  j["threads_available"] = threads::max_threads();
   if (a.json) std::cout << j.dump(2) << "\n";
   else std::cerr << j.dump(2) << "\n";
 }

@@ -21,7 +21,7 @@
 #include "calibrate/lattice.h"
 #include "calibrate/law.h"
 #include "calibrate/sha256.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::app {
 namespace {

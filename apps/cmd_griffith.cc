@@ -11,7 +11,7 @@
 
 #include "apps/commands.h"
 #include "apps/crack_list.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/griffith.h"
 #include "dem/stable_step.h"
 #include "plot/plot.h"

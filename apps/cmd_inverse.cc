@@ -24,7 +24,7 @@
 #include "apps/table1.h"
 #include "calibrate/inverse.h"
 #include "calibrate/study.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::app {
 

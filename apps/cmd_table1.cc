@@ -8,7 +8,7 @@
 #include "apps/commands.h"
 #include "apps/table1.h"
 #include "apps/wave_report.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::app {
 

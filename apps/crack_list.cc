@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::app {
 

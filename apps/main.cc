@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"granlab: a numerical laboratory for cemented granular solids"};

@@ -19,5 +19,5 @@ add_library(granlab_calibrate
   study.cc)
 target_include_directories(granlab_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_calibrate
-  PUBLIC Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_dem granlab_continuum granlab_analysis
-  PRIVATE OpenSSL::Crypto NLopt::nlopt hdf5::hdf5 tomlplusplus::tomlplusplus)
+  PUBLIC granlab_core Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_dem granlab_continuum granlab_analysis
+  PRIVATE OpenSSL::Crypto NLopt::nlopt hdf5::hdf5)

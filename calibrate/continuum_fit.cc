@@ -16,7 +16,7 @@
 #include "continuum/material.h"
 #include "continuum/mesh.h"
 #include "calibrate/solve.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate {
 

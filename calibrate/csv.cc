@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate {
 namespace {

@@ -11,7 +11,7 @@
 #include "calibrate/griffith_residual.h"
 #include "calibrate/power_law_residual.h"
 #include "calibrate/solve.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate {
 namespace {

@@ -1,5 +1,5 @@
 #include "calibrate/inverse.h"
-#include "calibrate/format.h"
+#include "core/format.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,7 +16,7 @@
 #include "calibrate/griffith.h"
 #include "calibrate/inverse_log.h"
 #include "calibrate/sha256.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/griffith.h"
 #include "dem/scene.h"
 #include "dem/wave_lab.h"

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate {
 

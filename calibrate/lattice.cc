@@ -9,7 +9,7 @@
 #include "calibrate/lattice_speed_residual.h"
 #include "calibrate/solve.h"
 #include "calibrate/stats.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate {
 

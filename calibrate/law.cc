@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "calibrate/sha256.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 #ifndef GRANLAB_VERSION
 #define GRANLAB_VERSION "unknown"

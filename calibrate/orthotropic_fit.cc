@@ -10,7 +10,7 @@
 #include "calibrate/orthotropic_wave_residual.h"
 #include "calibrate/solve.h"
 #include "calibrate/stats.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate {
 

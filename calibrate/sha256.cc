@@ -6,7 +6,7 @@
 
 #include <openssl/evp.h>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate {
 namespace {

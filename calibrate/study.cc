@@ -1,14 +1,13 @@
 #include "calibrate/study.h"
-#include "calibrate/format.h"
+#include "core/format.h"
 
 #include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
-
-#include "dem/errors.h"
+#include "core/errors.h"
+#include "core/toml_input.h"
 #include "dem/scene.h"
 
 namespace granlab::calibrate {
@@ -60,127 +59,22 @@ double FreeParameter::to_unit(double value) const {
 
 namespace {
 
-// Reads one TOML table, naming "file: key 'prefix.key'" in every error, and rejects keys it
-// was not asked about.
-class Reader {
- public:
-  Reader(std::string file, const toml::table& t, std::string prefix)
-      : file_(std::move(file)), t_(t), prefix_(std::move(prefix)) {}
+using input::TableReader;
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(file_ + ": key '" + full(key) + "': " + what);
-  }
+std::string required_string(TableReader& r, const std::string& key) {
+  if (!r.has(key)) r.fail(key, "missing (a string is required)");
+  return r.string(key, "");
+}
 
-  bool has(const std::string& key) {
-    seen_.insert(key);
-    return t_.contains(key);
-  }
+double required_real(TableReader& r, const std::string& key, double lo, double hi) {
+  if (!r.has(key)) r.fail(key, "missing (a number in [" + short_number(lo) + ", " + short_number(hi) + "] is required)");
+  return r.real(key, 0, lo, hi);
+}
 
-  std::string string(const std::string& key, const std::string& def, bool required = false) {
-    if (!has(key)) {
-      if (required) fail(key, "missing (a string is required)");
-      return def;
-    }
-    auto v = t_[key].value<std::string>();
-    if (!v) fail(key, "expected a string");
-    return *v;
-  }
-
-  double number(const std::string& key, double def, double lo, double hi, bool required = false) {
-    if (!has(key)) {
-      if (required) fail(key, "missing (a number in [" + exact_number(lo) + ", " + exact_number(hi) + "] is required)");
-      return def;
-    }
-    const auto* node = t_.get(key);
-    double v;
-    if (auto d = node->value_exact<double>()) v = *d;
-    else if (auto i = node->value_exact<int64_t>()) v = double(*i);
-    else fail(key, "expected a number");
-    if (!std::isfinite(v) || v < lo || v > hi)
-      fail(key, "value " + exact_number(v) + " is out of range; allowed: [" + exact_number(lo) + ", " + exact_number(hi) + "]");
-    return v;
-  }
-
-  int integer(const std::string& key, int def, int lo, int hi) {
-    if (!has(key)) return def;
-    auto v = t_[key].value_exact<int64_t>();
-    if (!v) fail(key, "expected an integer");
-    if (*v < lo || *v > hi)
-      fail(key, "value " + std::to_string(*v) + " is out of range; allowed: " + std::to_string(lo) + ".." +
-                    std::to_string(hi));
-    return int(*v);
-  }
-
-  bool boolean(const std::string& key, bool def) {
-    if (!has(key)) return def;
-    auto v = t_[key].value_exact<bool>();
-    if (!v) fail(key, "expected true or false");
-    return *v;
-  }
-
-  std::vector<std::string> strings(const std::string& key) {
-    std::vector<std::string> out;
-    if (!has(key)) return out;
-    const auto* arr = t_[key].as_array();
-    if (!arr) fail(key, "expected an array of strings \"key=value\"");
-    for (const auto& e : *arr) {
-      auto s = e.value<std::string>();
-      if (!s) fail(key, "expected an array of strings \"key=value\"");
-      out.push_back(*s);
-    }
-    return out;
-  }
-
-  std::vector<int> integers(const std::string& key, std::vector<int> def, int lo, int hi) {
-    if (!has(key)) return def;
-    const auto* arr = t_[key].as_array();
-    if (!arr || arr->empty()) fail(key, "expected a non-empty array of integers");
-    std::vector<int> out;
-    for (const auto& e : *arr) {
-      auto v = e.value_exact<int64_t>();
-      if (!v) fail(key, "expected an array of integers");
-      if (*v < lo || *v > hi)
-        fail(key, "value " + std::to_string(*v) + " is out of range; allowed: " + std::to_string(lo) + ".." +
-                      std::to_string(hi));
-      out.push_back(int(*v));
-    }
-    return out;
-  }
-
-  const toml::table* table(const std::string& key) {
-    if (!has(key)) return nullptr;
-    const auto* t = t_[key].as_table();
-    if (!t) fail(key, "expected a [" + key + "] table");
-    return t;
-  }
-
-  const toml::array* array_of_tables(const std::string& key) {
-    if (!has(key)) return nullptr;
-    const auto* arr = t_[key].as_array();
-    if (!arr || !arr->is_array_of_tables()) fail(key, "expected [[" + key + "]] tables");
-    return arr;
-  }
-
-  void reject_unknown() const {
-    for (const auto& [k, v] : t_) {
-      const std::string key(k.str());
-      if (seen_.count(key)) continue;
-      std::string list;
-      for (const auto& s : seen_) list += (list.empty() ? "" : ", ") + s;
-      throw InputError(file_ + ": unknown key '" + full(key) + "'; allowed here: " + list);
-    }
-  }
-
- private:
-  std::string full(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
-  std::string file_;
-  const toml::table& t_;
-  std::string prefix_;
-  std::set<std::string> seen_;
-};
+std::vector<int> ints(const std::vector<int64_t>& v) { return std::vector<int>(v.begin(), v.end()); }
 
 template <typename E>
-E choose(Reader& r, const std::string& key, const std::string& value,
+E choose(TableReader& r, const std::string& key, const std::string& value,
          const std::vector<std::pair<std::string, E>>& options) {
   std::string allowed;
   for (const auto& [name, e] : options) {
@@ -190,42 +84,42 @@ E choose(Reader& r, const std::string& key, const std::string& value,
   r.fail(key, "value '" + value + "' is not allowed; allowed: " + allowed);
 }
 
-FreeParameter read_parameter(Reader& r, const std::string& file) {
+FreeParameter read_parameter(TableReader& r, const std::string& file) {
   FreeParameter p;
-  p.key = r.string("key", "", true);
+  p.key = required_string(r, "key");
   if (p.key == "sample.deposit.seed")
     r.fail("key", "'sample.deposit.seed' cannot be free (it is an integer; use `packings` to average over seeds)");
   p.log = r.boolean("log", false);
   const double lo = p.log ? 1e-300 : -1e300;
-  p.min = r.number("min", 0, lo, 1e300, true);
-  p.max = r.number("max", 0, lo, 1e300, true);
+  p.min = required_real(r, "min", lo, 1e300);
+  p.max = required_real(r, "max", lo, 1e300);
   if (!(p.max > p.min)) r.fail("max", "value " + exact_number(p.max) + " must exceed min = " + exact_number(p.min));
   const double mid = p.log ? std::sqrt(p.min * p.max) : 0.5 * (p.min + p.max);
-  p.start = r.number("start", mid, p.min, p.max);
-  r.reject_unknown();
+  p.start = r.real("start", mid, p.min, p.max);
+  r.finish();
   (void)file;
   return p;
 }
 
-Target read_target(Reader& r) {
+Target read_target(TableReader& r) {
   Target t;
-  t.quantity = choose<Quantity>(r, "quantity", r.string("quantity", "", true),
+  t.quantity = choose<Quantity>(r, "quantity", required_string(r, "quantity"),
                                 {{"c_l", Quantity::kCl}, {"c_s", Quantity::kCs}, {"nu", Quantity::kNu},
                                  {"E", Quantity::kE}, {"n_bonds", Quantity::kNBonds},
                                  {"porosity", Quantity::kPorosity}, {"porosity_bulk", Quantity::kPorosityBulk},
                                  {"K_Ic", Quantity::kKIc}});
   if (has_convention(t.quantity)) {
-    t.paper_convention = choose<bool>(r, "convention", r.string("convention", "", true),
+    t.paper_convention = choose<bool>(r, "convention", required_string(r, "convention"),
                                       {{"paper", true}, {"physical", false}});
   } else if (r.has("convention")) {
     r.fail("convention", std::string("'") + quantity_name(t.quantity) + "' has no convention (only c_l, c_s, nu, E)");
   }
   const double lo = t.quantity == Quantity::kNu ? -1 : 1e-300;
-  t.value = r.number("value", 0, lo, 1e300, true);
+  t.value = required_real(r, "value", lo, 1e300);
   if (t.value == 0) r.fail("value", "must not be 0 (the objective is a relative error)");
-  t.weight = r.number("weight", 1, 0, 1e12);
-  t.tolerance = r.number("tolerance", -1, 0, 1);
-  r.reject_unknown();
+  t.weight = r.real("weight", 1, 0, 1e12);
+  t.tolerance = r.real("tolerance", -1, 0, 1);
+  r.finish();
   return t;
 }
 
@@ -256,20 +150,12 @@ void check_against_scene(const Study& s) {
 }  // namespace
 
 Study load_study(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << path << ":" << e.source().begin.line << ": " << e.description();
-    if (!std::filesystem::exists(path)) msg.str(path + ": cannot open the study file (missing or unreadable)");
-    throw InputError(msg.str());
-  }
+  const toml::table root = input::read_toml_file(path, "study");
   Study s;
   s.path = path;
-  Reader r(path, root, "");
+  TableReader r(path, &root, "");
   s.title = r.string("title", "");
-  const std::string scene = r.string("scene", "", true);
+  const std::string scene = required_string(r, "scene");
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   s.scene = std::filesystem::path(scene).is_absolute() ? scene : (dir / scene).lexically_normal().string();
   if (!std::filesystem::exists(s.scene)) r.fail("scene", "file '" + s.scene + "' does not exist");
@@ -280,19 +166,19 @@ Study load_study(const std::string& path) {
   s.packings = r.integer("packings", 1, 1, 1000);
   s.fixed = r.strings("fixed");
   s.stop_when_reached = r.boolean("stop_when_reached", true);
-  s.initial_step = r.number("initial_step", 0.1, 1e-6, 1);
+  s.initial_step = r.real("initial_step", 0.1, 1e-6, 1);
   s.predict_table1 = r.boolean("predict_table1", false);
-  s.verify_seeds = r.integers("verify_seeds", {}, 1, 1000000000);
+  s.verify_seeds = ints(r.integers("verify_seeds", {}, 1, 1000000000));
   s.validate_candidates = r.integer("validate_candidates", 0, 0, 1000);
   s.validation_seed_offset = r.integer("validation_seed_offset", 1000, s.packings, 1000000000 - 1000);
   s.validation_packings = r.integer("validation_packings", s.packings, s.packings, 1000);
   if (const toml::table* g = r.table("griffith")) {
-    Reader gr(path, *g, "griffith");
+    TableReader gr(path, g, "griffith");
     s.griffith.rows = gr.integer("rows", s.griffith.rows, 4, 10000);
     s.griffith.columns = gr.integer("columns", s.griffith.columns, 5, 10000);
-    s.griffith.gap_m = gr.number("gap_m", s.griffith.gap_m, 0, 1);
-    s.griffith.cracks = gr.integers("cracks", s.griffith.cracks, 1, 10000);
-    gr.reject_unknown();
+    s.griffith.gap_m = gr.real("gap_m", s.griffith.gap_m, 0, 1);
+    s.griffith.cracks = ints(gr.integers("cracks", {s.griffith.cracks.begin(), s.griffith.cracks.end()}, 1, 10000));
+    gr.finish();
     for (int n : s.griffith.cracks)
       if (2 * n >= s.griffith.columns)
         gr.fail("cracks", "a crack of " + std::to_string(n) + " bonds is not below half the " +
@@ -324,7 +210,7 @@ Study load_study(const std::string& path) {
   if (!params || params->empty()) r.fail("parameter", "missing (at least one [[parameter]] table is required)");
   std::set<std::string> keys;
   for (std::size_t i = 0; i < params->size(); ++i) {
-    Reader pr(path, *params->get(i)->as_table(), "parameter[" + std::to_string(i) + "]");
+    TableReader pr(path, params->get(i)->as_table(), "parameter[" + std::to_string(i) + "]");
     s.parameters.push_back(read_parameter(pr, path));
     if (!keys.insert(s.parameters.back().key).second)
       pr.fail("key", "'" + s.parameters.back().key + "' is already a free parameter");
@@ -332,10 +218,10 @@ Study load_study(const std::string& path) {
   const toml::array* targets = r.array_of_tables("target");
   if (!targets || targets->empty()) r.fail("target", "missing (at least one [[target]] table is required)");
   for (std::size_t i = 0; i < targets->size(); ++i) {
-    Reader tr(path, *targets->get(i)->as_table(), "target[" + std::to_string(i) + "]");
+    TableReader tr(path, targets->get(i)->as_table(), "target[" + std::to_string(i) + "]");
     s.targets.push_back(read_target(tr));
   }
-  r.reject_unknown();
+  r.finish();
   if (find_target(s, Quantity::kKIc))
     for (const auto& p : s.parameters)
       if (p.key == "bond.K_Ic_Pa_sqrt_m")

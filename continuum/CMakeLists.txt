@@ -11,8 +11,4 @@ add_library(granlab_continuum
   modal_wave.cc
   bench.cc)
 target_include_directories(granlab_continuum PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_continuum PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus)
-if(GRANLAB_OPENMP)
-  target_link_libraries(granlab_continuum PUBLIC OpenMP::OpenMP_CXX)
-endif()
+target_link_libraries(granlab_continuum PUBLIC granlab_core granlab_analysis Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -7,10 +7,10 @@
 
 #include "continuum/elastic_operator.h"
 #include "continuum/modal_wave.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 #ifdef _OPENMP
-#include <omp.h>
+#include "core/threads.h"
 #endif
 
 namespace granlab::continuum {
@@ -26,8 +26,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 double ns_per_element_update(int nx, int ny, int repetitions, int threads) {
   if (nx < 1 || ny < 1 || repetitions < 1 || threads < 0) throw InputError("bench: need nx, ny, repetitions >= 1, threads >= 0");
 #ifdef _OPENMP
-  const int saved_threads = omp_get_max_threads();
-  if (threads > 0) omp_set_num_threads(threads);
+  const int saved_threads = threads::max_threads();
+  if (threads > 0) threads::set_max_threads(threads);
 #endif
   const Mesh mesh = rectangle(1.0, static_cast<double>(ny) / nx, nx, ny, Pattern::kUnionJack);
   const ElasticOperator elastic(mesh, isotropic(2.92e9, 0.27, 1670.0, Plane::kStrain));
@@ -47,7 +47,7 @@ double ns_per_element_update(int nx, int ny, int repetitions, int threads) {
     s = seconds_since(start);
   }
 #ifdef _OPENMP
-  omp_set_num_threads(saved_threads);
+  threads::set_max_threads(saved_threads);
 #endif
   if (!std::isfinite(sink)) throw UnstableError("bench: non-finite internal force");
   std::nth_element(trial.begin(), trial.begin() + 2, trial.end());

@@ -7,10 +7,10 @@
 #include <random>
 #include <sstream>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 #ifdef _OPENMP
-#include <omp.h>
+#include "core/threads.h"
 #endif
 
 namespace granlab::continuum {
@@ -124,11 +124,11 @@ void ElasticOperator::internal_force(const Vec& u, Vec& f) const {
   // Parallel only for meshes out of L2 cache: below that the serial pass is ~9 ns per element
   // and the fork plus one barrier per colour cost more than they save (and far more when a
   // core is shared with another process).
-  if (by_colour_.size() > kParallelElements && omp_get_max_threads() > 1) {
+  if (by_colour_.size() > kParallelElements && threads::max_threads() > 1) {
 #pragma omp parallel
     for (int c = 0; c < num_colours; ++c) {
       const int begin = colour_begin_[c], end = colour_begin_[c + 1];
-      const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+      const int threads = threads::team_size(), t = threads::thread_id();
       const int chunk = (end - begin + threads - 1) / threads;
       scatter_elements(els, std::min(end, begin + t * chunk), std::min(end, begin + (t + 1) * chunk), C, ud, fd);
 #pragma omp barrier

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "continuum/fracture.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::continuum {
 

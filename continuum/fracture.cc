@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::continuum {
 

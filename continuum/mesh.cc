@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::continuum {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "continuum/explicit_dynamics.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::continuum {
 

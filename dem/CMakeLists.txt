@@ -17,10 +17,7 @@ add_library(granlab_dem
   uniaxial.cc
   reorder.cc)
 target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_dem PUBLIC granlab_analysis Eigen3::Eigen GSL::gsl PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
-if(GRANLAB_OPENMP)
-  target_link_libraries(granlab_dem PUBLIC OpenMP::OpenMP_CXX)
-endif()
+target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen GSL::gsl PRIVATE hdf5::hdf5)
 # The kernels never read errno: without this a square root keeps a library-call fallback
 # whose register saves and restores cost as much as the bond law itself.
 target_compile_options(granlab_dem PRIVATE -fno-math-errno)

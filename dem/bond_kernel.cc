@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <omp.h>
+#include "core/threads.h"
 
 namespace granlab::dem {
 
@@ -157,7 +157,7 @@ void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
 #pragma omp parallel
   for (std::size_t c = 0; c < nc; ++c) {
     const std::ptrdiff_t lo = std::ptrdiff_t(schedule.colour_start[c]), hi = std::ptrdiff_t(schedule.colour_start[c + 1]);
-    const int nt = omp_get_num_threads(), id = omp_get_thread_num();
+    const int nt = threads::team_size(), id = threads::thread_id();
     const std::ptrdiff_t chunk = (hi - lo + nt - 1) / nt;
     const std::ptrdiff_t a = std::min(hi, lo + id * chunk), e = std::min(hi, a + chunk);
     bond_force_range(p, b, order, a, e);

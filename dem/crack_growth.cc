@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::dem {
 

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "dem/contact.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/scene.h"
 
 namespace granlab::dem {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/scene.h"
 #include "dem/stable_step.h"
 

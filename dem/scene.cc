@@ -1,6 +1,5 @@
 #include "dem/scene.h"
 
-#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,197 +13,31 @@
 
 #include "dem/crack_growth.h"
 #include "dem/deposit.h"
-#include "dem/errors.h"
+#include "core/errors.h"
+#include "core/toml_input.h"
 #include "dem/hdf5_io.h"
 #include "dem/reorder.h"
 
 namespace granlab::dem {
 
-namespace {
-
-// Reads one table, remembering which keys were read so that unknown ones are reported.
-class Reader {
- public:
-  Reader(const std::string& file, const toml::table* t, std::string prefix)
-      : file_(file), t_(t), prefix_(std::move(prefix)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(file_ + ": key '" + full(key) + "': " + what);
-  }
-  std::string full(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
-  bool has(const std::string& key) {
-    seen_.insert(key);
-    return t_ && t_->contains(key);
-  }
-  const toml::node* node(const std::string& key) {
-    seen_.insert(key);
-    return t_ ? t_->get(key) : nullptr;
-  }
-
-  // A real number in [lo, hi] (open at an end when the flag says so).
-  double real(const std::string& key, double def, double lo, double hi, bool lo_open = false, bool hi_open = false) {
-    const toml::node* n = node(key);
-    if (!n) return def;
-    double v;
-    if (auto d = n->value_exact<double>()) v = *d;
-    else if (auto i = n->value_exact<int64_t>()) v = double(*i);
-    else fail(key, "expected a number, got " + describe(*n));
-    const bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi) && std::isfinite(v);
-    if (!ok) {
-      std::ostringstream s;
-      s << "value " << v << " is out of range; allowed: " << (lo_open ? "(" : "[") << lo << ", " << hi
-        << (hi_open ? ")" : "]");
-      fail(key, s.str());
-    }
-    return v;
-  }
-  int64_t integer(const std::string& key, int64_t def, int64_t lo, int64_t hi) {
-    const toml::node* n = node(key);
-    if (!n) return def;
-    auto i = n->value_exact<int64_t>();
-    if (!i) fail(key, "expected an integer, got " + describe(*n));
-    if (*i < lo || *i > hi)
-      fail(key, "value " + std::to_string(*i) + " is out of range; allowed: [" + std::to_string(lo) + ", " +
-                    std::to_string(hi) + "]");
-    return *i;
-  }
-  bool boolean(const std::string& key, bool def) {
-    const toml::node* n = node(key);
-    if (!n) return def;
-    auto b = n->value_exact<bool>();
-    if (!b) fail(key, "expected true or false, got " + describe(*n));
-    return *b;
-  }
-  std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed) {
-    const toml::node* n = node(key);
-    if (!n) return def;
-    auto s = n->value_exact<std::string>();
-    if (!s) fail(key, "expected a string, got " + describe(*n));
-    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), *s) == allowed.end()) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(key, "value '" + *s + "' is not allowed; allowed: " + list);
-    }
-    return *s;
-  }
-  template <std::size_t N>
-  std::array<double, N> reals(const std::string& key, std::array<double, N> def) {
-    const toml::node* n = node(key);
-    if (!n) return def;
-    const toml::array* a = n->as_array();
-    if (!a || a->size() != N) fail(key, "expected an array of " + std::to_string(N) + " numbers");
-    std::array<double, N> out{};
-    for (std::size_t k = 0; k < N; ++k) {
-      const toml::node& e = *a->get(k);
-      if (auto d = e.value_exact<double>()) out[k] = *d;
-      else if (auto i = e.value_exact<int64_t>()) out[k] = double(*i);
-      else fail(key, "expected numbers in the array, got " + describe(e));
-      if (!std::isfinite(out[k])) fail(key, "non-finite value");
-    }
-    return out;
-  }
-  const toml::table* table(const std::string& key) {
-    const toml::node* n = node(key);
-    if (!n) return nullptr;
-    if (!n->is_table()) fail(key, "expected a table ([" + full(key) + "]), got " + describe(*n));
-    return n->as_table();
-  }
-  const toml::array* array_of_tables(const std::string& key) {
-    const toml::node* n = node(key);
-    if (!n) return nullptr;
-    if (!n->is_array_of_tables()) fail(key, "expected an array of tables ([[" + full(key) + "]])");
-    return n->as_array();
-  }
-  // Reports the first key of this table that nothing read.
-  void finish() const {
-    if (!t_) return;
-    for (auto&& [k, v] : *t_) {
-      const std::string key(k.str());
-      if (!seen_.count(key)) {
-        std::string list;
-        for (const auto& s : seen_) list += (list.empty() ? "" : ", ") + s;
-        throw InputError(file_ + ": unknown key '" + full(key) + "'; allowed here: " + list);
-      }
-    }
-  }
-  static std::string describe(const toml::node& n) {
-    std::ostringstream s;
-    s << n.type();
-    if (n.is_value()) {
-      s << " ";
-      n.visit([&](auto&& v) { s << v; });
-    }
-    return s.str();
-  }
-
- private:
-  std::string file_;
-  const toml::table* t_;
-  std::string prefix_;
-  std::set<std::string> seen_;
-};
-
-// Applies "a.b.c=value": the value is read as TOML (1e10, true, "text", [0, 1]); anything
-// that does not parse as a TOML value is taken as a bare string.
-void apply_set(toml::table& root, const std::string& file, const std::string& set) {
-  const auto eq = set.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError(file + ": --set '" + set + "': expected key=value (e.g. bond.E_Pa=1e10)");
-  const std::string key = set.substr(0, eq), text = set.substr(eq + 1);
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + text);
-  } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", text}};
-  }
-  toml::table* t = &root;
-  std::size_t start = 0;
-  for (;;) {
-    const auto dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw InputError(file + ": --set '" + set + "': empty key component");
-    if (dot == std::string::npos) {
-      t->insert_or_assign(part, *parsed.get("v"));
-      return;
-    }
-    if (!t->contains(part)) t->insert(part, toml::table{});
-    t = t->get(part)->as_table();
-    if (!t) throw InputError(file + ": --set '" + set + "': '" + part + "' is not a table");
-    start = dot + 1;
-  }
-}
-
-}  // namespace
+using input::TableReader;
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& sets) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw InputError(path + ": cannot open the scene file (missing or unreadable)");
-  }
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": malformed TOML: "
-      << e.description();
-    throw InputError(s.str());
-  }
-  for (const auto& s : sets) apply_set(root, path, s);
+  toml::table root = input::read_toml_file(path, "scene", sets);
 
   Scene sc;
   sc.path = path;
-  Reader top(path, &root, "");
-  sc.title = top.choice("title", "", {});
+  TableReader top(path, &root, "");
+  sc.title = top.string("title", "");
 
   {
-    Reader r(path, top.table("sample"), "sample");
+    TableReader r(path, top.table("sample"), "sample");
     sc.source = r.choice("source", "lattice", {"lattice", "deposit"});
     sc.radius_m = r.real("radius_m", 1e-3, 0, 1, true);
     sc.density_kg_m3 = r.real("density_kg_m3", 2650, 0, 1e6, true);
     sc.reorder = r.choice("reorder", "auto", {"auto", "hilbert", "none"});
     if (const toml::table* lt = r.table("lattice")) {
-      Reader l(path, lt, "sample.lattice");
+      TableReader l(path, lt, "sample.lattice");
       sc.lattice.kind = l.choice("kind", "square", {"square", "hexagonal"});
       sc.lattice.rows = int(l.integer("rows", 2, 1, 100000));
       sc.lattice.columns = int(l.integer("columns", 2, 1, 100000));
@@ -214,7 +47,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
       r.fail("lattice", "source = \"lattice\" needs a [sample.lattice] table (kind, rows, columns, gap_m)");
     }
     if (const toml::table* dt = r.table("deposit")) {
-      Reader d(path, dt, "sample.deposit");
+      TableReader d(path, dt, "sample.deposit");
       sc.deposit.count = int(d.integer("count", 270, 1, 10000000));
       sc.deposit.width_m = d.real("width_m", 0.042, 0, 1e3, true);
       sc.deposit.radius_spread = d.real("radius_spread", 0.0, 0.0, 0.9);
@@ -229,7 +62,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
     r.finish();
   }
   {
-    Reader r(path, top.table("bond"), "bond");
+    TableReader r(path, top.table("bond"), "bond");
     sc.bond.E_Pa = r.real("E_Pa", 20e9, 0, 1e15, true);
     sc.bond.nu = r.real("nu", 0.18, -1, 0.5, true, true);
     sc.bond.alpha = r.real("alpha", 0.5, 0, 1, true);
@@ -256,7 +89,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
     r.finish();
   }
   {
-    Reader r(path, top.table("time"), "time");
+    TableReader r(path, top.table("time"), "time");
     sc.dt_fraction = r.real("dt_fraction", 0.5, 0, 10, true);
     sc.duration_s = r.real("duration_s", 0.0, 0, 1e6);
     sc.steps = std::size_t(r.integer("steps", 0, 0, int64_t(1) << 40));
@@ -266,18 +99,18 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
     r.finish();
   }
   if (const toml::table* gt = top.table("gravity")) {
-    Reader r(path, gt, "gravity");
+    TableReader r(path, gt, "gravity");
     sc.gravity = true;
     sc.g_m_s2 = r.reals<2>("g_m_s2", {0, -9.81});
     r.finish();
   }
   if (const toml::table* dt = top.table("damping")) {
-    Reader r(path, dt, "damping");
+    TableReader r(path, dt, "damping");
     sc.local_damping = r.real("local", 0.0, 0, 1, false, true);
     r.finish();
   }
   if (const toml::table* ct = top.table("contacts")) {
-    Reader r(path, ct, "contacts");
+    TableReader r(path, ct, "contacts");
     sc.contacts = r.boolean("enabled", true);
     sc.contact.kn_N_m = r.real("kn_N_m", 1e9, 0, 1e16, true);
     sc.contact.kt_N_m = r.real("kt_N_m", 0.5 * sc.contact.kn_N_m, 0, 1e16, true);
@@ -288,9 +121,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
   }
   if (const toml::array* ga = top.array_of_tables("group")) {
     for (std::size_t k = 0; k < ga->size(); ++k) {
-      Reader r(path, ga->get(k)->as_table(), "group[" + std::to_string(k) + "]");
+      TableReader r(path, ga->get(k)->as_table(), "group[" + std::to_string(k) + "]");
       GroupSpec g;
-      g.name = r.choice("name", "", {});
+      g.name = r.string("name", "");
       if (g.name.empty()) r.fail("name", "every group needs a name");
       g.select = r.choice("select", "", {"lowest", "highest", "bottom_row", "top_row", "box", "all"});
       if (g.select.empty()) r.fail("select", "missing; allowed: lowest, highest, bottom_row, top_row, box, all");
@@ -303,9 +136,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
   }
   if (const toml::array* da = top.array_of_tables("drive")) {
     for (std::size_t k = 0; k < da->size(); ++k) {
-      Reader r(path, da->get(k)->as_table(), "drive[" + std::to_string(k) + "]");
+      TableReader r(path, da->get(k)->as_table(), "drive[" + std::to_string(k) + "]");
       DriveSpec d;
-      d.group = r.choice("group", "", {});
+      d.group = r.string("group", "");
       auto known = std::find_if(sc.groups.begin(), sc.groups.end(), [&](const GroupSpec& g) { return g.name == d.group; });
       if (known == sc.groups.end()) r.fail("group", "'" + d.group + "' is not a group defined by [[group]]");
       const auto v = r.reals<2>("velocity_m_s", {0, 0});
@@ -317,17 +150,17 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
     }
   }
   if (const toml::table* pt = top.table("probes")) {
-    Reader r(path, pt, "probes");
+    TableReader r(path, pt, "probes");
     sc.regions = int(r.integer("regions", 0, 0, 1000));
     sc.region_component = r.choice("component", "y", {"x", "y"});
-    sc.reaction_group = r.choice("reaction_group", "", {});
+    sc.reaction_group = r.string("reaction_group", "");
     if (!sc.reaction_group.empty() &&
         std::none_of(sc.groups.begin(), sc.groups.end(), [&](const GroupSpec& g) { return g.name == sc.reaction_group; }))
       r.fail("reaction_group", "'" + sc.reaction_group + "' is not a group defined by [[group]]");
     r.finish();
   }
   if (const toml::table* it = top.table("initial")) {
-    Reader r(path, it, "initial");
+    TableReader r(path, it, "initial");
     sc.random_velocity_m_s = r.real("random_velocity_m_s", 0, 0, 1e6);
     sc.random_spin_rad_s = r.real("random_spin_rad_s", 0, 0, 1e9);
     sc.initial_seed = std::uint64_t(r.integer("seed", 1, 0, INT64_MAX));

@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "dem/bond_kernel.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
-#include <omp.h>
+#include "core/threads.h"
 
 namespace granlab::dem {
 
@@ -249,7 +249,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     if (!big) return range(std::ptrdiff_t(0), count);
 #pragma omp parallel
     {
-      const std::ptrdiff_t nt = omp_get_num_threads(), id = omp_get_thread_num(), chunk = (count + nt - 1) / nt;
+      const std::ptrdiff_t nt = threads::team_size(), id = threads::thread_id(), chunk = (count + nt - 1) / nt;
       range(std::min(count, id * chunk), std::min(count, (id + 1) * chunk));
     }
   };

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/porosity.h"
 #include "dem/uniaxial.h"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "temp_file.h"
 
 namespace granlab::calibrate {

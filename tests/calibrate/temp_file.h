@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::calibrate::testing {
 

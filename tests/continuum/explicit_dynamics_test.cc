@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::continuum {
 namespace {

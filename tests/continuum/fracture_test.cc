@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 
 #include <cmath>
 #include <random>

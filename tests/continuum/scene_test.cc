@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "continuum/experiments.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::continuum {
 namespace {
@@ -53,11 +53,11 @@ TEST(Scene, BadInputNamesFileKeyAndAllowed) {
   EXPECT_NE(m.find("time.dt_fraction"), std::string::npos) << m;
   EXPECT_NE(m.find("allowed"), std::string::npos) << m;
   m = input_error([&] { read_scene(scene, {"geometry.nx=0"}); });
-  EXPECT_NE(m.find("geometry.nx' = 0"), std::string::npos) << m;
+  EXPECT_NE(m.find("geometry.nx': value 0 is out of range"), std::string::npos) << m;
   m = input_error([&] { read_scene(scene, {"experiment.kind=wave_q"}); });
   EXPECT_NE(m.find("\"wave_p\""), std::string::npos) << m;
   m = input_error([&] { read_scene(scene, {"bogus.key=1"}); });
-  EXPECT_NE(m.find("unknown table or key 'bogus'"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown key 'bogus'"), std::string::npos) << m;
   EXPECT_NE(input_error([&] { read_scene(write_temp("broken.toml", "[geometry\nwidth_m = 1")); }).find("malformed TOML"), std::string::npos);
   EXPECT_NE(input_error([&] { read_scene("/nonexistent/scene.toml"); }), "");
   // Overrides take effect.

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "continuum/explicit_dynamics.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 
 namespace granlab::continuum {
 namespace {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
 #include "test_util.h"

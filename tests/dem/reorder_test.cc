@@ -8,7 +8,7 @@
 #include <set>
 
 #include "dem/bond_kernel.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/reorder.h"
 #include "dem/scene.h"
 #include "test_util.h"

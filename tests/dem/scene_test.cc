@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/hdf5_io.h"
 #include "dem/scene.h"
 

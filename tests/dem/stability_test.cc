@@ -9,7 +9,7 @@
 #include <random>
 
 #include "dem/bond_kernel.h"
-#include "dem/errors.h"
+#include "core/errors.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
 #include "test_util.h"
