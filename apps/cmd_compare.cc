@@ -5,7 +5,7 @@
 
 #include "apps/commands.h"
 #include "apps/compare.h"
-#include "apps/crack_list.h"
+#include "lab/crack_list.h"
 #include "dem/griffith.h"
 
 namespace granlab::app {
@@ -29,7 +29,7 @@ void register_compare(CLI::App& app) {
                 "the wave sample's checks only (steps 1-4): no square array, no strengths");
   cmd->callback([opt, json, cracks] {
     // The large sample compare sweeps (dem::large_spec(2)); the K_Ic, a0 fit needs 3 lengths.
-    opt->large_cracks = parse_crack_list("--large-cracks", *cracks, dem::large_spec(2).columns - 2, 3);
+    opt->large_cracks = lab::parse_crack_list("--large-cracks", *cracks, dem::large_spec(2).columns - 2, 3);
     const nlohmann::json j = run_compare(*opt);
     if (*json) std::cout << j.dump(2) << "\n";
     else std::cout << compare_report(j);

@@ -12,8 +12,8 @@
 
 #include "apps/commands.h"
 #include "apps/compare.h"
-#include "apps/table1.h"
-#include "apps/wave_report.h"
+#include "lab/table1.h"
+#include "lab/wave_report.h"
 #include "calibrate/elastic.h"
 #include "calibrate/law.h"
 #include "continuum/experiments.h"
@@ -86,7 +86,7 @@ void run_demo(const std::string& out) {
   nlohmann::json summary;
 
   std::cerr << "[1/6] the paper's sample and Table 1\n";
-  const nlohmann::json t1 = run_table1(scene, out, true);
+  const nlohmann::json t1 = lab::run_table1(scene, out, true);
   write_text(out + "/table1.json", t1.dump(2) + "\n");
   summary["table1"] = t1;
 

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
-#include "apps/crack_list.h"
+#include "lab/crack_list.h"
 #include "core/errors.h"
 #include "dem/griffith.h"
 #include "dem/stable_step.h"
@@ -218,7 +218,7 @@ void run_griffith(const GriffithArgs& a) {
   const dem::GriffithSpec s = make_spec(a);
   const dem::CrackLaw law = make_law(a);
   if (a.method != "static" && a.method != "dynamic") throw InputError("--method '" + a.method + "': allowed are static, dynamic");
-  const std::vector<int> lengths = parse_crack_list("--cracks", a.cracks, s.columns - 2);
+  const std::vector<int> lengths = lab::parse_crack_list("--cracks", a.cracks, s.columns - 2);
   std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
                s.columns, s.gap_m, a.method.c_str());
   const dem::StrengthResult intact_r = strength(a, s, dem::CrackSet::Flat, 0, law);

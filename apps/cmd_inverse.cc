@@ -21,7 +21,7 @@
 #include <numeric>
 
 #include "apps/commands.h"
-#include "apps/table1.h"
+#include "lab/table1.h"
 #include "calibrate/inverse.h"
 #include "calibrate/study.h"
 #include "core/errors.h"
@@ -133,7 +133,7 @@ nlohmann::json predict_table1(const cal::Study& s, const cal::Evaluation& best) 
   for (std::size_t i = 0; i < s.parameters.size(); ++i) fitted[s.parameters[i].key] = best.x[i];
   const double E_fit = fitted.count("bond.E_Pa") ? fitted["bond.E_Pa"] : -1;
   const double scale = E_fit > 0 ? E_fit / kPaperBondModulusPa : 1.0;
-  const nlohmann::json paper = load_paper_table1();
+  const nlohmann::json paper = lab::load_paper_table1();
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& pc : paper["cases"]) {
     std::vector<std::string> changes;

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
-#include "apps/wave_report.h"
+#include "lab/wave_report.h"
 #include "dem/scene.h"
 
 namespace granlab::app {
@@ -20,9 +20,9 @@ void run_wave(const WaveArgs& a) {
   std::cerr << "wave test on " << a.scene << "\n";
   const dem::WaveLabResult r = dem::run_wave_lab(sc, true);
   std::cerr << r.p.run.plan.describe();
-  const nlohmann::json j = wave_json(r);
+  const nlohmann::json j = lab::wave_json(r);
   if (!a.out.empty()) {
-    write_wave_figures(r, a.out, "");
+    lab::write_wave_figures(r, a.out, "");
     std::cerr << "figures in " << a.out << "\n";
   }
   if (a.json) {

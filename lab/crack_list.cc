@@ -1,10 +1,10 @@
-#include "apps/crack_list.h"
+#include "lab/crack_list.h"
 
 #include <stdexcept>
 
 #include "core/errors.h"
 
-namespace granlab::app {
+namespace granlab::lab {
 
 std::vector<int> parse_crack_list(const std::string& option, const std::string& s, int max_n, std::size_t min_count) {
   std::vector<int> out;
@@ -39,4 +39,4 @@ std::vector<int> parse_crack_list(const std::string& option, const std::string& 
   return out;
 }
 
-}  // namespace granlab::app
+}  // namespace granlab::lab

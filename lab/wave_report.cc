@@ -1,4 +1,4 @@
-#include "apps/wave_report.h"
+#include "lab/wave_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "plot/plot.h"
 
-namespace granlab::app {
+namespace granlab::lab {
 
 namespace {
 
@@ -105,4 +105,4 @@ void write_wave_figures(const dem::WaveLabResult& r, const std::string& dir, con
   histories(r.s, "fig4_s_histories.png", "horizontal");
 }
 
-}  // namespace granlab::app
+}  // namespace granlab::lab

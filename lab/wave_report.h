@@ -6,7 +6,7 @@
 
 #include "dem/wave_lab.h"
 
-namespace granlab::app {
+namespace granlab::lab {
 
 // The cli.md fields of `granlab wave --json`, every convention named.
 nlohmann::json wave_json(const dem::WaveLabResult& r);
@@ -15,4 +15,4 @@ nlohmann::json wave_json(const dem::WaveLabResult& r);
 // histories), written into dir with the given file prefix.
 void write_wave_figures(const dem::WaveLabResult& r, const std::string& dir, const std::string& prefix);
 
-}  // namespace granlab::app
+}  // namespace granlab::lab

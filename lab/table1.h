@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-namespace granlab::app {
+namespace granlab::lab {
 
 nlohmann::json load_paper_table1();
 // Runs the six cases; writes Figs. 2-4 of test 1 into out_dir when it is not empty.
 nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, bool progress);
 
-}  // namespace granlab::app
+}  // namespace granlab::lab

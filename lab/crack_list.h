@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-namespace granlab::app {
+namespace granlab::lab {
 
 // Every length within 1..max_n and at least min_count of them; otherwise InputError (exit 2)
 // naming the option, the list, the item and what is allowed.
 std::vector<int> parse_crack_list(const std::string& option, const std::string& s, int max_n, std::size_t min_count = 1);
 
-}  // namespace granlab::app
+}  // namespace granlab::lab

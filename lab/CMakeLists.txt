@@ -1,0 +1,8 @@
+# granlab_lab: the paper's experiments as results a person or a script reads: the wave
+# laboratory's JSON and figures, Table 1 beside the paper, crack-length lists.
+add_library(granlab_lab
+  wave_report.cc
+  table1.cc
+  crack_list.cc)
+target_include_directories(granlab_lab PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(granlab_lab PUBLIC granlab_core granlab_dem granlab_plot nlohmann_json::nlohmann_json)

@@ -1,0 +1,43 @@
+#include "lab/table1.h"
+
+#include <fstream>
+#include <iostream>
+
+#include "core/errors.h"
+#include "dem/scene.h"
+#include "dem/wave_lab.h"
+#include "lab/wave_report.h"
+
+namespace granlab::lab {
+
+nlohmann::json load_paper_table1() {
+  const std::string path = std::string(GRANLAB_DATA_DIR) + "/paper/table1.json";
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the paper's reference values");
+  return nlohmann::json::parse(in);
+}
+
+nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, bool progress) {
+  const nlohmann::json paper = load_paper_table1();
+  nlohmann::json cases = nlohmann::json::array();
+  for (const auto& pc : paper["cases"]) {
+    const int test = pc["test"];
+    const std::vector<std::string> sets = pc["set"].get<std::vector<std::string>>();
+    if (progress) std::cerr << "table1: test " << test << " (" << pc["description"].get<std::string>() << ")\n";
+    const dem::Scene sc = dem::load_scene(scene, sets);
+    const dem::WaveLabResult r = dem::run_wave_lab(sc);
+    nlohmann::json c = wave_json(r);
+    c["test"] = test;
+    c["description"] = pc["description"];
+    c["set"] = sets;
+    c["paper"] = {{"c_l_m_s", pc["c_l_m_s"]}, {"c_s_m_s", pc["c_s_m_s"]}, {"nu", pc["nu"]},
+                  {"E_over_rho_m2_s2", pc["E_over_rho_m2_s2"]}, {"n_bonds", pc["n_bonds"]},
+                  {"porosity", paper["porosity"]}};
+    c["E_over_E_b"] = r.E_Pa / sc.bond.E_Pa;
+    if (!out_dir.empty() && test == 1) write_wave_figures(r, out_dir, "");
+    cases.push_back(c);
+  }
+  return {{"cases", cases}, {"scene", scene}};
+}
+
+}  // namespace granlab::lab
