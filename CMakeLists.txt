@@ -33,9 +33,9 @@ if(GRANLAB_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
 
-# The version string recorded in law files and HDF5 outputs.
-add_compile_definitions(GRANLAB_VERSION="${PROJECT_VERSION}"
-                        GRANLAB_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+# The version string recorded in law files and HDF5 outputs. The data folder's path is
+# compiled into core/data_dir.cc alone, so that no other object depends on where the tree is.
+add_compile_definitions(GRANLAB_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(core)
 add_subdirectory(dem)

@@ -3,6 +3,7 @@
 // plan's saving on a wave test; the trade-off curves (time step, sample size, loading rate)
 // with their Pareto fronts. Every time is the median of repeated runs.
 #include "core/threads.h"
+#include "core/data_dir.h"
 
 #include <algorithm>
 #include <chrono>
@@ -211,7 +212,7 @@ nlohmann::json rows_with_front(nlohmann::json rows, const std::vector<double>& t
 
 // Time step fraction against wave-speed error (lattice, analytic c_P) and energy error.
 nlohmann::json dt_tradeoff(const std::string& out, int reps) {
-  const std::string scene = std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_wave.toml";
+  const std::string scene = data_path("scenes/lattice_wave.toml");
   nlohmann::json rows = nlohmann::json::array();
   std::vector<double> t, e_speed, e_energy;
   for (double f : {0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 0.95}) {
@@ -249,7 +250,7 @@ nlohmann::json dt_tradeoff(const std::string& out, int reps) {
 
 // Sample width against the boundary effect on the S speed (free sides of a lattice block).
 nlohmann::json size_tradeoff(const std::string& out, int reps) {
-  const std::string scene = std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_wave.toml";
+  const std::string scene = data_path("scenes/lattice_wave.toml");
   nlohmann::json rows = nlohmann::json::array();
   std::vector<double> t, e;
   for (int cols : {30, 60, 120, 200, 300}) {
@@ -341,7 +342,7 @@ void run_bench(const BenchArgs& a) {
   }
   if (want("plan")) {
     std::cerr << "bench: run plan\n";
-    j["plan_speedup"] = plan_speedup(std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml", reps);
+    j["plan_speedup"] = plan_speedup(data_path("scenes/paper_wave.toml"), reps);
   }
   if (want("tradeoffs")) {
     std::cerr << "bench: time step against error\n";

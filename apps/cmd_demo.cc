@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "core/data_dir.h"
 #include "apps/compare.h"
 #include "lab/table1.h"
 #include "lab/wave_report.h"
@@ -82,7 +83,7 @@ void overlay(const std::string& path, const std::string& title, const dem::WaveT
 void run_demo(const std::string& out) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(out);
-  const std::string scene = std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml";
+  const std::string scene = data_path("scenes/paper_wave.toml");
   nlohmann::json summary;
 
   std::cerr << "[1/6] the paper's sample and Table 1\n";
@@ -104,7 +105,7 @@ void run_demo(const std::string& out) {
   std::cerr << "[4/6] the continuum solver on the same block with the fitted law\n";
   const dem::WaveLabResult dem_r = dem::run_wave_lab(dem::load_scene(scene));
   const continuum::Law claw = continuum::read_law(law_path);
-  const std::string cscene = std::string(GRANLAB_DATA_DIR) + "/continuum/wave_p.toml";
+  const std::string cscene = data_path("continuum/wave_p.toml");
   const std::vector<std::string> geo = {"geometry.width_m=" + std::to_string(dem_r.width_m),
                                         "geometry.height_m=" + std::to_string(dem_r.length_m),
                                         "drive.duration_s=" + std::to_string(dem::load_scene(scene).drives[0].until_s),

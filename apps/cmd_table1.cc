@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "apps/commands.h"
+#include "core/data_dir.h"
 #include "lab/table1.h"
 #include "lab/wave_report.h"
 #include "core/errors.h"
@@ -15,7 +16,7 @@ namespace granlab::app {
 namespace {
 
 struct Table1Args {
-  std::string scene = std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml";
+  std::string scene = data_path("scenes/paper_wave.toml");
   std::string out;
   bool json = false;
 };

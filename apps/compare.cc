@@ -1,4 +1,5 @@
 #include "apps/compare.h"
+#include "core/data_dir.h"
 
 #include <algorithm>
 #include <chrono>
@@ -58,7 +59,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string data_path(const std::string& rel_path) { return std::string(GRANLAB_DATA_DIR) + "/" + rel_path; }
 
 // ---------------------------------------------------------------------------------------
 // 1. The wave sample: E, nu from `seeds` packings, through the continuum.

@@ -1,4 +1,5 @@
 #include "lab/table1.h"
+#include "core/data_dir.h"
 
 #include <fstream>
 #include <iostream>
@@ -11,7 +12,7 @@
 namespace granlab::lab {
 
 nlohmann::json load_paper_table1() {
-  const std::string path = std::string(GRANLAB_DATA_DIR) + "/paper/table1.json";
+  const std::string path = data_path("paper/table1.json");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the paper's reference values");
   return nlohmann::json::parse(in);

@@ -1,6 +1,7 @@
 // Scene and law files: the shipped examples load, bad input names file, key and allowed values;
 // the experiments run end to end on them.
 #include "continuum/scene.h"
+#include "core/data_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@
 namespace granlab::continuum {
 namespace {
 
-const std::string kData = std::string(GRANLAB_DATA_DIR) + "/continuum/";
+const std::string kData = granlab::data_path("continuum/");
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = testing::TempDir() + name;

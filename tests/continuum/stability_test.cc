@@ -11,6 +11,7 @@
 #include <string>
 
 #include "continuum/explicit_dynamics.h"
+#include "core/data_dir.h"
 #include "core/errors.h"
 
 namespace granlab::continuum {
@@ -152,7 +153,7 @@ TEST(Stability, CommandLineExitsWithCode3AboveTheStableStep) {
   std::vector<int> held;
   for (int n : bottom_nodes(mesh, 1e-9)) held.push_back(2 * n), held.push_back(2 * n + 1);
   const double limit_fraction = 2.0 / omega_max_exact(elastic, held) / elastic.stable_step();
-  const std::string data = std::string(GRANLAB_DATA_DIR) + "/continuum/";
+  const std::string data = granlab::data_path("continuum/");
   const std::string base = data + "example_law.json " + data + "wave_p.toml --set geometry.nx=" + std::to_string(nx) +
                            " --set geometry.ny=" + std::to_string(ny) + " --set time.dt_fraction=";
   std::printf("CLI: exact limit at dt_fraction %.4f of the element bound\n", limit_fraction);

@@ -4,13 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "analysis/wave_estimators.h"
+#include "core/data_dir.h"
 #include "continuum/experiments.h"
 #include "continuum/scene.h"
 
 namespace granlab::continuum {
 namespace {
 
-const std::string kData = std::string(GRANLAB_DATA_DIR) + "/continuum/";
+const std::string kData = granlab::data_path("continuum/");
 
 // A 4 x 96 mm strip, 0.25 mm cells (ny a multiple of the six bands), rollers on the sides,
 // a 2 us drive, recorded until the front has crossed it once and a half.

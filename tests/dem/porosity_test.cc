@@ -1,6 +1,7 @@
 // Porosity inside a measuring window (dem/porosity.h): each disk's clipped area by quadrature
 // against closed forms, and the window porosity of a square array against 1 - pi/4.
 #include "dem/porosity.h"
+#include "core/data_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -51,7 +52,7 @@ TEST(Porosity, SquareArrayWindowGivesOneMinusPiOverFour) {
 // porosity is below the box-to-highest-top porosity of record, and still a packing's (above
 // the densest 2D packing's 1 - pi / (2 sqrt 3) = 0.093).
 TEST(Porosity, BulkPorosityOfThePaperSampleIsBelowTheBoxPorosity) {
-  const WaveLabResult r = run_wave_lab(load_scene(std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml"));
+  const WaveLabResult r = run_wave_lab(load_scene(granlab::data_path("scenes/paper_wave.toml")));
   std::printf("porosity: box %.4f, bulk %.4f\n", r.porosity, r.porosity_bulk);
   ASSERT_FALSE(r.porosity_profile.empty());
   EXPECT_GT(r.porosity_profile.back(), r.porosity_bulk);  // the rough free surface is the loosest slab

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "core/data_dir.h"
 #include "dem/hdf5_io.h"
 #include "dem/scene.h"
 
@@ -167,7 +168,7 @@ TEST(Cli, CrackGrowthRunKeepsEveryBreakInTheHdf5Output) {
   const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "tension.h5").string();
   fs::create_directories(fs::path(out).parent_path());
   std::remove(out.c_str());
-  ASSERT_EQ(exit_code("run " + std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_tension.toml --out " + out), 0);
+  ASSERT_EQ(exit_code("run " + granlab::data_path("scenes/lattice_tension.toml") + " --out " + out), 0);
   const std::vector<double> t = read_h5_vector(out, "breaks/time_s");
   const std::vector<double> broken = read_h5_vector(out, "final/bonds/crack_half_width");
   EXPECT_FALSE(t.empty());  // the pull is far past the strength: bonds break

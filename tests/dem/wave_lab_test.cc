@@ -1,6 +1,7 @@
 // The wave laboratory (physics.md section 6.1): dimensional scaling, conservation of the
 // ringing, reproducible samples, and the estimators on a lattice with known speeds.
 #include "dem/wave_lab.h"
+#include "core/data_dir.h"
 
 #include "dem/bond_kernel.h"
 
@@ -13,8 +14,8 @@
 using namespace granlab::dem;
 
 namespace {
-const std::string kPaper = std::string(GRANLAB_DATA_DIR) + "/scenes/paper_wave.toml";
-const std::string kLattice = std::string(GRANLAB_DATA_DIR) + "/scenes/lattice_wave.toml";
+const std::string kPaper = granlab::data_path("scenes/paper_wave.toml");
+const std::string kLattice = granlab::data_path("scenes/lattice_wave.toml");
 }  // namespace
 
 TEST(WaveLab, HalvingTheBondModulusDividesTheResonantSpeedsBySqrt2) {
