@@ -1,4 +1,5 @@
 #include "plot/plot.h"
+#include "plot/scales.h"
 
 #include <cairo.h>
 #include <fcntl.h>
@@ -15,6 +16,8 @@
 #include <stdexcept>
 
 namespace granlab::plot {
+
+using namespace detail;
 
 Rgb palette(int index) {
   // Tableau's first eight: distinct in hue and lightness, legible on white.
@@ -93,10 +96,6 @@ void write_png(Canvas& canvas, const std::string& path) {
 
 // --- Text ---------------------------------------------------------------------------------
 
-// A label with an optional superscript, as in "10" "-3" or "x10" "4".
-struct Label {
-  std::string base, sup;
-};
 
 double label_width(cairo_t* cr, const Label& l, double size) {
   cairo_text_extents_t e;
@@ -143,147 +142,6 @@ void draw_vertical_text(cairo_t* cr, const std::string& s, double x, double y, d
   cairo_rotate(cr, -M_PI / 2);
   draw_text(cr, s, 0, 0, size, 0.5, 0.5);
   cairo_restore(cr);
-}
-
-std::string minus_sign(std::string s) {  // a typographic minus reads better than '-'
-  for (std::size_t i = s.find('-'); i != std::string::npos; i = s.find('-', i + 3)) s.replace(i, 1, "\u2212");
-  return s;
-}
-
-// --- Scales and ticks ---------------------------------------------------------------------
-
-struct Scale {
-  double lo = 0, hi = 1;  // data units; both > 0 on a log axis
-  bool log = false;
-  double p0 = 0, p1 = 1;  // pixels of lo and hi
-  double t(double v) const { return log ? std::log10(v) : v; }
-  bool drawable(double v) const { return std::isfinite(v) && (!log || v > 0.0); }
-  double operator()(double v) const {
-    const double f = (t(v) - t(lo)) / (t(hi) - t(lo));
-    return std::clamp(p0 + f * (p1 - p0), -1e6, 1e6);  // keep cairo's fixed point in range
-  }
-};
-
-struct Tick {
-  double value;
-  Label label;  // empty base: a minor tick without label
-  bool major;
-};
-
-struct TickSet {
-  std::vector<Tick> ticks;
-  Label factor;  // common factor of a linear axis ("x10^-4"), empty if none
-};
-
-// Linear: the step is 1, 2 or 5 times a power of ten giving about `target` intervals.
-TickSet linear_ticks(double lo, double hi, int target) {
-  TickSet out;
-  const double raw = (hi - lo) / std::max(target, 1);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double norm = raw / mag;
-  const double step = (norm < 1.5 ? 1 : norm < 3 ? 2 : norm < 7 ? 5 : 10) * mag;
-  const double biggest = std::max(std::abs(lo), std::abs(hi));
-  int e = 0;
-  if (biggest >= 1e4 || biggest < 1e-2) e = static_cast<int>(std::floor(std::log10(biggest)));
-  const double unit = std::pow(10.0, e);
-  const int digits = std::max(0, -static_cast<int>(std::floor(std::log10(step / unit) + 1e-9)));
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1) {
-    const double v = k * step;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, std::abs(v) < 1e-12 * step ? 0.0 : v / unit);
-    out.ticks.push_back({v, {minus_sign(buf), ""}, true});
-  }
-  if (e != 0) out.factor = {"\u00d710", minus_sign(std::to_string(e))};
-  return out;
-}
-
-// A power of ten times m (1..9): plain digits ("0.02", "500") when the axis stays within
-// 10^-2..10^3, otherwise "10^k" and "m x 10^k". One style per axis.
-Label log_label(int m, int k, bool plain) {
-  char buf[32];
-  if (plain) {
-    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, -k), m * std::pow(10.0, k));
-    return {buf, ""};
-  }
-  if (m == 1) return {"10", minus_sign(std::to_string(k))};
-  std::snprintf(buf, sizeof buf, "%d\u00d710", m);
-  return {buf, minus_sign(std::to_string(k))};
-}
-
-// Log: decades, minor ticks at 2..9 of each. Decades are labelled (every n-th when there
-// are many); 2 and 5 too when the axis spans under three decades of plain numbers or under
-// 1.5 of scientific ones (their labels are longer); every minor tick when no decade shows.
-TickSet log_ticks(double lo, double hi) {
-  TickSet out;
-  const double span = std::log10(hi / lo);
-  const int k_lo = static_cast<int>(std::floor(std::log10(lo))), k_hi = static_cast<int>(std::floor(std::log10(hi) + 1e-9));
-  const bool plain = k_lo >= -2 && k_hi <= 3;
-  const bool label_25 = span < (plain ? 3.0 : 1.5);
-  const int every = std::max(1, static_cast<int>(std::ceil(span / 8.0)));
-  const auto inside = [&](double v) { return v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9); };
-  bool has_decade = false;
-  for (int k = k_lo; k <= k_hi + 1; ++k) has_decade |= inside(std::pow(10.0, k));
-  for (int k = k_lo; k <= k_hi; ++k)
-    for (int m = 1; m <= 9; ++m) {
-      const double v = m * std::pow(10.0, k);
-      if (!inside(v)) continue;
-      const bool labelled = m == 1 ? k % every == 0 : (label_25 && (m == 2 || m == 5)) || !has_decade;
-      out.ticks.push_back({v, labelled ? log_label(m, k, plain) : Label{}, m == 1});
-    }
-  return out;
-}
-
-TickSet ticks_for(const Scale& s, double length_px, double px_per_tick) {
-  if (s.log) return log_ticks(s.lo, s.hi);
-  return linear_ticks(s.lo, s.hi, std::max(2, static_cast<int>(length_px / px_per_tick)));
-}
-
-// --- Ranges -------------------------------------------------------------------------------
-
-struct Range {
-  double lo = INFINITY, hi = -INFINITY;
-  bool empty() const { return !(lo <= hi); }
-  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
-};
-
-// The drawn range: data (with `pad` of the span each side) unless the axes fix a limit.
-// A degenerate range is widened; on a log axis everything is in decades.
-Range finish_range(Range data, bool log, double pad, std::optional<double> fix_lo, std::optional<double> fix_hi) {
-  const auto usable = [&](std::optional<double> v) { return v && std::isfinite(*v) && (!log || *v > 0); };
-  if (data.empty()) data = log ? Range{1, 10} : Range{0, 1};
-  double lo = log ? std::log10(data.lo) : data.lo, hi = log ? std::log10(data.hi) : data.hi;
-  if (hi - lo <= 1e-12 * std::max(1.0, std::abs(lo))) {
-    const double d = log ? 0.5 : (lo != 0 ? 0.1 * std::abs(lo) : 1.0);
-    lo -= d, hi += d;
-  } else {
-    const double span = hi - lo;
-    lo -= pad * span, hi += pad * span;
-  }
-  Range r{log ? std::pow(10.0, lo) : lo, log ? std::pow(10.0, hi) : hi};
-  if (usable(fix_lo)) r.lo = *fix_lo;
-  if (usable(fix_hi)) r.hi = *fix_hi;
-  if (!(r.hi > r.lo)) r.hi = log ? r.lo * 10 : r.lo + 1;
-  return r;
-}
-
-struct DataRanges {
-  Range x, y;
-  bool markers = false;
-};
-
-DataRanges data_ranges(const std::vector<Series>& series, bool logx, bool logy) {
-  DataRanges r;
-  for (const Series& s : series) {
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (logx && s.x[i] <= 0) || (logy && s.y[i] <= 0))
-        continue;
-      r.x.add(s.x[i]);
-      r.y.add(s.y[i]);
-    }
-    r.markers |= s.style == Series::Style::Markers || s.style == Series::Style::LineMarkers;
-  }
-  return r;
 }
 
 // --- Drawing ------------------------------------------------------------------------------
