@@ -213,21 +213,20 @@ CycleCount count_cycles(const std::vector<double>& v, double dt_s, double hyster
   return out;
 }
 
-WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& opt) {
-  validate(rec, opt);
-  WaveSpeeds out;
+namespace {
+
+// 1. Arrival regression, h = h0 + c t. Each region's first peak is sought until the
+//    front reaches the free top, t_r + (L - h_r) / c, which needs t_r and c: start from
+//    the onset times and their speed, then iterate with the half-max arrivals. For the
+//    top region, whose average keeps rising as the reflection adds to the incident front,
+//    an early t_r ends the search early and halves its own error each pass: iterate to a
+//    thousandth of a sample (a bounded number of passes).
+// With a drive sign, the arrival reads the motion along the drive only (the other sign
+// set to zero); the spectrum and the cycle count read the whole record.
+void read_arrivals(const WaveRecord& rec, const EstimatorOptions& opt, WaveSpeeds& out) {
   const std::size_t n_regions = rec.velocity.size();
   const std::size_t n = rec.velocity.front().size();
   const double L = rec.length_m;
-
-  // 1. Arrival regression, h = h0 + c t. Each region's first peak is sought until the
-  //    front reaches the free top, t_r + (L - h_r) / c, which needs t_r and c: start from
-  //    the onset times and their speed, then iterate with the half-max arrivals. For the
-  //    top region, whose average keeps rising as the reflection adds to the incident front,
-  //    an early t_r ends the search early and halves its own error each pass: iterate to a
-  //    thousandth of a sample (a bounded number of passes).
-  // With a drive sign, the arrival reads the motion along the drive only (the other sign
-  // set to zero); the spectrum and the cycle count read the whole record.
   std::vector<std::vector<double>> along;
   if (rec.drive_sign != 0.0) {
     along = rec.velocity;
@@ -277,6 +276,29 @@ WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& o
                           " region(s) with a front, or arrival times not increasing with height");
     }
   }
+}
+
+// A centred moving average over 2 half + 1 samples, the window cut at the ends.
+std::vector<double> moving_average(const std::vector<double>& counted, std::size_t half) {
+  std::vector<double> prefix(counted.size() + 1, 0.0);
+  for (std::size_t k = 0; k < counted.size(); ++k) prefix[k + 1] = prefix[k] + counted[k];
+  std::vector<double> smooth(counted.size());
+  for (std::size_t k = 0; k < counted.size(); ++k) {
+    const std::size_t lo = k >= half ? k - half : 0, hi = std::min(counted.size(), k + half + 1);
+    smooth[k] = (prefix[hi] - prefix[lo]) / double(hi - lo);
+  }
+  return smooth;
+}
+
+}  // namespace
+
+WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& opt) {
+  validate(rec, opt);
+  WaveSpeeds out;
+  const std::size_t n = rec.velocity.front().size();
+  const double L = rec.length_m;
+
+  read_arrivals(rec, opt, out);
 
   // The free ringing: everything from the first sample at or after the end of the drive.
   const std::size_t k0 = std::min(n, static_cast<std::size_t>(std::ceil(rec.drive_end_s / rec.dt_s - 1e-9)));
@@ -303,16 +325,7 @@ WaveSpeeds estimate_wave_speeds(const WaveRecord& rec, const EstimatorOptions& o
   std::vector<double> counted = enough ? ringing[top] : std::vector<double>{};
   if (enough && out.spectrum_valid) {
     const std::size_t half = static_cast<std::size_t>(out.period_s / (6.0 * rec.dt_s));
-    if (half > 0) {
-      std::vector<double> prefix(counted.size() + 1, 0.0);
-      for (std::size_t k = 0; k < counted.size(); ++k) prefix[k + 1] = prefix[k] + counted[k];
-      std::vector<double> smooth(counted.size());
-      for (std::size_t k = 0; k < counted.size(); ++k) {
-        const std::size_t lo = k >= half ? k - half : 0, hi = std::min(counted.size(), k + half + 1);
-        smooth[k] = (prefix[hi] - prefix[lo]) / double(hi - lo);
-      }
-      counted.swap(smooth);
-    }
+    if (half > 0) counted = moving_average(counted, half);
   }
   const CycleCount cc = enough ? count_cycles(counted, rec.dt_s, opt.hysteresis_fraction) : CycleCount{};
   out.paper_cycles_valid = std::isfinite(cc.cycles) && cc.time_s > 0.0;
