@@ -10,6 +10,7 @@
 #include "calibrate/isotropic_wave_residual.h"
 #include "calibrate/solve.h"
 #include "calibrate/stats.h"
+#include "core/elastic.h"
 
 namespace granlab::calibrate {
 
@@ -36,19 +37,12 @@ ElasticData read_elastic_csv(const std::string& path) {
 }
 
 std::optional<IsotropicConstants> isotropic_from_speeds(const WaveSpeeds& c) {
-  const double l2 = c.c_l_m_s * c.c_l_m_s, s2 = c.c_s_m_s * c.c_s_m_s;
-  if (!(c.c_s_m_s > 0.0) || !(3.0 * l2 > 4.0 * s2)) return std::nullopt;
-  IsotropicConstants k;
-  k.nu = (l2 - 2.0 * s2) / (2.0 * (l2 - s2));                     // Eq. 2
-  k.E_over_rho_m2_s2 = s2 * (2.0 + (l2 - 2.0 * s2) / (l2 - s2));  // Eq. 3
-  return k;
+  if (!elastic::speeds_admissible(c.c_l_m_s, c.c_s_m_s)) return std::nullopt;
+  return elastic::isotropic_from_speeds(c.c_l_m_s, c.c_s_m_s);
 }
 
 WaveSpeeds speeds_from_isotropic(const IsotropicConstants& k) {
-  WaveSpeeds c;
-  c.c_s_m_s = std::sqrt(k.E_over_rho_m2_s2 / (2.0 * (1.0 + k.nu)));
-  c.c_l_m_s = c.c_s_m_s * std::sqrt(2.0 * (1.0 - k.nu) / (1.0 - 2.0 * k.nu));
-  return c;
+  return {elastic::longitudinal_speed(k.E_over_rho_m2_s2, k.nu), elastic::shear_speed(k.E_over_rho_m2_s2, k.nu)};
 }
 
 namespace {
@@ -92,17 +86,10 @@ Eigen::Matrix2d row_covariance(const std::vector<double>& cl, const std::vector<
   return S;
 }
 
-}  // namespace
-
-ElasticFit fit_elastic(const std::vector<WaveMeasurement>& rows, const ElasticOptions& options) {
-  ElasticFit fit;
-  FitSummary& fs = fit.summary;
-  fit.n_rows = static_cast<int>(rows.size());
-  if (rows.empty()) {
-    fs.diagnostics.push_back("elastic: no rows; nothing is determined");
-    return fit;
-  }
-  std::vector<double> cl, cs, rho;
+// The rows' means (density with its error of the mean, speeds, their correlation).
+void fill_means(ElasticFit& fit, const std::vector<WaveMeasurement>& rows, std::vector<double>& cl,
+                std::vector<double>& cs) {
+  std::vector<double> rho;
   for (const auto& r : rows) {
     cl.push_back(r.c_l_m_s);
     cs.push_back(r.c_s_m_s);
@@ -115,6 +102,33 @@ ElasticFit fit_elastic(const std::vector<WaveMeasurement>& rows, const ElasticOp
   fit.c_s_m_s.value = mean(cs);
   if (rows.size() >= 3 && sample_std(cl) > 0.0 && sample_std(cs) > 0.0)
     fit.speed_correlation = sample_cov(cl, cs) / (sample_std(cl) * sample_std(cs));
+}
+
+// E = (E/rho) rho_bulk, its error from both factors' errors of the mean.
+void fill_modulus(ElasticFit& fit) {
+  if (!fit.E_over_rho_m2_s2) return;
+  const double er = fit.E_over_rho_m2_s2->value, rm = fit.rho_bulk_kg_m3.value;
+  fit.E_Pa = Estimate{er * rm, std::nullopt};
+  if (fit.E_over_rho_m2_s2->sigma) {
+    const double a = rm * *fit.E_over_rho_m2_s2->sigma;
+    const double b = er * fit.rho_bulk_kg_m3.sigma.value_or(0.0);
+    fit.E_Pa->sigma = std::sqrt(a * a + b * b);
+  }
+}
+
+}  // namespace
+
+ElasticFit fit_elastic(const std::vector<WaveMeasurement>& rows, const ElasticOptions& options) {
+  ElasticFit fit;
+  FitSummary& fs = fit.summary;
+  fit.n_rows = static_cast<int>(rows.size());
+  if (rows.empty()) {
+    fs.diagnostics.push_back("elastic: no rows; nothing is determined");
+    return fit;
+  }
+  std::vector<double> cl, cs;
+  fill_means(fit, rows, cl, cs);
+  const double n = static_cast<double>(rows.size());
 
   // Data that no isotropic solid fits: say so and determine nothing but the density.
   if (!(fit.c_s_m_s.value > 0.0)) {
@@ -174,15 +188,7 @@ ElasticFit fit_elastic(const std::vector<WaveMeasurement>& rows, const ElasticOp
   };
   fit.nu = take(0, nu, 1.0);
   fit.E_over_rho_m2_s2 = take(1, x * E_over_rho_ref, E_over_rho_ref);
-  if (fit.E_over_rho_m2_s2) {
-    const double er = fit.E_over_rho_m2_s2->value, rm = fit.rho_bulk_kg_m3.value;
-    fit.E_Pa = Estimate{er * rm, std::nullopt};
-    if (fit.E_over_rho_m2_s2->sigma) {
-      const double a = rm * *fit.E_over_rho_m2_s2->sigma;
-      const double b = er * fit.rho_bulk_kg_m3.sigma.value_or(0.0);
-      fit.E_Pa->sigma = std::sqrt(a * a + b * b);
-    }
-  }
+  fill_modulus(fit);
   return fit;
 }
 

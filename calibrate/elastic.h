@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "calibrate/estimate.h"
+#include "core/elastic.h"
 
 namespace granlab::calibrate {
 
@@ -49,10 +50,7 @@ struct ElasticData {
 // c_s >= 0, rho_bulk > 0. Throws InputError naming the line and column.
 ElasticData read_elastic_csv(const std::string& path);
 
-struct IsotropicConstants {
-  double nu = 0.0;
-  double E_over_rho_m2_s2 = 0.0;
-};
+using IsotropicConstants = elastic::IsotropicConstants;
 struct WaveSpeeds {
   double c_l_m_s = 0.0;
   double c_s_m_s = 0.0;

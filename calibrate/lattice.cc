@@ -77,21 +77,8 @@ std::optional<Estimate> take(const detail::Solved& s, int j, double value, doubl
   return e;
 }
 
-}  // namespace
-
-LatticeFit fit_lattice(const std::vector<LatticeMeasurement>& rows, const LatticeOptions& options) {
-  LatticeFit fit;
-  fit.n_rows = static_cast<int>(rows.size());
-  if (rows.empty()) {
-    fit.summary.diagnostics.push_back("lattice: no rows; nothing is determined");
-    return fit;
-  }
-  std::vector<double> rho;
-  for (const auto& r : rows) rho.push_back(r.rho_bulk_kg_m3);
-  fit.rho_bulk_kg_m3.value = mean(rho);
-  if (rows.size() >= 2) fit.rho_bulk_kg_m3.sigma = sample_std(rho) / std::sqrt(rho.size());
-
-  // Step 1: C11, C22, C66 from the speeds.
+// Step 1: C11, C22, C66 from the speeds, each weighted by its measured spread.
+void fit_speed_moduli(LatticeFit& fit, const std::vector<LatticeMeasurement>& rows, const LatticeOptions& options) {
   struct Speed {
     const char* column;
     const char* modulus;
@@ -153,8 +140,10 @@ LatticeFit fit_lattice(const std::vector<LatticeMeasurement>& rows, const Lattic
     }
   }
   fit.summary.diagnostics.insert(fit.summary.diagnostics.begin(), notes.begin(), notes.end());
+}
 
-  // Step 2: C12 from the quasi-static tests, if any.
+// Step 2: C12 from the quasi-static tests, if any (wave speeds along the axes do not see it).
+void fit_lateral_modulus(LatticeFit& fit, const std::vector<LatticeMeasurement>& rows) {
   std::vector<const LatticeMeasurement*> tests;
   for (const auto& r : rows)
     if (r.strain_yy) tests.push_back(&r);
@@ -163,7 +152,7 @@ LatticeFit fit_lattice(const std::vector<LatticeMeasurement>& rows, const Lattic
     fit.summary.diagnostics.push_back(
         "lattice: no quasi-static uniaxial-strain test (strain_yy, stress_xx_Pa): C12 is not "
         "determined by wave speeds along the axes and is left out");
-    return fit;
+    return;
   }
   double eps2 = 0.0;
   for (const auto* t : tests) eps2 += *t->strain_yy * *t->strain_yy;
@@ -181,6 +170,24 @@ LatticeFit fit_lattice(const std::vector<LatticeMeasurement>& rows, const Lattic
       detail::solve(p12, {&x12}, {"C12"}, detail::SigmaScale::kReducedChi2, "lattice C12");
   append(&fit.summary.diagnostics, s12.summary.diagnostics);
   fit.C12_Pa = take(s12, 0, x12 * C12_ref, C12_ref);
+}
+
+}  // namespace
+
+LatticeFit fit_lattice(const std::vector<LatticeMeasurement>& rows, const LatticeOptions& options) {
+  LatticeFit fit;
+  fit.n_rows = static_cast<int>(rows.size());
+  if (rows.empty()) {
+    fit.summary.diagnostics.push_back("lattice: no rows; nothing is determined");
+    return fit;
+  }
+  std::vector<double> rho;
+  for (const auto& r : rows) rho.push_back(r.rho_bulk_kg_m3);
+  fit.rho_bulk_kg_m3.value = mean(rho);
+  if (rows.size() >= 2) fit.rho_bulk_kg_m3.sigma = sample_std(rho) / std::sqrt(rho.size());
+
+  fit_speed_moduli(fit, rows, options);
+  fit_lateral_modulus(fit, rows);
   return fit;
 }
 

@@ -1,5 +1,5 @@
-// The elastic relations every library shares (docs/physics.md, section 2): wave speeds and
-// isotropic constants (Eqs. 2-3), and the plane reductions of an isotropic solid.
+// The elastic relations every library shares: wave speeds and isotropic constants (Eqs. 2-3,
+// docs/physics.md section 6.1.2), and the plane reductions of a solid (section 7.1).
 // Header-only and exact: each expression is written once, here.
 #pragma once
 #include <Eigen/Core>
