@@ -2,6 +2,8 @@
 # reader and its error format, the elastic relations, number formatting, thread queries.
 add_library(granlab_core
   data_dir.cc
+  interrupt.cc
+  output.cc
   toml_input.cc)
 set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS GRANLAB_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(granlab_core PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,5 +1,6 @@
 include(GoogleTest)
 # One test program per library; each folder lists its own sources.
+add_subdirectory(core)
 add_subdirectory(dem)
 add_subdirectory(analysis)
 add_subdirectory(plot)

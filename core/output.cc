@@ -1,0 +1,80 @@
+#include "core/output.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/errors.h"
+#include "core/interrupt.h"
+
+namespace granlab::output {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& option, const std::string& path, const std::string& why) {
+  throw InputError(option + " '" + path + "': " + why);
+}
+
+void check_not_input(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
+  for (const auto& in : inputs)
+    if (same_file(path, in)) refuse(option, path, "is the input '" + in + "'; allowed: a path that is not an input");
+}
+
+bool writable_dir(const fs::path& dir) { return ::access(dir.c_str(), W_OK | X_OK) == 0; }
+
+}  // namespace
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+void check_file(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
+  if (path.empty()) refuse(option, path, "empty; allowed: a file path");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) refuse(option, path, "is a directory; allowed: a file path");
+  check_not_input(option, path, inputs);
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::exists(dir, ec)) refuse(option, path, "its folder '" + dir.string() + "' does not exist");
+  if (!fs::is_directory(dir, ec)) refuse(option, path, "'" + dir.string() + "' is not a folder");
+  if (!writable_dir(dir)) refuse(option, path, "its folder '" + dir.string() + "' is not writable");
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    refuse(option, path, "exists and is not a regular file; allowed: a new or a regular file");
+}
+
+void check_dir(const std::string& option, const std::string& path, const std::vector<std::string>& inputs) {
+  if (path.empty()) refuse(option, path, "empty; allowed: a folder path");
+  std::error_code ec;
+  check_not_input(option, path, inputs);
+  fs::path p = fs::absolute(path, ec);
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec)) refuse(option, path, "exists and is not a folder");
+  while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
+  if (!fs::is_directory(p, ec)) refuse(option, path, "'" + p.string() + "' is in the way and is not a folder");
+  if (!writable_dir(p)) refuse(option, path, "'" + p.string() + "' is not writable");
+}
+
+TempFile::TempFile(std::string target) : target_(std::move(target)) {
+  tmp_ = target_ + ".tmp." + std::to_string(::getpid());
+  interrupt::register_temporary(tmp_);
+}
+
+TempFile::~TempFile() {
+  interrupt::unregister_temporary(tmp_);
+  if (!committed_) std::remove(tmp_.c_str());
+}
+
+void TempFile::commit() {
+  std::error_code ec;
+  fs::rename(tmp_, target_, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp_ + " to " + target_ + ": " + ec.message());
+  committed_ = true;
+  interrupt::unregister_temporary(tmp_);
+}
+
+}  // namespace granlab::output
