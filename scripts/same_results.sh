@@ -27,7 +27,15 @@ run_all() {  # build dir, label
     [ -n "$only" ] && [[ ! "$name" =~ $only ]] && continue
     if [ ! -s "$work/$2/$name.json" ]; then
       echo "same_results: $2 $name" >&2
-      (cd "$work/$2" && "$bin" ${args//<data>/$data} > "$name.json.tmp" 2> "$name.log" && mv "$name.json.tmp" "$name.json")
+      # A command that fails is a result too: its exit code and last message are compared.
+      local rc=0
+      (cd "$work/$2" && "$bin" ${args//<data>/$data} > "$name.json.tmp" 2> "$name.log") || rc=$?
+      if [ "$rc" -ne 0 ]; then
+        printf '{"exit_code": %d, "message": %s}\n' "$rc" \
+          "$(tail -n 1 "$work/$2/$name.log" | python3 -c 'import json,sys; print(json.dumps(sys.stdin.read().strip()))')" \
+          > "$work/$2/$name.json.tmp"
+      fi
+      mv "$work/$2/$name.json.tmp" "$work/$2/$name.json"
       sed -i "s#$data#<data>#g" "$work/$2/$name.json"
     fi
   done
