@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12, as root), then configures and builds granlab.
 # Idempotent: a second run only rebuilds what changed.
-#   BUILD_DIR (default build), GRANLAB_CMAKE_ARGS (extra configure arguments).
+#   BUILD_DIR (default build), GRANLAB_CMAKE_ARGS (extra configure arguments),
+#   GRANLAB_SKIP_BUILD (set: install the packages and stop).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
@@ -20,6 +21,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
+[ -n "${GRANLAB_SKIP_BUILD:-}" ] && exit 0  # the packages only
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release ${GRANLAB_CMAKE_ARGS:-} >&2
 fi

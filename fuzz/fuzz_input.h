@@ -1,0 +1,24 @@
+// What every harness shares: the fuzzed bytes as a file (the parsers read paths), and the
+// rule that bad input may only ever end in InputError.
+#pragma once
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace granlab::fuzz {
+
+// A file in /tmp holding the bytes, one per process, rewritten on every input.
+inline const std::string& write_input(const uint8_t* data, size_t size, const char* suffix) {
+  static const std::string path = "/tmp/granlab-fuzz-" + std::to_string(::getpid()) + suffix;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f) {
+    if (size) std::fwrite(data, 1, size, f);
+    std::fclose(f);
+  }
+  return path;
+}
+
+}  // namespace granlab::fuzz
