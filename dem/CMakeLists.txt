@@ -3,6 +3,7 @@ add_library(granlab_dem
   bond_stiffness.cc
   bond_kernel.cc
   contact.cc
+  linear_stiffness.cc
   stable_step.cc
   world.cc
   simulation.cc

@@ -1,6 +1,6 @@
 #include "dem/stable_step.h"
 
-#include "dem/bond_kernel.h"
+#include "dem/linear_stiffness.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -9,33 +9,6 @@
 #include <vector>
 
 namespace granlab::dem {
-
-Eigen::SparseMatrix<double> scaled_bond_stiffness(const Particles& p, const Bonds& b) {
-  const int n = int(p.size());
-  // 1/sqrt(mass) of every dof; kinematic dofs are removed by a zero scale.
-  std::vector<double> s(3 * n);
-  for (int k = 0; k < n; ++k) {
-    s[3 * k] = s[3 * k + 1] = std::sqrt(p.inv_m[k]);
-    s[3 * k + 2] = std::sqrt(p.inv_I[k]);
-  }
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(b.size() * 3 * 36);
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.broken[k]) continue;
-    const BondGradients g = bond_gradients(p, b, k);
-    const int* dof = g.dof;
-    const double *gn = g.gn, *gs = g.gs, *gr = g.gr;
-    for (int a = 0; a < 6; ++a)
-      for (int c = 0; c < 6; ++c) {
-        const double v = b.kn[k] * gn[a] * gn[c] + b.ks[k] * gs[a] * gs[c] + b.kr[k] * gr[a] * gr[c];
-        const double sv = v * s[dof[a]] * s[dof[c]];
-        if (sv != 0.0) trip.emplace_back(dof[a], dof[c], sv);
-      }
-  }
-  Eigen::SparseMatrix<double> A(3 * n, 3 * n);
-  A.setFromTriplets(trip.begin(), trip.end());
-  return A;
-}
 
 namespace {
 

@@ -1,6 +1,7 @@
 // The stable step of velocity Verlet, dt_stable = 2 / omega_max, with omega_max^2 the
-// largest eigenvalue of M^-1 K over the free translations and rotations (physics.md
-// section 5). K is the bond network's stiffness linearised at the current configuration:
+// largest eigenvalue of M^-1 K over the free translations and rotations (docs/physics.md
+// section 5). K is the bond network's stiffness linearised at the current configuration
+// (dem/linear_stiffness.h):
 //     K = sum_bonds K_n g_n g_n^T + K_s g_s g_s^T + K_r g_r g_r^T,
 // g the gradients of u_n, u_s and dpsi with respect to (x_i, y_i, phi_i, x_j, y_j, phi_j).
 // The eigenvalue is taken from the symmetric A = M^-1/2 K M^-1/2: exactly (dense
@@ -9,8 +10,6 @@
 // max_i sum_j |A_ij| is always reported as the guaranteed upper bound.
 #pragma once
 #include <string>
-
-#include <Eigen/SparseCore>
 
 #include "dem/contact.h"
 #include "dem/state.h"
@@ -24,9 +23,6 @@ struct StableStep {
   double omega_lower = 0;      // a Ritz value (lower bound), equal to omega_max when exact
   std::string method;          // "dense eigensolver", "Lanczos + residual bound", "contact bound"
 };
-
-// Scaled stiffness A = M^-1/2 K M^-1/2 over the free degrees of freedom (3 per particle).
-Eigen::SparseMatrix<double> scaled_bond_stiffness(const Particles& p, const Bonds& b);
 
 // Contacts, when present, bound the step too: a disk with up to six neighbours has
 // omega^2 <= 12 (k_n + 3 k_t) / m_min (Gershgorin over one disk's contact springs).

@@ -1,6 +1,7 @@
 #include "dem/static_network.h"
 
 #include "dem/bond_kernel.h"
+#include "dem/linear_stiffness.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -17,6 +18,26 @@ double dot6(const double* g, const int* dof, const Eigen::VectorXd& u) {
   double s = 0;
   for (int a = 0; a < 6; ++a) s += g[a] * u[dof[a]];
   return s;
+}
+
+// Reaction: the force the loading applies to the driven particles, (K u) on their dofs.
+void add_reaction(const Particles& p, const Bonds& b, const StaticLoading& load, LinearSolution& sol) {
+  const int n = int(p.size());
+  std::vector<char> is_driven(std::size_t(n), 0);
+  for (int k : load.driven) is_driven[k] = 1;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (b.broken[k]) continue;
+    const bool di = is_driven[b.i[k]], dj = is_driven[b.j[k]];
+    if (!di && !dj) continue;
+    const BondGradients G = bond_gradients(p, b, k);
+    const double fn = b.kn[k] * dot6(G.gn, G.dof, sol.u), fs = b.ks[k] * dot6(G.gs, G.dof, sol.u),
+                 fr = b.kr[k] * dot6(G.gr, G.dof, sol.u);
+    for (int a : {0, 3}) {
+      if ((a == 0 && !di) || (a == 3 && !dj)) continue;
+      sol.reaction_x_N_m += fn * G.gn[a] + fs * G.gs[a] + fr * G.gr[a];
+      sol.reaction_y_N_m += fn * G.gn[a + 1] + fs * G.gs[a + 1] + fr * G.gr[a + 1];
+    }
+  }
 }
 
 }  // namespace
@@ -50,21 +71,14 @@ LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoad
   std::vector<Eigen::Triplet<double, std::ptrdiff_t>> trip;
   trip.reserve(b.size() * 3 * 36);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nfree);
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.broken[k]) continue;
-    const BondGradients G = bond_gradients(p, b, k);
-    for (int a = 0; a < 6; ++a) {
-      const int ra = index[G.dof[a]];
-      if (ra < 0) continue;
-      for (int c = 0; c < 6; ++c) {
-        const double v = b.kn[k] * G.gn[a] * G.gn[c] + b.ks[k] * G.gs[a] * G.gs[c] + b.kr[k] * G.gr[a] * G.gr[c];
-        if (v == 0.0) continue;
-        const int rc = index[G.dof[c]];
-        if (rc >= 0) trip.emplace_back(ra, rc, v);
-        else rhs[ra] -= v * sol.u[G.dof[c]];
-      }
-    }
-  }
+  // Rows of free dofs only; a column of a Dirichlet dof moves to the right-hand side.
+  for_each_stiffness_entry(p, b, [&](int da, int dc, double v) {
+    const int ra = index[da];
+    if (ra < 0 || v == 0.0) return;
+    const int rc = index[dc];
+    if (rc >= 0) trip.emplace_back(ra, rc, v);
+    else rhs[ra] -= v * sol.u[dc];
+  });
   if (nfree > 0) {
     // 64-bit indices: besides lifting the size limit, this keeps Eigen's AMD ordering
     // instance distinct from the 32-bit one inside the static Ceres archive, which is
@@ -81,22 +95,7 @@ LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoad
     for (int d = 0; d < ndof; ++d)
       if (index[d] >= 0) sol.u[d] = uf[index[d]];
   }
-  // Reaction: the force the loading applies to the driven particles, (K u) on their dofs.
-  std::vector<char> is_driven(std::size_t(n), 0);
-  for (int k : load.driven) is_driven[k] = 1;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.broken[k]) continue;
-    const bool di = is_driven[b.i[k]], dj = is_driven[b.j[k]];
-    if (!di && !dj) continue;
-    const BondGradients G = bond_gradients(p, b, k);
-    const double fn = b.kn[k] * dot6(G.gn, G.dof, sol.u), fs = b.ks[k] * dot6(G.gs, G.dof, sol.u),
-                 fr = b.kr[k] * dot6(G.gr, G.dof, sol.u);
-    for (int a : {0, 3}) {
-      if ((a == 0 && !di) || (a == 3 && !dj)) continue;
-      sol.reaction_x_N_m += fn * G.gn[a] + fs * G.gs[a] + fr * G.gr[a];
-      sol.reaction_y_N_m += fn * G.gn[a + 1] + fs * G.gs[a + 1] + fr * G.gr[a + 1];
-    }
-  }
+  add_reaction(p, b, load, sol);
   sol.ok = true;
   return sol;
 }

@@ -1,0 +1,40 @@
+#include "dem/linear_stiffness.h"
+
+#include <cmath>
+#include <vector>
+
+#include "dem/bond_kernel.h"
+
+namespace granlab::dem {
+
+BondBlock linear_bond_block(const Particles& p, const Bonds& b, std::size_t k) {
+  const BondGradients g = bond_gradients(p, b, k);
+  BondBlock B;
+  for (int a = 0; a < 6; ++a) {
+    B.dof[a] = g.dof[a];
+    for (int c = 0; c < 6; ++c)
+      B.K[a][c] = b.kn[k] * g.gn[a] * g.gn[c] + b.ks[k] * g.gs[a] * g.gs[c] + b.kr[k] * g.gr[a] * g.gr[c];
+  }
+  return B;
+}
+
+Eigen::SparseMatrix<double> scaled_bond_stiffness(const Particles& p, const Bonds& b) {
+  const int n = int(p.size());
+  // 1/sqrt(mass) of every dof; kinematic dofs are removed by a zero scale.
+  std::vector<double> s(3 * n);
+  for (int k = 0; k < n; ++k) {
+    s[3 * k] = s[3 * k + 1] = std::sqrt(p.inv_m[k]);
+    s[3 * k + 2] = std::sqrt(p.inv_I[k]);
+  }
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(b.size() * 3 * 36);
+  for_each_stiffness_entry(p, b, [&](int r, int c, double v) {
+    const double sv = v * s[r] * s[c];
+    if (sv != 0.0) trip.emplace_back(r, c, sv);
+  });
+  Eigen::SparseMatrix<double> A(3 * n, 3 * n);
+  A.setFromTriplets(trip.begin(), trip.end());
+  return A;
+}
+
+}  // namespace granlab::dem
