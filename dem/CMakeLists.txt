@@ -6,6 +6,7 @@ add_library(granlab_dem
   linear_stiffness.cc
   stable_step.cc
   world.cc
+  energy_ledger.cc
   simulation.cc
   scene.cc
   deposit.cc

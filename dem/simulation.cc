@@ -1,14 +1,13 @@
 #include "dem/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "dem/bond_kernel.h"
-#include "core/errors.h"
-
 #include "core/threads.h"
+#include "dem/bond_kernel.h"
 
 namespace granlab::dem {
 
@@ -45,41 +44,36 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
   return plan;
 }
 
-double Ledger::balance_error(std::size_t k) const {
-  // The shadow energy closes the balance exactly for a linear network: over one Verlet
-  // step, T + U changes by the trapezoid work of the non-conservative forces plus
-  // dt^2/8 sum(|F_{n+1}|^2 - |F_n|^2)/m, which the shadow term cancels.
-  return (shadow[k] - shadow[0]) - (drive_work[k] - damping[k] - contact_loss[k] - released[k]);
-}
-
-double kinetic_energy(const Particles& p) {
-  double e = 0.0;
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (p.inv_m[k] > 0) e += 0.5 * (p.m[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) + p.I[k] * p.w[k] * p.w[k]);
-  return e;
-}
-
 namespace {
 
-// Mutable state of the step loop shared by the force stages.
+struct Loop;
+using Stage = void (*)(Loop&);
+
+// Mutable state of the step loop shared by the force stages, the integrator and the probes.
 struct Loop {
+  Loop(World& world, const RunOptions& options, const StableStep& stable_step, RunResult& result)
+      : w(world), o(options), stable(stable_step), res(result) {}
   World& w;
   const RunOptions& o;
+  const StableStep& stable;
+  RunResult& res;
+  std::vector<Stage> stages;                  // the force stages of this run, in order
   ContactState contacts;
-  double u_bond = 0;
   BondSchedule schedule;
-  double gravity_pe = 0;
+  EnergyTerms energy;
+  double energy_scale0 = 0;
   std::vector<std::int32_t> free, kinematic;  // particle lists
+  std::vector<int> kin_drive;                 // drive of each kinematic particle
   std::vector<double> kin_vx, kin_vy;         // velocity of each kinematic particle now
   std::vector<double> kin_fx, kin_fy;         // internal force on kinematic particles, previous step
-  std::vector<int> kin_drive;
   std::vector<double> damp_fx, damp_fy, damp_t;  // damping force of the last evaluation
-  double drive_work = 0, damping_loss = 0, released = 0;
   std::size_t broken = 0;
-  bool forces_cleared = false;  // the fused kick-drift already zeroed the force arrays
+  std::size_t progress_every = 0;             // 0: no progress lines
+  bool big = false;                           // per-particle loops over threads
+  bool forces_cleared = false;                // the fused kick-drift already zeroed the force arrays
 };
 
-using Stage = void (*)(Loop&);
+// ---- force stages ----
 
 void stage_clear(Loop& L) {
   if (L.forces_cleared) {
@@ -101,7 +95,7 @@ void stage_gravity(Loop& L) {
     p.fy[k] += p.m[k] * L.w.gy_m_s2;
     pe -= p.m[k] * (L.w.gx_m_s2 * p.x[k] + L.w.gy_m_s2 * p.y[k]);
   }
-  L.gravity_pe = pe;
+  L.energy.gravity = pe;
 }
 // Cundall's local damping: F_d = -alpha |F| sign(v) per component, v the half-step
 // velocity. It always opposes motion, so it only removes energy.
@@ -121,27 +115,17 @@ void stage_damping(Loop& L) {
   }
 }
 
-double shadow_correction(const Loop& L) {
-  // H_shadow = T + U - dt^2/8 sum(|F|^2/m + T^2/I) (physics.md section 5).
-  const Particles& p = L.w.p;
-  double s = 0.0;
-  for (int k : L.free) s += (p.fx[k] * p.fx[k] + p.fy[k] * p.fy[k]) * p.inv_m[k] + p.t[k] * p.t[k] * p.inv_I[k];
-  return -L.o.dt_s * L.o.dt_s / 8.0 * s;
+void forces(Loop& L) {
+  for (Stage s : L.stages) s(L);
 }
 
-}  // namespace
+// ---- setup ----
 
-RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
-  const auto t_start = std::chrono::steady_clock::now();
-  RunResult res;
-  res.plan = plan_run(w, o);
-  res.dt_s = o.dt_s;
-  Particles& p = w.p;
-  const std::size_t n = p.size();
-  const double dt = o.dt_s;
-
-  Loop L{w, o, {}, 0, {}, 0, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0, 0, 0, 0};
-  apply_kinematics(w);
+// Splits the particles into free and kinematic ones (with their drives) and sizes the
+// per-particle arrays of the loop.
+void split_particles(Loop& L) {
+  const World& w = L.w;
+  const std::size_t n = w.p.size();
   std::vector<int> drive_of(n, -1);
   for (std::size_t d = 0; d < w.drives.size(); ++d)
     for (int k : w.groups.at(w.drives[d].group).members) drive_of[k] = int(d);
@@ -160,82 +144,80 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   L.damp_fx.assign(n, 0.0);
   L.damp_fy.assign(n, 0.0);
   L.damp_t.assign(n, 0.0);
-  if (res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
-  if (res.plan.bonds) L.schedule = colour_bonds(w.bonds, n);
+}
 
-  // The plan: the force stages of this run, in order. Nothing else runs per step.
-  std::vector<Stage> stages{stage_clear};
-  if (res.plan.bonds) stages.push_back(stage_bonds);
-  if (res.plan.contacts) stages.push_back(stage_contacts);
-  if (res.plan.gravity) stages.push_back(stage_gravity);
-  if (res.plan.damping) stages.push_back(stage_damping);
-  auto forces = [&] {
-    for (Stage s : stages) s(L);
-  };
+// The plan: the force stages of this run, in order. Nothing else runs per evaluation.
+void choose_stages(Loop& L, const RunPlan& plan) {
+  L.stages = {stage_clear};
+  if (plan.bonds) L.stages.push_back(stage_bonds);
+  if (plan.contacts) L.stages.push_back(stage_contacts);
+  if (plan.gravity) L.stages.push_back(stage_gravity);
+  if (plan.damping) L.stages.push_back(stage_damping);
+}
 
-  auto set_kinematic_velocity = [&](double t) {
-    for (std::size_t a = 0; a < L.kinematic.size(); ++a) {
-      const Drive& d = w.drives[L.kin_drive[a]];
-      const bool on = t < d.until_s;
-      const int k = L.kinematic[a];
-      p.vx[k] = L.kin_vx[a] = on ? d.vx_m_s : 0.0;
-      p.vy[k] = L.kin_vy[a] = on ? d.vy_m_s : 0.0;
-      p.w[k] = 0.0;
-    }
-  };
-
-  const std::size_t nreg = o.region_probe.regions.size();
-  res.region_velocity.assign(nreg, {});
-  const std::size_t nsamples = o.steps / std::max<std::size_t>(1, o.sample_every) + 2;
-  res.time_s.reserve(nsamples);
-  for (auto& r : res.region_velocity) r.reserve(nsamples);
-  auto sample = [&](double t) {
-    if (res.plan.bonds) L.u_bond = bond_energy(p, w.bonds);
-    res.time_s.push_back(t);
-    for (std::size_t r = 0; r < nreg; ++r) {
-      const auto& members = o.region_probe.regions[r];
-      const auto& v = o.region_probe.component == 0 ? p.vx : p.vy;
-      double s = 0.0;
-      for (int k : members) s += v[k];
-      res.region_velocity[r].push_back(members.empty() ? 0.0 : s / double(members.size()));
-    }
-    if (res.plan.reaction_probe) {
-      double rx = 0, ry = 0;
-      for (int k : w.groups[o.reaction_group].members) {
-        rx -= p.fx[k];
-        ry -= p.fy[k];
-      }
-      res.reaction_x_N_m.push_back(rx);
-      res.reaction_y_N_m.push_back(ry);
-    }
-    Ledger& g = res.ledger;
-    g.kinetic.push_back(kinetic_energy(p));
-    g.bond.push_back(L.u_bond);
-    g.contact.push_back(L.contacts.energy);
-    g.gravity.push_back(L.gravity_pe);
-    g.drive_work.push_back(L.drive_work);
-    g.damping.push_back(L.damping_loss);
-    g.contact_loss.push_back(L.contacts.dissipated);
-    g.released.push_back(L.released);
-    g.shadow.push_back(g.kinetic.back() + L.u_bond + L.contacts.energy + L.gravity_pe + shadow_correction(L));
-  };
-
-  set_kinematic_velocity(0.0);
-  forces();
+void set_kinematic_velocity(Loop& L, double t) {
+  Particles& p = L.w.p;
   for (std::size_t a = 0; a < L.kinematic.size(); ++a) {
-    L.kin_fx[a] = p.fx[L.kinematic[a]];
-    L.kin_fy[a] = p.fy[L.kinematic[a]];
+    const Drive& d = L.w.drives[L.kin_drive[a]];
+    const bool on = t < d.until_s;
+    const int k = L.kinematic[a];
+    p.vx[k] = L.kin_vx[a] = on ? d.vx_m_s : 0.0;
+    p.vy[k] = L.kin_vy[a] = on ? d.vy_m_s : 0.0;
+    p.w[k] = 0.0;
   }
-  sample(0.0);
-  const double e_scale0 =
-      std::abs(res.ledger.kinetic[0]) + std::abs(L.u_bond) + L.contacts.energy + std::abs(L.gravity_pe);
-  const std::size_t progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
-  const auto t_loop = std::chrono::steady_clock::now();
+}
 
-  // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
-  const bool big = n > 50000;
-  const std::ptrdiff_t n_free = std::ptrdiff_t(L.free.size());
-  auto kick_range = [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+// ---- probes ----
+
+void sample(Loop& L, double t) {
+  const Particles& p = L.w.p;
+  RunResult& res = L.res;
+  if (res.plan.bonds) L.energy.bond = bond_energy(p, L.w.bonds);
+  res.time_s.push_back(t);
+  for (std::size_t r = 0; r < L.o.region_probe.regions.size(); ++r) {
+    const auto& members = L.o.region_probe.regions[r];
+    const auto& v = L.o.region_probe.component == 0 ? p.vx : p.vy;
+    double s = 0.0;
+    for (int k : members) s += v[k];
+    res.region_velocity[r].push_back(members.empty() ? 0.0 : s / double(members.size()));
+  }
+  if (res.plan.reaction_probe) {
+    double rx = 0, ry = 0;
+    for (int k : L.w.groups[L.o.reaction_group].members) {
+      rx -= p.fx[k];
+      ry -= p.fy[k];
+    }
+    res.reaction_x_N_m.push_back(rx);
+    res.reaction_y_N_m.push_back(ry);
+  }
+  record_energy(res.ledger, p, L.free, L.o.dt_s, L.energy, L.contacts);
+}
+
+void reserve_samples(Loop& L) {
+  const std::size_t nsamples = L.o.steps / std::max<std::size_t>(1, L.o.sample_every) + 2;
+  L.res.region_velocity.assign(L.o.region_probe.regions.size(), {});
+  L.res.time_s.reserve(nsamples);
+  for (auto& r : L.res.region_velocity) r.reserve(nsamples);
+}
+
+// ---- the integrator's passes ----
+
+// range(lo, hi) over [0, count): one call, or one contiguous chunk per thread. Each pass is
+// elementwise, so the chunking cannot change a result.
+template <class Range>
+void over(const Loop& L, std::ptrdiff_t count, Range&& range) {
+  if (!L.big) return range(std::ptrdiff_t(0), count);
+#pragma omp parallel
+  {
+    const std::ptrdiff_t nt = threads::team_size(), id = threads::thread_id(), chunk = (count + nt - 1) / nt;
+    range(std::min(count, id * chunk), std::min(count, (id + 1) * chunk));
+  }
+}
+
+void kick(Loop& L) {
+  Particles& p = L.w.p;
+  const double dt = L.o.dt_s;
+  over(L, std::ptrdiff_t(L.free.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
     const int* fr = L.free.data();
     for (std::ptrdiff_t a = lo; a < hi; ++a) {
       const int k = fr[a];
@@ -243,30 +225,29 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
       p.vy[k] += 0.5 * dt * p.fy[k] * p.inv_m[k];
       p.w[k] += 0.5 * dt * p.t[k] * p.inv_I[k];
     }
-  };
-  // range(lo, hi) over [0, count): one call, or one contiguous chunk per thread.
-  auto over = [&](std::ptrdiff_t count, auto&& range) {
-    if (!big) return range(std::ptrdiff_t(0), count);
-#pragma omp parallel
-    {
-      const std::ptrdiff_t nt = threads::team_size(), id = threads::thread_id(), chunk = (count + nt - 1) / nt;
-      range(std::min(count, id * chunk), std::min(count, (id + 1) * chunk));
-    }
-  };
-  auto kick = [&] { over(n_free, kick_range); };
-  auto drift_range = [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  });
+}
+
+void drift(Loop& L) {
+  Particles& p = L.w.p;
+  const double dt = L.o.dt_s;
+  over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
     for (std::ptrdiff_t k = lo; k < hi; ++k) {
       p.x[k] += dt * p.vx[k];
       p.y[k] += dt * p.vy[k];
       p.phi[k] += dt * p.w[k];
     }
-  };
-  auto drift = [&] { over(std::ptrdiff_t(n), drift_range); };
-  // Without kinematic boundaries every particle is free, and the first kick, the drift and
-  // the clearing of the forces are one pass over the particles (F_n is not needed after
-  // the kick: the ledger sampled it already).
-  const bool fused = !res.plan.kinematics && L.free.size() == n;
-  auto kick_drift_clear_range = [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  });
+}
+
+// Without kinematic boundaries or damping every particle is free, and the first kick, the
+// drift and the clearing of the forces are one pass over the particles (F_n is not needed
+// after the kick: the ledger sampled it already).
+void kick_drift_clear(Loop& L) {
+  Particles& p = L.w.p;
+  const double dt = L.o.dt_s;
+  L.forces_cleared = true;
+  over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
     double* __restrict x = p.x.data();
     double* __restrict y = p.y.data();
     double* __restrict phi = p.phi.data();
@@ -287,79 +268,120 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
       y[k] += dt * vy[k];
       phi[k] += dt * w[k];
     }
-  };
-  auto kick_drift_clear = [&] {
-    L.forces_cleared = true;
-    over(std::ptrdiff_t(n), kick_drift_clear_range);
-  };
-  for (std::size_t step = 1; step <= o.steps; ++step) {
-    const double t_half = (double(step) - 0.5) * dt;
-    if (fused && !res.plan.damping) {
-      kick_drift_clear();
+  });
+}
+
+// ---- the step loop ----
+
+// Crack growth and breakage after the forces of a step. Returns true when the run stops
+// on this break (the final sample is taken).
+bool evolve(Loop& L, std::size_t step) {
+  World& w = L.w;
+  const double t = double(step) * L.o.dt_s;
+  double released = 0.0;
+  const std::size_t nb = L.o.evolution.update(w, t, released);
+  L.energy.released += released;
+  if (released != 0.0 || nb) {
+    // Stiffnesses changed: the stored energy must follow them.
+    L.energy.bond = bond_energy(w.p, w.bonds);
+    if (L.res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
+  }
+  L.broken += nb;
+  if (!(nb && L.o.evolution.stop_on_break)) return false;
+  L.res.stopped_on_break = true;
+  L.res.steps_done = step;
+  sample(L, t);
+  return true;
+}
+
+// The samples, the energy check and the progress line at the end of a step.
+void end_of_step(Loop& L, std::size_t step) {
+  const double t = double(step) * L.o.dt_s;
+  const bool sampled = step % L.o.sample_every == 0;
+  if (sampled) sample(L, t);
+  if (step % L.o.energy_check_every == 0 || sampled) {
+    const double ke = kinetic_energy(L.w.p);
+    if (L.res.plan.bonds && !sampled) L.energy.bond = bond_energy(L.w.p, L.w.bonds);
+    check_energy_bounded(ke, L.energy, L.contacts, L.energy_scale0, step, L.o.dt_s, L.stable);
+  }
+  if (L.progress_every && step % L.progress_every == 0)
+    std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
+  L.res.steps_done = step;
+}
+
+// One instantiation per plan: Fused is the one-pass first half step (every particle free,
+// no damping), Kinematics sets the drives' velocities, Damping accounts its work, Evolution
+// grows cracks. The plan is chosen once (step_loop_for); the loop itself never asks.
+template <bool Fused, bool Kinematics, bool Damping, bool Evolution>
+void step_loop(Loop& L) {
+  const double dt = L.o.dt_s;
+  for (std::size_t step = 1; step <= L.o.steps; ++step) {
+    if constexpr (Fused) {
+      kick_drift_clear(L);
     } else {
       // Kick (free), set (kinematic), drift (all).
-      kick();
-      if (res.plan.kinematics) set_kinematic_velocity(t_half);
-      // Damping work over the step, trapezoid in the force: -(F_d,n + F_d,n+1)/2 . dx.
-      if (res.plan.damping)
-        for (int k : L.free)
-          L.damping_loss -= 0.5 * dt * (L.damp_fx[k] * p.vx[k] + L.damp_fy[k] * p.vy[k] + L.damp_t[k] * p.w[k]);
-      drift();
+      kick(L);
+      if constexpr (Kinematics) set_kinematic_velocity(L, (double(step) - 0.5) * dt);
+      if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
+      drift(L);
     }
-    forces();
-    if (res.plan.damping)
-      for (int k : L.free)
-        L.damping_loss -= 0.5 * dt * (L.damp_fx[k] * p.vx[k] + L.damp_fy[k] * p.vy[k] + L.damp_t[k] * p.w[k]);
-    // Work of the drives: the driver applies -F_internal; trapezoid over the drift.
-    for (std::size_t a = 0; a < L.kinematic.size(); ++a) {
-      const int k = L.kinematic[a];
-      L.drive_work -= 0.5 * dt * ((L.kin_fx[a] + p.fx[k]) * L.kin_vx[a] + (L.kin_fy[a] + p.fy[k]) * L.kin_vy[a]);
-      L.kin_fx[a] = p.fx[k];
-      L.kin_fy[a] = p.fy[k];
-    }
-    kick();
-    if (res.plan.kinematics) set_kinematic_velocity(double(step) * dt);
-    if (res.plan.evolution) {
-      double released = 0.0;
-      const std::size_t nb = o.evolution.update(w, double(step) * dt, released);
-      L.released += released;
-      if (released != 0.0 || nb) {
-        // Stiffnesses changed: the stored energy must follow them.
-        L.u_bond = bond_energy(p, w.bonds);
-        if (res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
-      }
-      L.broken += nb;
-      if (nb && o.evolution.stop_on_break) {
-        res.stopped_on_break = true;
-        res.steps_done = step;
-        sample(double(step) * dt);
-        break;
-      }
-    }
-    const bool sampled = step % o.sample_every == 0;
-    if (sampled) sample(double(step) * dt);
-    if (step % o.energy_check_every == 0 || sampled) {
-      const double ke = kinetic_energy(p);
-      if (res.plan.bonds && !sampled) L.u_bond = bond_energy(p, w.bonds);
-      const double e = ke + L.u_bond + L.contacts.energy;
-      const double scale = 1e3 * (e_scale0 + std::abs(L.drive_work) + std::abs(L.gravity_pe) + L.damping_loss +
-                                  L.contacts.dissipated + L.released) + 1e-300;
-      if (!std::isfinite(e) || e > scale) {
-        std::ostringstream msg;
-        msg << "at step " << step << " (t = " << double(step) * dt << " s) the "
-            << (std::isfinite(e) ? "energy ran away (" + std::to_string(e) + " J/m against a scale of " +
-                                       std::to_string(scale / 1e3) + ")"
-                                 : std::string("state became non-finite"))
-            << "; likely cause: the step dt = " << dt << " s is " << dt / stable.dt_stable_s
-            << " of the stable step " << stable.dt_stable_s << " s (" << stable.method
-            << "); use a fraction below 1";
-        throw UnstableError(msg.str());
-      }
-    }
-    if (progress_every && step % progress_every == 0)
-      std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, o.steps, 100.0 * double(step) / double(o.steps));
-    res.steps_done = step;
+    forces(L);
+    if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
+    if constexpr (Kinematics)
+      add_drive_work(L.energy.drive_work, L.w.p, L.kinematic, L.kin_vx, L.kin_vy, L.kin_fx, L.kin_fy, dt);
+    kick(L);
+    if constexpr (Kinematics) set_kinematic_velocity(L, double(step) * dt);
+    if constexpr (Evolution)
+      if (evolve(L, step)) break;
+    end_of_step(L, step);
   }
+}
+
+using StepLoop = void (*)(Loop&);
+
+template <bool Fused, bool Kinematics, bool Damping>
+StepLoop with_evolution(bool evolution) {
+  return evolution ? step_loop<Fused, Kinematics, Damping, true> : step_loop<Fused, Kinematics, Damping, false>;
+}
+
+StepLoop step_loop_for(const RunPlan& plan, bool all_free) {
+  if (!plan.kinematics && all_free && !plan.damping) return with_evolution<true, false, false>(plan.evolution);
+  if (plan.kinematics)
+    return plan.damping ? with_evolution<false, true, true>(plan.evolution)
+                        : with_evolution<false, true, false>(plan.evolution);
+  return plan.damping ? with_evolution<false, false, true>(plan.evolution)
+                      : with_evolution<false, false, false>(plan.evolution);
+}
+
+}  // namespace
+
+RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
+  const auto t_start = std::chrono::steady_clock::now();
+  RunResult res;
+  res.plan = plan_run(w, o);
+  res.dt_s = o.dt_s;
+  Loop L(w, o, stable, res);
+  apply_kinematics(w);
+  split_particles(L);
+  if (res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
+  if (res.plan.bonds) L.schedule = colour_bonds(w.bonds, w.p.size());
+  choose_stages(L, res.plan);
+  reserve_samples(L);
+
+  set_kinematic_velocity(L, 0.0);
+  forces(L);
+  for (std::size_t a = 0; a < L.kinematic.size(); ++a) {
+    L.kin_fx[a] = w.p.fx[L.kinematic[a]];
+    L.kin_fy[a] = w.p.fy[L.kinematic[a]];
+  }
+  sample(L, 0.0);
+  L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
+  L.progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
+  // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
+  L.big = w.p.size() > 50000;
+  const auto t_loop = std::chrono::steady_clock::now();
+  step_loop_for(res.plan, L.free.size() == w.p.size())(L);
+
   res.bonds_broken = L.broken;
   res.contact_builds = L.contacts.builds;
   const auto t_end = std::chrono::steady_clock::now();

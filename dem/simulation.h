@@ -1,7 +1,7 @@
 // One run of a world: velocity Verlet over a plan of force stages decided once from the
-// scene, with probes and an energy ledger.
+// scene, with probes and an energy ledger (dem/energy_ledger.h).
 //
-// Velocity Verlet (kick-drift-kick), for the free particles:
+// Velocity Verlet (kick-drift-kick), for the free particles (docs/physics.md section 5):
 //     v_{n+1/2} = v_n + dt/2 F_n / m,   x_{n+1} = x_n + dt v_{n+1/2},
 //     v_{n+1}   = v_{n+1/2} + dt/2 F_{n+1} / m          (and the same for phi, w, T, I)
 // Kinematic particles (driven or fixed) take their velocity from their drive.
@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/energy_ledger.h"
 #include "dem/stable_step.h"
 #include "dem/world.h"
 
@@ -31,7 +32,7 @@ struct BondEvolution {
 };
 
 struct RunOptions {
-  double dt_s = 0;            // the step; see RunPlan::dt_fraction for how it was chosen
+  double dt_s = 0;            // the step, a fraction of the stable step
   std::size_t steps = 0;
   std::size_t sample_every = 1;
   RegionProbe region_probe;   // empty: off
@@ -49,17 +50,6 @@ struct RunPlan {
   std::string describe() const;
 };
 RunPlan plan_run(const World& w, const RunOptions& o);
-
-// The energy ledger, sampled with the probes. With E = kinetic + bond + contact + gravity
-// (potential, -m g . x) and its shadow H = E - dt^2/8 sum(|F|^2/m + T^2/I) over the free
-// particles, the balance is H(t) - H(0) = drive_work - damping - contact_loss - released,
-// where released is the strain energy lost to crack growth and breaks. The plain E obeys it
-// up to Verlet's bounded O(dt^2) swing.
-struct Ledger {
-  std::vector<double> kinetic, bond, contact, gravity, drive_work, damping, contact_loss,
-      released, shadow;
-  double balance_error(std::size_t k) const;  // (E_k - E_0) - (inputs - losses)
-};
 
 struct RunResult {
   RunPlan plan;
@@ -79,8 +69,5 @@ struct RunResult {
 // Runs the world forward; throws UnstableError when the run blows up. `stable` is only used
 // to word that message.
 RunResult run(World& w, const RunOptions& o, const StableStep& stable);
-
-// Total kinetic energy of the free particles (translation and rotation).
-double kinetic_energy(const Particles& p);
 
 }  // namespace granlab::dem

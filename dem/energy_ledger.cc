@@ -1,0 +1,81 @@
+#include "dem/energy_ledger.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "core/errors.h"
+
+namespace granlab::dem {
+
+double Ledger::balance_error(std::size_t k) const {
+  // The shadow energy closes the balance exactly for a linear network: over one Verlet
+  // step, T + U changes by the trapezoid work of the non-conservative forces plus
+  // dt^2/8 sum(|F_{n+1}|^2 - |F_n|^2)/m, which the shadow term cancels.
+  return (shadow[k] - shadow[0]) - (drive_work[k] - damping[k] - contact_loss[k] - released[k]);
+}
+
+double kinetic_energy(const Particles& p) {
+  double e = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (p.inv_m[k] > 0) e += 0.5 * (p.m[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) + p.I[k] * p.w[k] * p.w[k]);
+  return e;
+}
+
+double shadow_correction(const Particles& p, const std::vector<std::int32_t>& free, double dt) {
+  double s = 0.0;
+  for (int k : free) s += (p.fx[k] * p.fx[k] + p.fy[k] * p.fy[k]) * p.inv_m[k] + p.t[k] * p.t[k] * p.inv_I[k];
+  return -dt * dt / 8.0 * s;
+}
+
+void record_energy(Ledger& g, const Particles& p, const std::vector<std::int32_t>& free, double dt,
+                   const EnergyTerms& e, const ContactState& cs) {
+  g.kinetic.push_back(kinetic_energy(p));
+  g.bond.push_back(e.bond);
+  g.contact.push_back(cs.energy);
+  g.gravity.push_back(e.gravity);
+  g.drive_work.push_back(e.drive_work);
+  g.damping.push_back(e.damping);
+  g.contact_loss.push_back(cs.dissipated);
+  g.released.push_back(e.released);
+  g.shadow.push_back(g.kinetic.back() + e.bond + cs.energy + e.gravity + shadow_correction(p, free, dt));
+}
+
+void add_damping_work(double& damping, const Particles& p, const std::vector<std::int32_t>& free,
+                      const std::vector<double>& damp_fx, const std::vector<double>& damp_fy,
+                      const std::vector<double>& damp_t, double dt) {
+  for (int k : free) damping -= 0.5 * dt * (damp_fx[k] * p.vx[k] + damp_fy[k] * p.vy[k] + damp_t[k] * p.w[k]);
+}
+
+void add_drive_work(double& drive_work, const Particles& p, const std::vector<std::int32_t>& kinematic,
+                    const std::vector<double>& kin_vx, const std::vector<double>& kin_vy,
+                    std::vector<double>& kin_fx, std::vector<double>& kin_fy, double dt) {
+  for (std::size_t a = 0; a < kinematic.size(); ++a) {
+    const int k = kinematic[a];
+    drive_work -= 0.5 * dt * ((kin_fx[a] + p.fx[k]) * kin_vx[a] + (kin_fy[a] + p.fy[k]) * kin_vy[a]);
+    kin_fx[a] = p.fx[k];
+    kin_fy[a] = p.fy[k];
+  }
+}
+
+double initial_energy_scale(const Ledger& g, const EnergyTerms& e, const ContactState& cs) {
+  return std::abs(g.kinetic[0]) + std::abs(e.bond) + cs.energy + std::abs(e.gravity);
+}
+
+void check_energy_bounded(double kinetic, const EnergyTerms& t, const ContactState& cs, double scale0,
+                          std::size_t step, double dt, const StableStep& stable) {
+  const double e = kinetic + t.bond + cs.energy;
+  const double scale =
+      1e3 * (scale0 + std::abs(t.drive_work) + std::abs(t.gravity) + t.damping + cs.dissipated + t.released) + 1e-300;
+  if (std::isfinite(e) && !(e > scale)) return;
+  std::ostringstream msg;
+  msg << "at step " << step << " (t = " << double(step) * dt << " s) the "
+      << (std::isfinite(e) ? "energy ran away (" + std::to_string(e) + " J/m against a scale of " +
+                                 std::to_string(scale / 1e3) + ")"
+                           : std::string("state became non-finite"))
+      << "; likely cause: the step dt = " << dt << " s is " << dt / stable.dt_stable_s << " of the stable step "
+      << stable.dt_stable_s << " s (" << stable.method << "); use a fraction below 1";
+  throw UnstableError(msg.str());
+}
+
+}  // namespace granlab::dem
