@@ -1,12 +1,14 @@
 // granlab run SCENE [--set key=value]... [--out FILE.h5] [--json] [--plan]
-// Steps: load the scene, build the world, find the stable step, plan, run, write.
+// Steps: load the scene, prepare the run (world, stable step, options), plan, run, write.
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "dem/crack_growth.h"
 #include "dem/hdf5_io.h"
-#include "dem/scene.h"
+#include "dem/run_options.h"
+#include "dem/scene_file.h"
 #include "dem/simulation.h"
 
 namespace granlab::app {
@@ -50,9 +52,10 @@ nlohmann::json summary(const dem::Scene& sc, const dem::World& w, const dem::Sta
 
 void run_scene(const RunArgs& a) {
   const dem::Scene sc = dem::load_scene(a.scene, a.sets);
-  dem::World w = dem::build_world(sc);
-  const dem::StableStep st = dem::stable_step(w.p, w.bonds, w.contacts ? &w.contact : nullptr);
-  dem::RunOptions o = dem::build_run_options(sc, w, st);
+  dem::PreparedRun prepared = dem::prepare_run(sc);
+  dem::World& w = prepared.world;
+  const dem::StableStep& st = prepared.stable;
+  dem::RunOptions& o = prepared.options;
   dem::CrackLog breaks;  // kept for the HDF5 output when the scene grows cracks
   if (sc.crack_growth) o.evolution = dem::make_crack_growth(dem::CrackLaw{}, &breaks, false);
   o.progress = !a.json && o.steps >= 100000;

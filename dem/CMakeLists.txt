@@ -1,25 +1,41 @@
 add_library(granlab_dem
+  # the sample's state and the bond and contact laws
   state.cc
   bond_stiffness.cc
   bond_kernel.cc
   contact.cc
+  world.cc
+  # the linearised network, the stable step and the static path
   linear_stiffness.cc
   stable_step.cc
-  world.cc
+  static_network.cc
+  crack_growth.cc
+  # a run: the step loop and its energy ledger
   energy_ledger.cc
   simulation.cc
-  scene.cc
+  # the scene path: parsing, sample, world, probes, prepared run
+  scene_file.cc
+  sample.cc
   deposit.cc
+  deposit_cache.cc
+  reorder.cc
+  build_world.cc
+  probes.cc
+  run_options.cc
   porosity.cc
   hdf5_io.cc
+  # the laboratories
   wave_lab.cc
-  crack_growth.cc
-  static_network.cc
   griffith.cc
-  uniaxial.cc
-  reorder.cc)
+  uniaxial.cc)
 target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen GSL::gsl PRIVATE hdf5::hdf5)
+# Public: the headers include analysis/ and Eigen, and the functions throw core/'s error
+# kinds (InputError, UnstableError) to their callers. Private: GSL (the strip integrals,
+# the porosity window), HDF5 (outputs and the sample cache) and OpenMP (the kernels' pragmas).
+target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen PRIVATE GSL::gsl hdf5::hdf5)
+if(GRANLAB_OPENMP)
+  target_link_libraries(granlab_dem PRIVATE OpenMP::OpenMP_CXX)
+endif()
 # The kernels never read errno: without this a square root keeps a library-call fallback
 # whose register saves and restores cost as much as the bond law itself.
 target_compile_options(granlab_dem PRIVATE -fno-math-errno)

@@ -4,9 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "dem/contact.h"
 #include "core/errors.h"
-#include "dem/scene.h"
+#include "dem/contact.h"
 
 namespace granlab::dem {
 

@@ -4,11 +4,10 @@
 // `inflate` (less the small contact overlap, which is checked), and the bonding threshold
 // then decides which of those pairs are bonded.
 #pragma once
+#include "dem/sample_spec.h"
 #include "dem/world.h"
 
 namespace granlab::dem {
-
-struct DepositSpec;
 
 struct DepositReport {
   double height_m = 0;       // top of the highest disk

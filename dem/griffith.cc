@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "core/errors.h"
-#include "dem/scene.h"
-#include "dem/stable_step.h"
+#include "dem/run_options.h"
+#include "dem/sample.h"
 
 namespace granlab::dem {
 
@@ -120,15 +120,13 @@ DynamicResult dynamic_strength(const GriffithSpec& s, CrackSet set, int n, const
   World w = build_tensile_sample(s, opt.pull_m_s);
   sever(w, crack_bonds(w, s, set, n));
   w.local_damping = opt.damping;
-  const StableStep stable = stable_step(w.p, w.bonds);
+  PreparedRun pr = prepare_run(std::move(w), opt.dt_fraction, opt.duration_s);
   DynamicResult res;
-  RunOptions o;
-  o.dt_s = opt.dt_fraction * stable.dt_stable_s;
-  o.steps = std::size_t(std::ceil(opt.duration_s / o.dt_s));
+  RunOptions& o = pr.options;
   o.sample_every = std::max<std::size_t>(1, o.steps / 2000);
   o.reaction_group = 1;
   o.evolution = make_crack_growth(law, &res.log, opt.stop_on_break);
-  res.run = run(w, o, stable);
+  res.run = run(pr.world, o, pr.stable);
   if (!res.log.breaks.empty() && !res.run.reaction_y_N_m.empty()) {
     if (opt.stop_on_break) {
       res.strength_Pa = res.run.reaction_y_N_m.back() / width_m(s);

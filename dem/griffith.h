@@ -1,4 +1,4 @@
-// The Griffith laboratory (physics.md section 6.2; the paper's Figs. 5-7): a regular square
+// The Griffith laboratory (docs/physics.md section 6.2; the paper's Figs. 5-7): a regular square
 // array of equal disks, bottom row fixed, top row pulled up, with an initial crack of N
 // severed bonds centred in the width; the strength is the stress (reaction on the top row
 // over the width, per unit thickness) when the first new bond breaks.
@@ -25,6 +25,7 @@
 
 #include "dem/crack_growth.h"
 #include "dem/simulation.h"
+#include "dem/stable_step.h"
 #include "dem/static_network.h"
 #include "dem/world.h"
 
@@ -78,7 +79,7 @@ StrengthResult static_strength(const GriffithSpec& s, CrackSet set, int n_bonds,
 struct DynamicOptions {
   double pull_m_s = 1e-5;     // top row velocity
   double damping = 0.7;       // local damping coefficient
-  double dt_fraction = 0.5;   // of the stable step
+  double dt_fraction = kDefaultDtFraction;  // of the stable step
   double duration_s = 0;      // run length
   bool stop_on_break = true;
 };

@@ -12,17 +12,11 @@
 #include <vector>
 
 #include "dem/energy_ledger.h"
+#include "dem/probes.h"
 #include "dem/stable_step.h"
 #include "dem/world.h"
 
 namespace granlab::dem {
-
-// Region-averaged velocity: the mean of one velocity component over a particle set.
-struct RegionProbe {
-  std::vector<std::vector<std::int32_t>> regions;
-  std::vector<double> region_height_m;  // centre of each region
-  int component = 1;                    // 0: vx, 1: vy
-};
 
 // Crack growth and breakage, run after the forces of each step when the scene asks for it.
 // Returns the bonds it broke in this step; released_J is the strain energy it released.
@@ -32,7 +26,7 @@ struct BondEvolution {
 };
 
 struct RunOptions {
-  double dt_s = 0;            // the step, a fraction of the stable step
+  double dt_s = 0;            // the step, a fraction of the stable step (dem/run_options.h)
   std::size_t steps = 0;
   std::size_t sample_every = 1;
   RegionProbe region_probe;   // empty: off

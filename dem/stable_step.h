@@ -24,6 +24,11 @@ struct StableStep {
   std::string method;          // "dense eigensolver", "Lanczos + residual bound", "contact bound"
 };
 
+// The step a run takes unless it is told otherwise, as a fraction of dt_stable (velocity
+// Verlet is stable below 1): scenes (time.dt_fraction), the Griffith dynamic path and the
+// commands all start from it.
+inline constexpr double kDefaultDtFraction = 0.5;
+
 // Contacts, when present, bound the step too: a disk with up to six neighbours has
 // omega^2 <= 12 (k_n + 3 k_t) / m_min (Gershgorin over one disk's contact springs).
 StableStep stable_step(const Particles& p, const Bonds& b, const ContactParams* contacts = nullptr);

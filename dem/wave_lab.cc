@@ -5,34 +5,40 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/elastic.h"
 #include "core/errors.h"
+#include "dem/build_world.h"
+#include "dem/probes.h"
+#include "dem/run_options.h"
 #include "dem/porosity.h"
 #include "dem/uniaxial.h"
 
 namespace granlab::dem {
 
 ElasticFromSpeeds elastic_from_speeds(double c_l, double c_s) {
+  const elastic::IsotropicConstants k = elastic::isotropic_from_speeds(c_l, c_s);
   ElasticFromSpeeds e;
   e.c_l_m_s = c_l;
   e.c_s_m_s = c_s;
-  const double l2 = c_l * c_l, s2 = c_s * c_s;
-  e.nu = (l2 - 2.0 * s2) / (2.0 * (l2 - s2));
-  e.E_over_rho_m2_s2 = s2 * (2.0 + (l2 - 2.0 * s2) / (l2 - s2));
+  e.nu = k.nu;
+  e.E_over_rho_m2_s2 = k.E_over_rho_m2_s2;
   return e;
 }
 
 namespace {
 
-WaveTest run_one(const World& sample, const Scene& sc, int component, const StableStep& st, double base_y,
-                 double length, bool progress) {
-  World w = sample;
+// One test on a copy of the prepared sample: its drives turned to `component` (0: S,
+// sideways; 1: P, down), six regions probing that component.
+WaveTest run_one(const PreparedRun& prepared, int component, double base_y, double length, bool progress) {
+  World w = prepared.world;
+  const StableStep& st = prepared.stable;
   const Drive& d0 = w.drives.front();
   const double speed = std::hypot(d0.vx_m_s, d0.vy_m_s);
   for (Drive& d : w.drives) {
     d.vx_m_s = component == 0 ? speed : 0.0;
     d.vy_m_s = component == 0 ? 0.0 : -speed;
   }
-  RunOptions o = build_run_options(sc, w, st);
+  RunOptions o = prepared.options;
   o.region_probe = horizontal_regions(w, 6, component);
   o.progress = progress;
   WaveTest t;
@@ -99,14 +105,17 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
   return res;
 }
 
-WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress) {
+WaveLabResult run_wave_tests(World sample, const Scene& scene, bool progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scene sc = wave_scene(scene);
-  w.contacts = w.gravity = false;
-  w.local_damping = 0;
-  if (w.drives.empty()) throw InputError(sc.path + ": a wave test needs a [[drive]] on the base group (speed and until_s)");
+  sample.contacts = sample.gravity = false;
+  sample.local_damping = 0;
+  if (sample.drives.empty())
+    throw InputError(sc.path + ": a wave test needs a [[drive]] on the base group (speed and until_s)");
+  PreparedRun prepared = prepare_run(std::move(sample), sc);
+  const World& w = prepared.world;
+  const StableStep& st = prepared.stable;
   WaveLabResult res;
-  const StableStep st = stable_step(w.p, w.bonds);
   res.n_particles = w.p.size();
   res.n_bonds = w.bonds.count_intact();
   res.porosity = w.porosity;
@@ -129,9 +138,9 @@ WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress) {
   // horizontal_regions measures heights from the lowest particle centre; shift to base_y.
   const double shift = base_y - ground;
   if (progress) std::fprintf(stderr, "  P test\n");
-  res.p = run_one(w, sc, 1, st, shift, res.length_m, false);
+  res.p = run_one(prepared, 1, shift, res.length_m, false);
   if (progress) std::fprintf(stderr, "  S test\n");
-  res.s = run_one(w, sc, 0, st, shift, res.length_m, false);
+  res.s = run_one(prepared, 0, shift, res.length_m, false);
   res.dt_s = res.p.run.dt_s;
   res.steps = res.p.run.steps_done;
   res.physical = elastic_from_speeds(res.p.speeds.arrival_m_s, res.s.speeds.arrival_m_s);
@@ -139,7 +148,7 @@ WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress) {
   res.paper = elastic_from_speeds(res.p.speeds.paper_cycles_m_s, res.s.speeds.paper_cycles_m_s);
   res.E_Pa = res.physical.E_over_rho_m2_s2 * res.rho_bulk_kg_m3;
   res.regions = horizontal_regions(w, 6, 1);
-  res.world = std::move(w);
+  res.world = std::move(prepared.world);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -1,19 +1,19 @@
-// The wave-speed laboratory (physics.md section 6.1; the paper's Figs. 2-4 and Table 1).
+// The wave-speed laboratory (docs/physics.md section 6.1; the paper's Figs. 2-4 and Table 1).
 // P test: the driven group moves down for a short time, then stops; S test: the same,
 // sideways. Six horizontal regions record their mean vertical (P) or horizontal (S)
 // velocity; the shared estimators (analysis/) turn the records into speeds.
 //
 // Conventions: the physical speeds c_l, c_s are the arrival-time regressions (the speed at
 // which a pulse crosses the sample); the spectrum estimator 4L/T and the paper's cycle
-// count 2 L cycles / time are reported beside them. Macroscopic constants (paper Eqs. 2-3,
-// isotropic, read as plane strain):
+// count 2 L cycles / time are reported beside them. Macroscopic constants (paper Eqs. 2-3 in
+// core/elastic.h, isotropic, read as plane strain):
 //     nu    = (c_l^2 - 2 c_s^2) / (2 (c_l^2 - c_s^2)),   E / rho = 2 c_s^2 (1 + nu),
 // with rho_bulk = rho (1 - porosity_2d) and E = (E / rho) rho_bulk.
 #pragma once
 #include <string>
 
 #include "analysis/wave_estimators.h"
-#include "dem/scene.h"
+#include "dem/scene_file.h"
 #include "dem/simulation.h"
 
 namespace granlab::dem {

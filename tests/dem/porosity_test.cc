@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "dem/scene.h"
+#include "dem/scene_file.h"
 #include "dem/wave_lab.h"
 
 namespace granlab::dem {

@@ -11,7 +11,8 @@
 #include "core/errors.h"
 #include "core/data_dir.h"
 #include "dem/hdf5_io.h"
-#include "dem/scene.h"
+#include "dem/build_world.h"
+#include "dem/scene_file.h"
 
 using namespace granlab::dem;
 namespace fs = std::filesystem;

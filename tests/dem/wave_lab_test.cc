@@ -1,5 +1,6 @@
-// The wave laboratory (physics.md section 6.1): dimensional scaling, conservation of the
+// The wave laboratory (docs/physics.md section 6.1): dimensional scaling, conservation of the
 // ringing, reproducible samples, and the estimators on a lattice with known speeds.
+#include "dem/build_world.h"
 #include "dem/wave_lab.h"
 #include "core/data_dir.h"
 
