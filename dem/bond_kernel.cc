@@ -56,7 +56,7 @@ namespace {
 
 // Forces of the bonds order[lo..hi) (one colour: no two share a particle); a null order
 // means the bonds lo..hi themselves. With d = |x_j - x_i|, n = (x_j - x_i)/d, t = n rotated
-// by +90 degrees and r_s = r_i + r_j (physics.md section 3):
+// by +90 degrees and r_s = r_i + r_j (docs/physics.md section 3):
 //     u_n = d - d0,  u_s = r_s (theta - theta0) - (r_i phi_i + r_j phi_j),  dpsi = phi_j - phi_i,
 //     F_j = -k_n u_n n - k_s u_s (r_s / d) t = -F_i,
 //     T_i = k_s u_s r_i + k_r dpsi,  T_j = k_s u_s r_j - k_r dpsi.

@@ -1,4 +1,4 @@
-// The co-rotational, exactly conservative bond (physics.md section 3).
+// The co-rotational, exactly conservative bond (docs/physics.md section 3).
 //
 // For a bond (i, j): d = |x_j - x_i|, n = (x_j - x_i) / d, t = (-n_y, n_x), omega the
 // unwrapped bond-line angle. With Rs = R_i + R_j,

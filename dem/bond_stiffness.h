@@ -1,4 +1,4 @@
-// Bond stiffness from the strip model (physics.md section 2; the paper's Eq. 1).
+// Bond stiffness from the strip model (docs/physics.md section 2; the paper's Eq. 1).
 //
 // The bond fills the space between two disks for lateral offsets c <= |y| <= b from the
 // line of centres; each strip dy is an elastic column of length

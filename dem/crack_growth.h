@@ -1,7 +1,7 @@
-// Growth of the Griffith crack inside a bond (physics.md section 4).
+// Growth of the Griffith crack inside a bond (docs/physics.md section 4).
 //
 // The crack occupies |y| < c; its tips are the strips at y = +-c, of length L(c). With the
-// bond's deformation (u_n, u_s, dpsi) (physics.md section 3):
+// bond's deformation (u_n, u_s, dpsi) (docs/physics.md section 3):
 //     sigma_tip = E_b max(u_n - c dpsi, u_n + c dpsi) / L(c),   tau_tip = G_b u_s / L(c)
 //     K_I  = sigma_tip sqrt(pi c)   (only where sigma_tip > 0),   K_II = tau_tip sqrt(pi c)
 // The stress-intensity law grows the crack when K_I^2 + m_II K_II^2 >= K_Ic^2.

@@ -1,5 +1,5 @@
 // The state of a bonded-particle sample: particles and bonds as structures of arrays.
-// Everything is per unit thickness (physics.md section 1): masses in kg/m, stiffnesses in
+// Everything is per unit thickness (docs/physics.md section 1): masses in kg/m, stiffnesses in
 // N/m per m, moments of inertia in kg m.
 #pragma once
 #include <cstddef>
@@ -26,7 +26,7 @@ struct Particles {
 };
 
 // A bond's geometry is fixed when it is made (d0, theta0, half-width b); its crack
-// half-width c only grows, and the stiffnesses follow c (physics.md sections 2 and 4).
+// half-width c only grows, and the stiffnesses follow c (docs/physics.md sections 2 and 4).
 struct Bonds {
   std::vector<std::int32_t> i, j;
   std::vector<double> d0;        // centre distance at bonding (m)

@@ -1,5 +1,5 @@
-// Quasi-static uniaxial stiffness of a bonded sample between two grips (issue 6, the
-// experiment the wave-fitted law never saw).
+// Quasi-static uniaxial stiffness of a bonded sample between two grips (docs/physics.md
+// section 7: the static experiment the wave-fitted law never saw).
 //
 // The bottom group is held (u = 0, no rotation), the top group is displaced rigidly by
 // delta along y (x held, no rotation), everything else is free. Slow loading of a linear,

@@ -1,4 +1,4 @@
-// The strip model's stiffness integrals (physics.md section 2): the paper's closed forms
+// The strip model's stiffness integrals (docs/physics.md section 2): the paper's closed forms
 // against GSL adaptive quadrature, and the quadrature against an independent rule.
 #include "dem/bond_stiffness.h"
 
@@ -34,7 +34,7 @@ double cquad(const BondGeometry& g, int power) {
 
 TEST(BondStiffness, PaperValuesFromPhysicsNote) {
   // a = 1.0625, alpha = 0.5, beta = 0.0125, R = 1: K_n/E_b = 5.1634924981,
-  // K_r/(E_b R^2) = 0.3181683594 (physics.md section 2, 10 digits).
+  // K_r/(E_b R^2) = 0.3181683594 (docs/physics.md section 2, 10 digits).
   const double R = 1.0;
   const BondGeometry g{R, R, 2.0 * 1.0625 * R, 0.5 * R, 0.0125 * R};
   const StripIntegrals cf = strip_integrals_closed_form(g);
@@ -78,7 +78,7 @@ TEST(BondStiffness, UnequalRadiiTendToTheClosedForm) {
 }
 
 TEST(BondStiffness, TouchingPairIsBoundedByTheCrack) {
-  // As a -> 1 with a crack, K_n/E_b ~ 2/theta_c (physics.md section 2): strips near y = c
+  // As a -> 1 with a crack, K_n/E_b ~ 2/theta_c (docs/physics.md section 2): strips near y = c
   // have L ~ c^2/R, so the integral is dominated by 2 R / c.
   const double R = 1.0, beta = 0.001;
   const BondGeometry g{R, R, 2.0 * (1.0 + 1e-9) * R, 0.5 * R, beta * R};

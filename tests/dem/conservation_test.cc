@@ -1,5 +1,5 @@
 // Conservation laws of the undamped bonded network under velocity Verlet
-// (physics.md sections 3 and 5).
+// (docs/physics.md sections 3 and 5).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Contacts (physics.md section 5): the linear spring-dashpot's collision against its
+// Contacts (docs/physics.md section 5): the linear spring-dashpot's collision against its
 // analytic solution, and the Verlet skin's promise that a bonded sample at rest pays for no
 // search.
 //

@@ -1,4 +1,4 @@
-// The crack-growth law on one bond (physics.md section 4), against the analytic strip
+// The crack-growth law on one bond (docs/physics.md section 4), against the analytic strip
 // formulas: at fixed stretch u of a pure-tension bond, K_I(c) = E_b u sqrt(pi c) / L(c).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Numerical stability under stress (issue: speed, run time against error, stability):
+// Numerical stability under stress (run time against error, and where the run stays stable):
 // the step across the stable limit, extreme but legal inputs, property tests over random
 // lattices, and reproducibility across runs and thread counts.
 #include <omp.h>
@@ -84,7 +84,7 @@ TEST(ExtremeInputs, NearlyTouchingDisksGiveVeryStiffButFiniteBonds) {
   World w;
   build_lattice(w, {"square", 4, 4, 1e-9}, 1e-3, 2650);
   bond_pairs_within(w, 1.5e-9);
-  // Bounded by the crack: K_n / E_b ~ 2 / theta_c (physics.md section 2).
+  // Bounded by the crack: K_n / E_b ~ 2 / theta_c (docs/physics.md section 2).
   EXPECT_NEAR(w.bonds.kn[0] / w.material.E_Pa * std::asin(w.material.beta) / 2.0, 1.0, 0.05);
   randomise_velocities(w, 1e-3, 1.0, 1);
   run_at(w, 0.9, 20000);
