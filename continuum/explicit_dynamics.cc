@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/interrupt.h"
 
 namespace granlab::continuum {
 
@@ -162,6 +163,8 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
     if (scale > 0)
       h.max_ledger_error = std::max(h.max_ledger_error, std::abs(e.shadow_J - E_ref - e.boundary_work_J + e.damping_J) / scale);
     if (n % opt.sample_every == 0) sample();
+    if (interrupt::pending())  // SIGINT or SIGTERM: stop between steps (core/interrupt.h)
+      interrupt::raise_pending(("continuum step " + std::to_string(n) + " of " + std::to_string(opt.steps)).c_str());
   }
   h.steps = opt.steps;
   return h;

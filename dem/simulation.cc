@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/interrupt.h"
 #include "core/threads.h"
 #include "dem/bond_kernel.h"
 
@@ -307,6 +308,9 @@ void end_of_step(Loop& L, std::size_t step) {
   if (L.progress_every && step % L.progress_every == 0)
     std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
   L.res.steps_done = step;
+  // SIGINT or SIGTERM: stop here, between steps, so the outputs unwind cleanly (core/interrupt.h).
+  if (interrupt::pending())
+    interrupt::raise_pending(("step " + std::to_string(step) + " of " + std::to_string(L.o.steps)).c_str());
 }
 
 // One instantiation per plan: Fused is the one-pass first half step (every particle free,

@@ -1,5 +1,6 @@
 #include "dem/static_network.h"
 
+#include "core/interrupt.h"
 #include "dem/bond_kernel.h"
 #include "dem/linear_stiffness.h"
 
@@ -107,6 +108,8 @@ StaticResult run_static_events(World& w, const StaticLoading& load, const CrackL
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> lam(w.bonds.size());
   while (res.events.size() < opt.max_events) {
+    if (interrupt::pending())  // SIGINT or SIGTERM: stop between solves (core/interrupt.h)
+      interrupt::raise_pending(("static event " + std::to_string(res.events.size())).c_str());
     const LinearSolution sol = solve_linear(w.p, w.bonds, load);
     ++res.solves;
     if (!sol.ok) {
