@@ -44,6 +44,7 @@ add_subdirectory(plot)
 add_subdirectory(lab)
 add_subdirectory(calibrate)
 add_subdirectory(continuum)
+add_subdirectory(compare)
 add_subdirectory(apps)
 
 if(GRANLAB_BUILD_TESTS)

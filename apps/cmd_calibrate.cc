@@ -1,4 +1,4 @@
-// granlab calibrate: Ceres fits of DEM results into a law file (cli.md).
+// granlab calibrate: Ceres fits of DEM results into a law file (docs/cli.md).
 //
 //   granlab calibrate elastic  FILE [--out LAW.json] [--json]
 //   granlab calibrate lattice  FILE [--out LAW.json] [--json]
@@ -6,9 +6,10 @@
 //                                   [--regime-tolerance T] [--out LAW.json] [--json]
 //   granlab calibrate merge    LAW1 LAW2 [LAW...] [--out LAW.json] [--json]
 //
-// Each runs as steps: load, fit, make the law, write it, report. The law (cli.md schema) goes
-// to --out (temporary file, then rename) and, with --json, to stdout as the one JSON object;
-// a human summary always goes to stderr. Bad input throws granlab::InputError (exit 2).
+// Each runs as steps: parse, calibrate (calibrate/law.h: load, fit, make the law), print the
+// fit, write the law. The law (docs/cli.md schema) goes to --out (temporary file, then
+// rename) and, with --json, to stdout as the one JSON object; a human summary always goes to
+// stderr. Bad input throws granlab::InputError (exit 2).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -20,8 +21,8 @@
 #include "calibrate/griffith.h"
 #include "calibrate/lattice.h"
 #include "calibrate/law.h"
-#include "calibrate/sha256.h"
 #include "core/errors.h"
+#include "core/law.h"
 
 namespace granlab::app {
 namespace {
@@ -40,7 +41,7 @@ std::string fmt(double v, int digits = 6) {
   return s.str();
 }
 
-void print_estimate(const char* name, const std::optional<cal::Estimate>& e, const char* unit) {
+void print_estimate(const char* name, const std::optional<Estimate>& e, const char* unit) {
   std::fprintf(stderr, "  %-16s ", name);
   if (!e) {
     std::fprintf(stderr, "not determined\n");
@@ -62,12 +63,12 @@ void check_out_path(const std::string& out) {
     throw InputError("--out " + out + ": the directory '" + dir.string() + "' does not exist");
 }
 
-void emit(const cal::Law& law, const Output& o) {
+void emit(const Law& law, const Output& o) {
   if (!o.out.empty()) {
-    cal::write_law(o.out, law);
+    write_law(o.out, law);
     std::fprintf(stderr, "wrote %s\n", o.out.c_str());
   }
-  if (o.json) std::cout << cal::law_to_json(law).dump(2) << std::endl;
+  if (o.json) std::cout << law_to_json(law).dump(2) << std::endl;
 }
 
 void print_ignored(const std::vector<std::string>& ignored) {
@@ -79,13 +80,12 @@ void print_ignored(const std::vector<std::string>& ignored) {
 
 void run_elastic(const std::string& file, const Output& o) {
   check_out_path(o.out);
-  const cal::ElasticData data = cal::read_elastic_csv(file);
-  const cal::ElasticFit fit = cal::fit_elastic(data.rows);
-  const cal::Law law = cal::law_from_fit(fit, cal::make_provenance(file, "elastic", data.seeds));
+  const cal::ElasticCalibration c = cal::calibrate_elastic(file);
+  const cal::ElasticFit& fit = c.fit;
 
   std::fprintf(stderr, "calibrate elastic: %s, %d row(s), weights %s, plane strain\n", file.c_str(),
                fit.n_rows, fit.weights.c_str());
-  print_ignored(data.ignored_columns);
+  print_ignored(c.data.ignored_columns);
   print_estimate("c_l (mean)", fit.c_l_m_s, "m/s");
   print_estimate("c_s (mean)", fit.c_s_m_s, "m/s");
   print_estimate("nu", fit.nu, "");
@@ -93,25 +93,24 @@ void run_elastic(const std::string& file, const Output& o) {
   print_estimate("E", fit.E_Pa, "Pa");
   print_estimate("rho_bulk", fit.rho_bulk_kg_m3, "kg/m^3");
   print_diagnostics(fit.summary.diagnostics);
-  emit(law, o);
+  emit(c.law, o);
 }
 
 void run_lattice(const std::string& file, const Output& o) {
   check_out_path(o.out);
-  const cal::LatticeData data = cal::read_lattice_csv(file);
-  const cal::LatticeFit fit = cal::fit_lattice(data.rows);
-  const cal::Law law = cal::law_from_fit(fit, cal::make_provenance(file, "lattice", data.seeds));
+  const cal::LatticeCalibration c = cal::calibrate_lattice(file);
+  const cal::LatticeFit& fit = c.fit;
 
   std::fprintf(stderr, "calibrate lattice: %s, %d row(s), %d quasi-static test(s)\n", file.c_str(),
                fit.n_rows, fit.n_static_tests);
-  print_ignored(data.ignored_columns);
+  print_ignored(c.data.ignored_columns);
   print_estimate("C11", fit.C11_Pa, "Pa");
   print_estimate("C22", fit.C22_Pa, "Pa");
   print_estimate("C12", fit.C12_Pa, "Pa");
   print_estimate("C66", fit.C66_Pa, "Pa");
   print_estimate("rho_bulk", fit.rho_bulk_kg_m3, "kg/m^3");
   print_diagnostics(fit.summary.diagnostics);
-  emit(law, o);
+  emit(c.law, o);
 }
 
 struct GriffithArgs {
@@ -146,16 +145,14 @@ void run_griffith(const std::string& file, const GriffithArgs& g, const Output& 
                                     : cal::RobustLoss::kNone;
   options.loss_scale = g.loss_scale;
   options.regime_tolerance = g.regime_tolerance;
-  const cal::GriffithData data =
-      cal::read_griffith_csv(file, g.width_m > 0.0 ? std::optional<double>(g.width_m) : std::nullopt);
-  const cal::GriffithFit fit = cal::fit_griffith(data.rows, options);
-  cal::Law law = cal::law_from_fit(fit, cal::make_provenance(file, "griffith", data.seeds));
-  law.provenance.fits["griffith"]["loss"] = {{"kind", g.loss}, {"scale_log", g.loss_scale}};
+  const cal::GriffithCalibration c =
+      cal::calibrate_griffith(file, g.width_m > 0.0 ? std::optional<double>(g.width_m) : std::nullopt, options);
+  const cal::GriffithFit& fit = c.fit;
 
   std::fprintf(stderr, "calibrate griffith: %s, %d row(s), %s, loss %s\n", file.c_str(), fit.n_rows,
                fit.finite_width ? "Feddersen width correction" : "no width correction",
                g.loss.c_str());
-  print_ignored(data.ignored_columns);
+  print_ignored(c.data.ignored_columns);
   for (const auto* m : {&fit.griffith, &fit.griffith_pure, &fit.power, &fit.power_a0, &fit.point_stress}) print_model(*m);
   if (fit.regime)
     std::fprintf(stderr,
@@ -166,15 +163,12 @@ void run_griffith(const std::string& file, const GriffithArgs& g, const Output& 
                  fmt(fit.regime->K_Ic_Pa_sqrt_m).c_str(),
                  fmt(100.0 * fit.regime->max_relative_error, 3).c_str());
   print_diagnostics(fit.diagnostics);
-  emit(law, o);
+  emit(c.law, o);
 }
 
 void run_merge(const std::vector<std::string>& files, const Output& o) {
   check_out_path(o.out);
-  std::vector<cal::Law> laws;
-  for (const auto& f : files) laws.push_back(cal::read_law(f));
-  cal::Law law = cal::merge_laws(laws, files);
-  for (const auto& f : files) law.provenance.inputs.push_back({f, cal::sha256_file(f), "law"});
+  const Law law = cal::merge_law_files(files);
   std::fprintf(stderr, "calibrate merge: %zu laws\n", files.size());
   print_estimate("E", law.E_Pa, "Pa");
   print_estimate("nu", law.nu, "");

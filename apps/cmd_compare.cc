@@ -1,17 +1,17 @@
-// granlab compare [--out DIR] [--json]: DEM against continuum (physics.md section 7, issue 6).
-// Steps: parse, run the end-to-end check (apps/compare.h), write, print.
+// granlab compare [--out DIR] [--json]: DEM against continuum (docs/physics.md section 7).
+// Steps: parse, run the end-to-end check (compare/compare.h), print the JSON or the report.
 #include <iostream>
 #include <memory>
 
 #include "apps/commands.h"
-#include "apps/compare.h"
-#include "lab/crack_list.h"
+#include "compare/compare.h"
 #include "dem/griffith.h"
+#include "lab/crack_list.h"
 
 namespace granlab::app {
 
 void register_compare(CLI::App& app) {
-  auto opt = std::make_shared<CompareOptions>();
+  auto opt = std::make_shared<compare::CompareOptions>();
   auto json = std::make_shared<bool>(false);
   auto cracks = std::make_shared<std::string>("1,2,3,4,6,9,13,18,25");
   auto* cmd = app.add_subcommand("compare", "DEM against continuum, as numbers, plots and a report");
@@ -30,9 +30,9 @@ void register_compare(CLI::App& app) {
   cmd->callback([opt, json, cracks] {
     // The large sample compare sweeps (dem::large_spec(2)); the K_Ic, a0 fit needs 3 lengths.
     opt->large_cracks = lab::parse_crack_list("--large-cracks", *cracks, dem::large_spec(2).columns - 2, 3);
-    const nlohmann::json j = run_compare(*opt);
+    const nlohmann::json j = compare::run_compare(*opt);
     if (*json) std::cout << j.dump(2) << "\n";
-    else std::cout << compare_report(j);
+    else std::cout << compare::compare_report(j);
   });
 }
 

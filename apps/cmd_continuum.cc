@@ -1,12 +1,10 @@
 // granlab continuum LAW.json SCENE [--set key=value]... [--json]
-// The continuum end-to-end check (physics.md 7): the fitted law on the DEM experiment's
-// geometry and boundary conditions. Wave tests: region histories and wave speeds (the shared
-// estimators of analysis/ plus the solver's own front arrival); tension: K_I and strength;
-// static_uniaxial: the stiffness between grips.
+// The continuum end-to-end check (docs/physics.md section 7): the fitted law on the DEM
+// experiment's geometry and boundary conditions. Steps: parse, run (continuum::run_files),
+// print the whole JSON (--json) or all of it but the region histories.
 #include <iostream>
 #include <memory>
 
-#include "analysis/wave_estimators.h"
 #include "apps/commands.h"
 #include "continuum/report.h"
 
@@ -20,44 +18,14 @@ struct ContinuumOptions {
   bool json = false;
 };
 
-nlohmann::json estimators(const analysis::WaveRecord& record) {
-  try {
-    const analysis::WaveSpeeds w = analysis::estimate_wave_speeds(record);
-    return {{"arrival_m_s", w.arrival_m_s}, {"arrival_r2", w.arrival_r2}, {"arrival_time_s", w.arrival_time_s},
-            {"spectrum_m_s", w.spectrum_m_s}, {"period_s", w.period_s}, {"paper_cycles_m_s", w.paper_cycles_m_s},
-            {"cycles", w.cycles}, {"cycle_time_s", w.cycle_time_s},
-            {"conventions", "arrival and spectrum (4L/T): physical speeds; paper_cycles: the paper's 2L per cycle"}};
-  } catch (const std::exception& e) {
-    return {{"error", e.what()}};
-  }
-}
-
 void run(const ContinuumOptions& o) {
-  using namespace granlab::continuum;
-  // 1. Load and validate.
-  const Law law = read_law(o.law_file);
-  const Scene scene = read_scene(o.scene_file, o.sets);
-  std::cerr << "continuum: " << to_string(scene.experiment) << " on " << scene.nx << " x " << scene.ny << " cells\n";
-  // 2. Run.
-  nlohmann::json out;
-  if (scene.experiment == Experiment::kWaveP || scene.experiment == Experiment::kWaveS) {
-    const WaveRun w = run_wave(law, scene);
-    out = to_json(scene, w);
-    out["estimators"] = estimators(w.record);
-    const bool p = scene.experiment == Experiment::kWaveP;
-    out[p ? "c_l_m_s" : "c_s_m_s"] = out["estimators"].value("arrival_m_s", out["front_arrival_m_s"].is_number() ? out["front_arrival_m_s"].get<double>() : 0.0);
-  } else {
-    out = to_json(scene, run_static(law, scene));
-  }
-  out["law"] = to_json(law);
-  // 3. Write.
+  nlohmann::json out = continuum::run_files(o.law_file, o.scene_file, o.sets);
   if (o.json) {
     std::cout << out.dump() << "\n";
     return;
   }
-  nlohmann::json brief = out;
-  brief.erase("regions");
-  std::cout << brief.dump(2) << "\n";
+  out.erase("regions");
+  std::cout << out.dump(2) << "\n";
 }
 
 }  // namespace

@@ -27,20 +27,8 @@ const char* to_string(WaveReading r) { return r == WaveReading::kSpectrum ? "spe
 
 namespace {
 
-std::string kv(const std::string& key, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  std::string t = buf;
-  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // a TOML float
-  return key + "=" + t;
-}
-
-continuum::Law law_of(const IsotropicConstants& k, double rho_kg_m3) {
-  continuum::Law law;
-  law.E_Pa = k.E_over_rho_m2_s2 * rho_kg_m3;
-  law.nu = k.nu;
-  law.rho_bulk_kg_m3 = rho_kg_m3;
-  return law;
+Law law_of(const IsotropicConstants& k, double rho_kg_m3) {
+  return isotropic_law(k.E_over_rho_m2_s2 * rho_kg_m3, k.nu, rho_kg_m3);
 }
 
 std::string num(double v) {
@@ -75,9 +63,10 @@ ContinuumWaveSetup wave_setup(const std::string& wave_scene_path, const BlockSpe
   const int bands = continuum::read_scene(wave_scene_path).region_count;
   const int nx = std::max(4, int(std::lround(b.width_m / b.element_m)));
   const int ny = bands * std::max(2, int(std::lround(b.height_m / (b.element_m * bands))));
-  std::vector<std::string> ov = {kv("geometry.width_m", b.width_m), kv("geometry.height_m", b.height_m),
-                                 "geometry.nx=" + std::to_string(nx), "geometry.ny=" + std::to_string(ny),
-                                 kv("drive.duration_s", b.drive_s), kv("time.duration_s", b.duration_s),
+  using continuum::real_override;
+  std::vector<std::string> ov = {real_override("geometry.width_m", b.width_m), real_override("geometry.height_m", b.height_m),
+                                 continuum::integer_override("geometry.nx", nx), continuum::integer_override("geometry.ny", ny),
+                                 real_override("drive.duration_s", b.drive_s), real_override("time.duration_s", b.duration_s),
                                  "time.sample_every=1"};
   ContinuumWaveSetup s;
   s.p = continuum::read_scene(wave_scene_path, ov);
@@ -95,17 +84,17 @@ analysis::WaveSpeeds read_record(const analysis::WaveRecord& record, double driv
   return analysis::estimate_wave_speeds(r, options);
 }
 
-double wave_stable_step(const continuum::Law& law, const ContinuumWaveSetup& setup) {
+double wave_stable_step(const Law& law, const ContinuumWaveSetup& setup) {
   const continuum::Scene& s = setup.p;
   const continuum::Mesh mesh = continuum::block_under_outline(s.width_m, s.top_outline_m, s.nx, s.ny, s.pattern);
-  return continuum::ElasticOperator(mesh, law.material(s.plane)).stable_step();
+  return continuum::ElasticOperator(mesh, continuum::material(law, s.plane)).stable_step();
 }
 
 double wave_stable_step(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup) {
   return wave_stable_step(law_of(k, rho), setup);
 }
 
-ContinuumReading continuum_reading(const continuum::Law& law, const ContinuumWaveSetup& setup, double dt_s) {
+ContinuumReading continuum_reading(const Law& law, const ContinuumWaveSetup& setup, double dt_s) {
   continuum::Scene p = setup.p, s = setup.s;
   ContinuumReading r;
   const double stable = wave_stable_step(law, setup);

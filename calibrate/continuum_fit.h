@@ -1,4 +1,4 @@
-// Isotropic E, nu of a packing fitted *through the continuum* (issue 6).
+// Isotropic E, nu of a packing fitted *through the continuum*.
 //
 // The DEM's wave speeds are arrival readings on a finite, free-sided block. Eqs. 2-3
 // (elastic.h) read them as plane-strain plane-wave speeds, which they are not on such a block:
@@ -42,6 +42,7 @@
 #include "calibrate/estimate.h"
 #include "calibrate/law.h"
 #include "continuum/scene.h"
+#include "core/law.h"
 
 namespace granlab::calibrate {
 
@@ -101,9 +102,9 @@ ContinuumReading continuum_reading(const IsotropicConstants& law, double rho_kg_
 // The element-bound stable step of the setup's mesh for a law (the same for P and S).
 double wave_stable_step(const IsotropicConstants& law, double rho_kg_m3, const ContinuumWaveSetup& setup);
 
-// The same for any continuum law (isotropic or orthotropic, continuum/scene.h).
-ContinuumReading continuum_reading(const continuum::Law& law, const ContinuumWaveSetup& setup, double dt_s = 0.0);
-double wave_stable_step(const continuum::Law& law, const ContinuumWaveSetup& setup);
+// The same for any law the continuum runs (isotropic or orthotropic, continuum/material.h).
+ContinuumReading continuum_reading(const Law& law, const ContinuumWaveSetup& setup, double dt_s = 0.0);
+double wave_stable_step(const Law& law, const ContinuumWaveSetup& setup);
 
 // The estimator's reading is piecewise smooth: its peak search ends on a whole sample, so the
 // reading steps (by up to about h / L, 0.2-0.7 % on the paper block) as the law moves the

@@ -1,17 +1,15 @@
-// A fitted quantity: its value and, when the data allow one, its standard error.
+// What every fit reports besides its estimates (Estimate, the fitted quantity with its
+// standard error, is the law file's quantity type: core/law.h).
 #pragma once
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/law.h"
+
 namespace granlab::calibrate {
 
-struct Estimate {
-  double value = 0.0;
-  std::optional<double> sigma;  // one standard error; absent when the fit cannot estimate it
-};
-
-// What every fit reports besides its estimates: how it went and what it could not determine.
+// How a fit went and what it could not determine.
 struct FitSummary {
   bool converged = false;
   int iterations = 0;

@@ -1,11 +1,6 @@
 #include "calibrate/law.h"
 
-#include <cmath>
-#include <cstdio>
 #include <ctime>
-#include <fstream>
-#include <sstream>
-#include <unistd.h>
 
 #include "calibrate/sha256.h"
 #include "core/errors.h"
@@ -19,38 +14,6 @@ namespace granlab::calibrate {
 using nlohmann::json;
 
 namespace {
-
-// The scalar keys of a law, top level and under C_Pa, with their allowed ranges.
-struct Key {
-  const char* name;
-  std::optional<Estimate> Law::*field;
-  double min;
-  bool min_open;
-  double max;
-  bool max_open;
-  const char* allowed;
-};
-constexpr double kInf = HUGE_VAL;
-const Key kTopKeys[] = {
-    {"E_Pa", &Law::E_Pa, 0.0, true, kInf, false, "> 0"},
-    {"nu", &Law::nu, -1.0, true, 0.5, true, "-1 < nu < 0.5"},
-    {"rho_bulk_kg_m3", &Law::rho_bulk_kg_m3, 0.0, true, kInf, false, "> 0"},
-    {"K_Ic_Pa_sqrt_m", &Law::K_Ic_Pa_sqrt_m, 0.0, true, kInf, false, "> 0"},
-    {"a0_m", &Law::a0_m, -kInf, false, kInf, false, "a finite number"},
-};
-const Key kCKeys[] = {
-    {"C11", &Law::C11_Pa, 0.0, true, kInf, false, "> 0"},
-    {"C22", &Law::C22_Pa, 0.0, true, kInf, false, "> 0"},
-    {"C12", &Law::C12_Pa, -kInf, false, kInf, false, "a finite number, C12^2 < C11 C22"},
-    {"C66", &Law::C66_Pa, 0.0, true, kInf, false, "> 0"},
-};
-
-std::string num(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
 
 json estimate_json(const std::optional<Estimate>& e) {
   if (!e) return nullptr;
@@ -79,64 +42,6 @@ std::string utc_now() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
-}
-
-[[noreturn]] void bad(const std::string& source, const std::string& key, const std::string& what) {
-  throw InputError(source + ": key '" + key + "': " + what);
-}
-
-double number(const json& v, const std::string& source, const std::string& key) {
-  if (!v.is_number()) bad(source, key, "'" + v.dump() + "' is not a number");
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) bad(source, key, v.dump() + " is not finite");
-  return d;
-}
-
-void check_keys(const json& j, const std::vector<std::string>& allowed, const std::string& source,
-                const std::string& prefix) {
-  if (!j.is_object()) bad(source, prefix.empty() ? "(top level)" : prefix, "must be a JSON object");
-  for (const auto& item : j.items()) {
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || item.key() == a;
-    if (ok) continue;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    bad(source, prefix + item.key(), "unknown key; allowed here: " + list);
-  }
-}
-
-// Reads the values and the standard errors of the keys in `keys` from `values` and `sigmas`.
-template <std::size_t N>
-void read_quantities(Law& law, const Key (&keys)[N], const json& values, const json* sigmas,
-                     const std::string& source, const std::string& prefix) {
-  for (const Key& k : keys) {
-    if (!values.contains(k.name)) continue;
-    const std::string name = prefix + k.name;
-    const double v = number(values[k.name], source, name);
-    if ((k.min_open ? !(v > k.min) : !(v >= k.min)) || (k.max_open ? !(v < k.max) : !(v <= k.max)))
-      bad(source, name, num(v) + " is out of range; allowed: " + k.allowed);
-    (law.*(k.field)) = Estimate{v, std::nullopt};
-  }
-  if (!sigmas) return;
-  for (const auto& item : sigmas->items()) {
-    if (item.key() == "C_Pa") continue;  // handled by the caller
-    const std::string name = "sigma." + prefix + item.key();
-    const Key* key = nullptr;
-    for (const Key& k : keys)
-      if (item.key() == k.name) key = &k;
-    if (!key) continue;  // unknown keys were rejected by check_keys
-    if (!(law.*(key->field)))
-      bad(source, name, "a standard error for a quantity the law does not give");
-    const double s = number(item.value(), source, name);
-    if (!(s >= 0.0)) bad(source, name, num(s) + " is out of range; allowed: >= 0");
-    (law.*(key->field))->sigma = s;
-  }
-}
-
-std::vector<std::string> names_of(const Key* keys, std::size_t n) {
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < n; ++i) out.push_back(keys[i].name);
-  return out;
 }
 
 }  // namespace
@@ -247,24 +152,21 @@ Law merge_laws(const std::vector<Law>& laws, const std::vector<std::string>& nam
   Law out;
   out.provenance.granlab_version = GRANLAB_VERSION;
   out.provenance.date_utc = utc_now();
-  std::vector<std::string> owner(sizeof kTopKeys / sizeof kTopKeys[0] + 4);
+  const std::vector<LawQuantity>& quantities = law_quantities();
+  std::vector<std::string> owner(quantities.size());
   for (std::size_t i = 0; i < laws.size(); ++i) {
     const Law& l = laws[i];
     if (l.convention != out.convention)
       throw InputError(names[i] + ": key 'convention': '" + l.convention + "'; allowed: plane_strain");
-    std::size_t slot = 0;
-    auto merge_key = [&](const char* key, std::optional<Estimate> Law::*field) {
-      if (l.*field) {
-        if (out.*field)
-          throw InputError(names[i] + ": key '" + key + "' is also given by " + owner[slot] +
-                           "; a merged law takes each quantity from one law");
-        out.*field = l.*field;
-        owner[slot] = names[i];
-      }
-      ++slot;
-    };
-    for (const Key& k : kTopKeys) merge_key(k.name, k.field);
-    for (const Key& k : kCKeys) merge_key((std::string("C_Pa.") + k.name).c_str(), k.field);
+    for (std::size_t q = 0; q < quantities.size(); ++q) {
+      const auto field = quantities[q].field;
+      if (!(l.*field)) continue;
+      if (out.*field)
+        throw InputError(names[i] + ": key '" + quantities[q].key + "' is also given by " + owner[q] +
+                         "; a merged law takes each quantity from one law");
+      out.*field = l.*field;
+      owner[q] = names[i];
+    }
     out.diagnostics.insert(out.diagnostics.end(), l.diagnostics.begin(), l.diagnostics.end());
     auto& p = out.provenance;
     p.inputs.insert(p.inputs.end(), l.provenance.inputs.begin(), l.provenance.inputs.end());
@@ -275,6 +177,7 @@ Law merge_laws(const std::vector<Law>& laws, const std::vector<std::string>& nam
                          "' is also given by another law");
       p.fits[item.key()] = item.value();
     }
+    if (!l.provenance.note.empty()) p.note += (p.note.empty() ? "" : "; ") + l.provenance.note;
   }
   if ((out.E_Pa || out.nu) && (out.C11_Pa || out.C22_Pa || out.C12_Pa || out.C66_Pa))
     throw InputError("merge: the laws give both isotropic (E_Pa, nu) and lattice (C_Pa) constants; "
@@ -282,152 +185,47 @@ Law merge_laws(const std::vector<Law>& laws, const std::vector<std::string>& nam
   return out;
 }
 
-json law_to_json(const Law& law) {
-  json j = json::object();
-  json sigma = json::object();
-  for (const Key& k : kTopKeys) {
-    const auto& e = law.*(k.field);
-    if (!e) continue;
-    j[k.name] = e->value;
-    if (e->sigma) sigma[k.name] = *e->sigma;
-  }
-  json C = json::object(), sC = json::object();
-  for (const Key& k : kCKeys) {
-    const auto& e = law.*(k.field);
-    if (!e) continue;
-    C[k.name] = e->value;
-    if (e->sigma) sC[k.name] = *e->sigma;
-  }
-  if (!C.empty()) j["C_Pa"] = C;
-  if (!sC.empty()) sigma["C_Pa"] = sC;
-  j["sigma"] = sigma;
-  j["convention"] = law.convention;
-  j["diagnostics"] = law.diagnostics;
-  json inputs = json::array();
-  for (const auto& in : law.provenance.inputs)
-    inputs.push_back({{"path", in.path}, {"sha256", in.sha256}, {"kind", in.kind}});
-  j["provenance"] = {{"inputs", inputs},
-                     {"granlab_version", law.provenance.granlab_version},
-                     {"date_utc", law.provenance.date_utc},
-                     {"seeds", law.provenance.seeds},
-                     {"fits", law.provenance.fits}};
-  return j;
+ElasticCalibration calibrate_elastic(const std::string& csv_path) {
+  ElasticCalibration c;
+  c.data = read_elastic_csv(csv_path);
+  c.fit = fit_elastic(c.data.rows);
+  c.law = law_from_fit(c.fit, make_provenance(csv_path, "elastic", c.data.seeds));
+  return c;
 }
 
-Law law_from_json(const json& j, const std::string& source) {
-  std::vector<std::string> top = names_of(kTopKeys, sizeof kTopKeys / sizeof kTopKeys[0]);
-  for (const char* k : {"C_Pa", "sigma", "convention", "diagnostics", "provenance"}) top.push_back(k);
-  check_keys(j, top, source, "");
-  const std::vector<std::string> ck = names_of(kCKeys, 4);
+LatticeCalibration calibrate_lattice(const std::string& csv_path) {
+  LatticeCalibration c;
+  c.data = read_lattice_csv(csv_path);
+  c.fit = fit_lattice(c.data.rows);
+  c.law = law_from_fit(c.fit, make_provenance(csv_path, "lattice", c.data.seeds));
+  return c;
+}
 
-  const json* sigma = nullptr;
-  if (j.contains("sigma")) {
-    std::vector<std::string> sk = names_of(kTopKeys, sizeof kTopKeys / sizeof kTopKeys[0]);
-    sk.push_back("C_Pa");
-    check_keys(j["sigma"], sk, source, "sigma.");
-    sigma = &j["sigma"];
+const char* to_string(RobustLoss loss) {
+  switch (loss) {
+    case RobustLoss::kNone: return "none";
+    case RobustLoss::kHuber: return "huber";
+    case RobustLoss::kCauchy: return "cauchy";
   }
-  Law law;
-  read_quantities(law, kTopKeys, j, sigma, source, "");
-  if (j.contains("C_Pa")) {
-    check_keys(j["C_Pa"], ck, source, "C_Pa.");
-    const json* sC = nullptr;
-    if (sigma && sigma->contains("C_Pa")) {
-      check_keys((*sigma)["C_Pa"], ck, source, "sigma.C_Pa.");
-      sC = &(*sigma)["C_Pa"];
-    }
-    read_quantities(law, kCKeys, j["C_Pa"], sC, source, "C_Pa.");
-    if (law.C12_Pa && law.C11_Pa && law.C22_Pa &&
-        !(law.C12_Pa->value * law.C12_Pa->value < law.C11_Pa->value * law.C22_Pa->value))
-      bad(source, "C_Pa.C12", num(law.C12_Pa->value) +
-                                  " makes the stiffness indefinite; allowed: C12^2 < C11 C22");
-  } else if (sigma && sigma->contains("C_Pa")) {
-    bad(source, "sigma.C_Pa", "standard errors for C_Pa, which the law does not give");
-  }
-  if ((law.E_Pa || law.nu) && j.contains("C_Pa"))
-    bad(source, "C_Pa", "given together with E_Pa/nu; a law is isotropic or lattice, not both");
+  return "?";
+}
 
-  if (!j.contains("convention")) bad(source, "convention", "missing; allowed: \"plane_strain\"");
-  if (!j["convention"].is_string() || j["convention"].get<std::string>() != "plane_strain")
-    bad(source, "convention", j["convention"].dump() + " is not allowed; allowed: \"plane_strain\"");
-  law.convention = "plane_strain";
+GriffithCalibration calibrate_griffith(const std::string& csv_path, std::optional<double> width_m,
+                                       const GriffithOptions& options) {
+  GriffithCalibration c;
+  c.data = read_griffith_csv(csv_path, width_m);
+  c.fit = fit_griffith(c.data.rows, options);
+  c.law = law_from_fit(c.fit, make_provenance(csv_path, "griffith", c.data.seeds));
+  c.law.provenance.fits["griffith"]["loss"] = {{"kind", to_string(options.loss)}, {"scale_log", options.loss_scale}};
+  return c;
+}
 
-  if (j.contains("diagnostics")) {
-    if (!j["diagnostics"].is_array()) bad(source, "diagnostics", "must be an array of strings");
-    for (const auto& d : j["diagnostics"]) {
-      if (!d.is_string()) bad(source, "diagnostics", d.dump() + " is not a string");
-      law.diagnostics.push_back(d.get<std::string>());
-    }
-  }
-  if (j.contains("provenance")) {
-    const json& p = j["provenance"];
-    check_keys(p, {"inputs", "granlab_version", "date_utc", "seeds", "fits"}, source, "provenance.");
-    auto str = [&](const json& v, const std::string& key) {
-      if (!v.is_string()) bad(source, key, v.dump() + " is not a string");
-      return v.get<std::string>();
-    };
-    if (p.contains("inputs")) {
-      if (!p["inputs"].is_array()) bad(source, "provenance.inputs", "must be an array");
-      for (const auto& in : p["inputs"]) {
-        check_keys(in, {"path", "sha256", "kind"}, source, "provenance.inputs[].");
-        InputRecord r;
-        if (in.contains("path")) r.path = str(in["path"], "provenance.inputs[].path");
-        if (in.contains("sha256")) r.sha256 = str(in["sha256"], "provenance.inputs[].sha256");
-        if (in.contains("kind")) r.kind = str(in["kind"], "provenance.inputs[].kind");
-        law.provenance.inputs.push_back(r);
-      }
-    }
-    if (p.contains("granlab_version"))
-      law.provenance.granlab_version = str(p["granlab_version"], "provenance.granlab_version");
-    if (p.contains("date_utc")) law.provenance.date_utc = str(p["date_utc"], "provenance.date_utc");
-    if (p.contains("seeds")) {
-      if (!p["seeds"].is_array()) bad(source, "provenance.seeds", "must be an array of integers");
-      for (const auto& s : p["seeds"]) {
-        if (!s.is_number_integer()) bad(source, "provenance.seeds", s.dump() + " is not an integer");
-        law.provenance.seeds.push_back(s.get<long long>());
-      }
-    }
-    if (p.contains("fits")) {
-      if (!p["fits"].is_object()) bad(source, "provenance.fits", "must be an object");
-      law.provenance.fits = p["fits"];
-    }
-  }
+Law merge_law_files(const std::vector<std::string>& paths) {
+  std::vector<Law> laws;
+  for (const auto& f : paths) laws.push_back(read_law(f));
+  Law law = merge_laws(laws, paths);
+  for (const auto& f : paths) law.provenance.inputs.push_back({f, sha256_file(f), "law"});
   return law;
-}
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (temporary file " + tmp + ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
-}
-
-void write_law(const std::string& path, const Law& law) {
-  write_file_atomic(path, law_to_json(law).dump(2) + "\n");
-}
-
-Law read_law(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the law file for reading");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": not valid JSON at byte " + std::to_string(e.byte) + " (" + e.what() + ")");
-  }
-  return law_from_json(j, path);
 }
 
 }  // namespace granlab::calibrate

@@ -1,17 +1,7 @@
-// The law file: the constitutive constants a fit produced, with their standard errors and
-// where they came from (cli.md, "granlab calibrate ... --json and the law file"):
-//
-//   { "E_Pa", "nu", "rho_bulk_kg_m3", "K_Ic_Pa_sqrt_m", "a0_m",
-//     "C_Pa": {"C11", "C22", "C12", "C66"},          (a lattice material, in place of E_Pa, nu)
-//     "sigma": {same keys, standard errors; "C_Pa": {...}},
-//     "convention": "plane_strain",
-//     "diagnostics": ["..."],
-//     "provenance": {"inputs": [{"path", "sha256", "kind"}], "granlab_version", "date_utc",
-//                    "seeds": [...], "fits": {kind: {...details of the fit...}}} }
-//
-// A quantity a fit did not determine is absent, never zero; a standard error the fit could not
-// estimate is absent from "sigma". read_law validates every key and value and throws
-// InputError naming the file, the key, the value and what is allowed.
+// The laws the fits make (the law file itself, its type and its one reader and writer, is
+// core/law.h): each fit's constants with their standard errors, the fit's details under
+// provenance.fits[kind], the input files hashed; and the steps of `granlab calibrate`
+// (docs/cli.md): read a file, fit, make the law.
 #pragma once
 #include <optional>
 #include <string>
@@ -23,30 +13,9 @@
 #include "calibrate/estimate.h"
 #include "calibrate/griffith.h"
 #include "calibrate/lattice.h"
+#include "core/law.h"
 
 namespace granlab::calibrate {
-
-struct InputRecord {
-  std::string path;
-  std::string sha256;  // hex, of the file's bytes
-  std::string kind;    // elastic, lattice, griffith
-};
-
-struct Provenance {
-  std::vector<InputRecord> inputs;
-  std::string granlab_version;
-  std::string date_utc;            // ISO 8601, e.g. 2025-01-31T12:00:00Z
-  std::vector<long long> seeds;
-  nlohmann::json fits = nlohmann::json::object();  // kind -> fit details
-};
-
-struct Law {
-  std::optional<Estimate> E_Pa, nu, rho_bulk_kg_m3, K_Ic_Pa_sqrt_m, a0_m;
-  std::optional<Estimate> C11_Pa, C22_Pa, C12_Pa, C66_Pa;  // "C_Pa"
-  std::string convention = "plane_strain";
-  std::vector<std::string> diagnostics;
-  Provenance provenance;
-};
 
 // A provenance for `input_path` (hashed now) with this build's version and the current UTC time.
 Provenance make_provenance(const std::string& input_path, const std::string& kind,
@@ -61,20 +30,40 @@ Law law_from_fit(const GriffithFit& fit, Provenance provenance);
 // InputError; inputs, seeds, fits and diagnostics are concatenated.
 Law merge_laws(const std::vector<Law>& laws, const std::vector<std::string>& names);
 
-nlohmann::json law_to_json(const Law& law);
-// `source` names the origin in messages (a file path).
-Law law_from_json(const nlohmann::json& j, const std::string& source);
-
-// Writes to a temporary file beside `path`, then renames it: no partial file on failure.
-void write_law(const std::string& path, const Law& law);
-Law read_law(const std::string& path);
-
-// Writes `text` to `path` atomically (temporary file + rename). Throws std::runtime_error.
-void write_file_atomic(const std::string& path, const std::string& text);
-
 // Details of each fit as JSON (also what `--json` prints under provenance.fits).
 nlohmann::json fit_to_json(const ElasticFit& fit);
 nlohmann::json fit_to_json(const LatticeFit& fit);
 nlohmann::json fit_to_json(const GriffithFit& fit);
+
+// `granlab calibrate elastic|lattice|griffith FILE`: the file read, its fit, and the law with
+// the file's provenance (the command prints the fit and writes the law).
+struct ElasticCalibration {
+  ElasticData data;
+  ElasticFit fit;
+  Law law;
+};
+ElasticCalibration calibrate_elastic(const std::string& csv_path);
+
+struct LatticeCalibration {
+  LatticeData data;
+  LatticeFit fit;
+  Law law;
+};
+LatticeCalibration calibrate_lattice(const std::string& csv_path);
+
+// width_m: the strip width when the CSV has no width_m column. The law records the robust
+// loss under provenance.fits.griffith.loss.
+struct GriffithCalibration {
+  GriffithData data;
+  GriffithFit fit;
+  Law law;
+};
+GriffithCalibration calibrate_griffith(const std::string& csv_path, std::optional<double> width_m,
+                                       const GriffithOptions& options);
+const char* to_string(RobustLoss loss);
+
+// `granlab calibrate merge LAW...`: the law files read and merged, each recorded (hashed) as an
+// input of kind "law".
+Law merge_law_files(const std::vector<std::string>& paths);
 
 }  // namespace granlab::calibrate

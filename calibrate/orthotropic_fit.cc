@@ -10,7 +10,9 @@
 #include "calibrate/orthotropic_wave_residual.h"
 #include "calibrate/solve.h"
 #include "calibrate/stats.h"
+#include "core/elastic.h"
 #include "core/errors.h"
+#include "core/law.h"
 
 namespace granlab::calibrate {
 
@@ -33,16 +35,9 @@ bool positive_definite(const std::array<double, 4>& C) {
 
 }  // namespace
 
-continuum::Law orthotropic_law(const std::array<double, 4>& C_Pa, double rho) {
-  continuum::Law law;
-  law.C_Pa = Eigen::Vector4d(C_Pa[0], C_Pa[1], C_Pa[2], C_Pa[3]);
-  law.rho_bulk_kg_m3 = rho;
-  return law;
-}
-
-continuum::Law turned(const continuum::Law& law) {
-  continuum::Law t = law;
-  if (t.C_Pa) std::swap((*t.C_Pa)[0], (*t.C_Pa)[1]);
+Law turned(const Law& law) {
+  Law t = law;
+  std::swap(t.C11_Pa, t.C22_Pa);
   return t;
 }
 
@@ -73,12 +68,15 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
   fit.dem = {vl, vs, hl, hs};
   fit.dem_se = {vl_se, vs_se, hl_se, hs_se};
 
-  // The start, per unit density: plane strain lambda + 2 mu, lambda, mu of (E, nu).
+  // The start, per unit density: plane strain lambda + 2 mu, lambda, mu of (E, nu). The same
+  // stiffness as elastic::plane_strain_stiffness, but summed as lambda + 2 mu, which rounds
+  // differently from its E (1 - nu) / ((1 + nu)(1 - 2 nu)): the fitted law's numbers follow
+  // from this start, so it keeps its own form.
   const double E = start.E_over_rho_m2_s2, nu = start.nu;
-  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = elastic::shear_modulus(E, nu);
   std::array<double, 4> C0 = {lambda + 2 * mu, lambda + 2 * mu, lambda, mu};
   auto law = [rho](const std::array<double, 4>& C) {
-    return orthotropic_law({C[0] * rho, C[1] * rho, C[2] * rho, C[3] * rho}, rho);
+    return orthotropic_law(C[0] * rho, C[1] * rho, C[2] * rho, C[3] * rho, rho);
   };
   // One fixed step for every run: the along setup's fraction of the start law's stable step
   // on the smaller of the two stable steps (the two blocks share the element size).
@@ -94,7 +92,7 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
     if (auto it = cache->find(C); it != cache->end()) return it->second;
     std::optional<std::array<double, 4>> out;
     if (positive_definite(C)) {
-      const continuum::Law v = law(C), h = turned(v);
+      const Law v = law(C), h = turned(v);
       if (dt <= max_fraction * wave_stable_step(v, along_setup) && dt <= max_fraction * wave_stable_step(h, across_setup)) {
         try {
           const WaveSpeeds a = continuum_reading(v, along_setup, dt).speeds(reading);

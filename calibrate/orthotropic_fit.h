@@ -1,5 +1,5 @@
 // Orthotropic plane stiffness of a packing, fitted through the continuum from wave tests
-// along and across the deposition direction (issue 6).
+// along and across the deposition direction.
 //
 // A deposited fabric is not isotropic: gravity lines the contacts up. An isotropic law
 // fitted to vertical waves sees C22 (P) and C66 (S) only, and cannot carry a test across
@@ -70,9 +70,9 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
                                                           const IsotropicConstants& start,
                                                           const OrthotropicFitOptions& options = {});
 
-// The continuum law of C (Pa) and rho, and the same turned by 90 degrees (C11 <-> C22).
-continuum::Law orthotropic_law(const std::array<double, 4>& C_Pa, double rho_kg_m3);
-continuum::Law turned(const continuum::Law& law);
+// The law turned by 90 degrees (C11 <-> C22 with their standard errors): the law of the
+// turned sample, its x along the deposition (orthotropic laws, core/law.h).
+Law turned(const Law& law);
 
 // The law file (C11..C66 with standard errors, rho_bulk); the fit under provenance.fits["orthotropic_continuum"].
 Law law_from_fit(const ContinuumOrthotropicFit& fit, Provenance provenance);

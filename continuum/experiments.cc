@@ -24,7 +24,7 @@ double slope_through(const std::vector<double>& x, const std::vector<double>& y)
 WaveRun run_wave(const Law& law, const Scene& s) {
   // 1. Mesh and material.
   const Mesh mesh = block_under_outline(s.width_m, s.top_outline_m, s.nx, s.ny, s.pattern);
-  const PlaneElasticity mat = law.material(s.plane);
+  const PlaneElasticity mat = material(law, s.plane);
   const ElasticOperator elastic(mesh, mat);
   WaveRun w;
   w.info = {mesh.num_nodes(), static_cast<int>(mesh.tri.size()), mat.description};
@@ -125,7 +125,7 @@ StaticRun run_static(const Law& law, const Scene& s) {
       std::cerr << "continuum: crack half-length snapped to the mesh: " << s.crack_half_length_m << " -> " << r.half_length_m << " m\n";
     seam = add_crack_seam(mesh, 0.5 * s.height_m, i_left * hx, i_right * hx, tol);
   }
-  const PlaneElasticity mat = law.material(s.plane);
+  const PlaneElasticity mat = material(law, s.plane);
   const ElasticOperator elastic(mesh, mat);
   r.info = {mesh.num_nodes(), static_cast<int>(mesh.tri.size()), mat.description};
 
@@ -199,8 +199,8 @@ StaticRun run_static(const Law& law, const Scene& s) {
   r.feddersen_K = r.applied_stress_Pa * std::sqrt(pi * r.half_length_m / std::cos(pi * r.half_length_m / s.width_m));
   if (law.K_Ic_Pa_sqrt_m) {
     // Linear elasticity: K_I is proportional to the load, so sigma_c = K_Ic sigma / K_I(sigma).
-    r.strength_Pa = *law.K_Ic_Pa_sqrt_m * r.applied_stress_Pa / r.K_J;
-    if (r.K_dc && *r.K_dc > 0) r.strength_dc_Pa = *law.K_Ic_Pa_sqrt_m * r.applied_stress_Pa / *r.K_dc;
+    r.strength_Pa = law.K_Ic_Pa_sqrt_m->value * r.applied_stress_Pa / r.K_J;
+    if (r.K_dc && *r.K_dc > 0) r.strength_dc_Pa = law.K_Ic_Pa_sqrt_m->value * r.applied_stress_Pa / *r.K_dc;
   }
   return r;
 }

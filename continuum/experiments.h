@@ -8,6 +8,7 @@
 
 #include "analysis/wave_estimators.h"
 #include "continuum/scene.h"
+#include "core/law.h"
 
 namespace granlab::continuum {
 

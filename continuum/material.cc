@@ -3,18 +3,15 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/elastic.h"
+#include "core/errors.h"
+
 namespace granlab::continuum {
 
 PlaneElasticity isotropic(double E, double nu, double rho, Plane plane) {
   PlaneElasticity m;
   m.rho_kg_m3 = rho;
-  if (plane == Plane::kStrain) {
-    const double f = E / ((1.0 + nu) * (1.0 - 2.0 * nu));
-    m.C << f * (1 - nu), f * nu, 0, f * nu, f * (1 - nu), 0, 0, 0, f * (1 - 2 * nu) / 2;
-  } else {
-    const double f = E / (1.0 - nu * nu);
-    m.C << f, f * nu, 0, f * nu, f, 0, 0, 0, f * (1 - nu) / 2;
-  }
+  m.C = plane == Plane::kStrain ? elastic::plane_strain_stiffness(E, nu) : elastic::plane_stress_stiffness(E, nu);
   std::ostringstream s;
   s << "isotropic E=" << E << " Pa nu=" << nu << (plane == Plane::kStrain ? " plane strain" : " plane stress");
   m.description = s.str();
@@ -24,11 +21,35 @@ PlaneElasticity isotropic(double E, double nu, double rho, Plane plane) {
 PlaneElasticity orthotropic(double C11, double C22, double C12, double C66, double rho) {
   PlaneElasticity m;
   m.rho_kg_m3 = rho;
-  m.C << C11, C12, 0, C12, C22, 0, 0, 0, C66;
+  m.C = elastic::orthotropic_stiffness(C11, C22, C12, C66);
   std::ostringstream s;
   s << "orthotropic C11=" << C11 << " C22=" << C22 << " C12=" << C12 << " C66=" << C66 << " Pa";
   m.description = s.str();
   return m;
+}
+
+void check_material(const Law& law, const std::string& source) {
+  auto need = [&source](bool given, const std::string& key, const std::string& allowed) {
+    if (!given) throw InputError(source + ": key '" + key + "': missing; the continuum needs it (" + allowed + ")");
+  };
+  need(law.rho_bulk_kg_m3.has_value(), "rho_bulk_kg_m3", "> 0");
+  if (law.orthotropic()) {
+    need(law.C11_Pa.has_value(), "C_Pa.C11", "> 0");
+    need(law.C22_Pa.has_value(), "C_Pa.C22", "> 0");
+    need(law.C12_Pa.has_value(), "C_Pa.C12", "C12^2 < C11 C22");
+    need(law.C66_Pa.has_value(), "C_Pa.C66", "> 0");
+    return;
+  }
+  need(law.E_Pa.has_value(), "E_Pa", "> 0; or give C_Pa {C11, C22, C12, C66}");
+  need(law.nu.has_value(), "nu", "-1 < nu < 0.5");
+}
+
+PlaneElasticity material(const Law& law, Plane plane) {
+  check_material(law, "law");
+  const double rho = law.rho_bulk_kg_m3->value;
+  if (law.orthotropic())
+    return orthotropic(law.C11_Pa->value, law.C22_Pa->value, law.C12_Pa->value, law.C66_Pa->value, rho);
+  return isotropic(law.E_Pa->value, law.nu->value, rho, plane);
 }
 
 double p_speed_x(const PlaneElasticity& m) { return std::sqrt(m.C(0, 0) / m.rho_kg_m3); }

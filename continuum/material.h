@@ -4,17 +4,19 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "core/law.h"
+
 namespace granlab::continuum {
 
 enum class Plane { kStrain, kStress };
 
 struct PlaneElasticity {
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();  // plane stiffness, Pa (N/m per m thickness)
-  double rho_kg_m3 = 0.0;                       // area-based bulk density (physics.md 1)
+  double rho_kg_m3 = 0.0;                       // area-based bulk density (docs/physics.md section 1)
   std::string description;
 };
 
-// Isotropic E, nu (3D constants), reduced to the plane:
+// Isotropic E, nu (3D constants), reduced to the plane (core/elastic.h):
 //   plane strain: C = E/((1+nu)(1-2nu)) [[1-nu, nu, 0], [nu, 1-nu, 0], [0, 0, (1-2nu)/2]]
 //   plane stress: C = E/(1-nu^2)        [[1, nu, 0], [nu, 1, 0], [0, 0, (1-nu)/2]]
 PlaneElasticity isotropic(double E_Pa, double nu, double rho_kg_m3, Plane plane);
@@ -22,6 +24,15 @@ PlaneElasticity isotropic(double E_Pa, double nu, double rho_kg_m3, Plane plane)
 // Orthotropic material given directly by its plane stiffness (axes x, y):
 //   C = [[C11, C12, 0], [C12, C22, 0], [0, 0, C66]]. Already a 2D law: no plane reduction.
 PlaneElasticity orthotropic(double C11, double C22, double C12, double C66, double rho_kg_m3);
+
+// The continuum's material of a law file's law: the orthotropic stiffness when the law gives
+// C_Pa (already a 2D law: `plane` is ignored), else the isotropic E, nu reduced to `plane`.
+// What the continuum needs of a law is checked first (check_material, naming the source "law").
+PlaneElasticity material(const Law& law, Plane plane);
+
+// What the continuum needs of a law: rho_bulk_kg_m3, and E_Pa with nu or all four of C_Pa.
+// Throws InputError naming `source`, the missing key and what is allowed.
+void check_material(const Law& law, const std::string& source);
 
 // Plane-wave speeds along x and y: P waves sqrt(C11/rho), sqrt(C22/rho); S waves sqrt(C66/rho).
 double p_speed_x(const PlaneElasticity& m);

@@ -1,6 +1,7 @@
 #include "continuum/report.h"
 
 #include <cmath>
+#include <iostream>
 
 namespace granlab::continuum {
 
@@ -10,11 +11,15 @@ template <class T>
 nlohmann::json optional(const std::optional<T>& x) { return x ? number_or_null(*x) : nlohmann::json(nullptr); }
 }  // namespace
 
-nlohmann::json to_json(const Law& law) {
-  nlohmann::json j{{"file", law.file}, {"rho_bulk_kg_m3", law.rho_bulk_kg_m3}, {"convention", law.convention}};
-  if (law.C_Pa) j["C_Pa"] = {{"C11", (*law.C_Pa)[0]}, {"C22", (*law.C_Pa)[1]}, {"C12", (*law.C_Pa)[2]}, {"C66", (*law.C_Pa)[3]}};
-  else j["E_Pa"] = *law.E_Pa, j["nu"] = *law.nu;
-  if (law.K_Ic_Pa_sqrt_m) j["K_Ic_Pa_sqrt_m"] = *law.K_Ic_Pa_sqrt_m;
+nlohmann::json to_json(const Law& law, const std::string& file) {
+  check_material(law, file);
+  nlohmann::json j{{"file", file}, {"rho_bulk_kg_m3", law.rho_bulk_kg_m3->value}, {"convention", law.convention}};
+  if (law.orthotropic())
+    j["C_Pa"] = {{"C11", law.C11_Pa->value}, {"C22", law.C22_Pa->value}, {"C12", law.C12_Pa->value},
+                 {"C66", law.C66_Pa->value}};
+  else
+    j["E_Pa"] = law.E_Pa->value, j["nu"] = law.nu->value;
+  if (law.K_Ic_Pa_sqrt_m) j["K_Ic_Pa_sqrt_m"] = law.K_Ic_Pa_sqrt_m->value;
   return j;
 }
 
@@ -69,6 +74,41 @@ nlohmann::json to_json(const Scene& s, const StaticRun& r) {
     if (s.point_stress_m > 0) j["point_stress"] = {{"distance_m", s.point_stress_m}, {"sigma_yy_Pa", optional(r.point_stress_Pa)}};
   }
   return j;
+}
+
+nlohmann::json estimators_json(const analysis::WaveRecord& record) {
+  try {
+    const analysis::WaveSpeeds w = analysis::estimate_wave_speeds(record);
+    return {{"arrival_m_s", w.arrival_m_s}, {"arrival_r2", w.arrival_r2}, {"arrival_time_s", w.arrival_time_s},
+            {"spectrum_m_s", w.spectrum_m_s}, {"period_s", w.period_s}, {"paper_cycles_m_s", w.paper_cycles_m_s},
+            {"cycles", w.cycles}, {"cycle_time_s", w.cycle_time_s},
+            {"conventions", "arrival and spectrum (4L/T): physical speeds; paper_cycles: the paper's 2L per cycle"}};
+  } catch (const std::exception& e) {
+    return {{"error", e.what()}};
+  }
+}
+
+nlohmann::json run_files(const std::string& law_path, const std::string& scene_path,
+                         const std::vector<std::string>& overrides) {
+  const Law law = read_law(law_path);
+  check_material(law, law_path);
+  const Scene scene = read_scene(scene_path, overrides);
+  std::cerr << "continuum: " << to_string(scene.experiment) << " on " << scene.nx << " x " << scene.ny << " cells\n";
+  nlohmann::json out;
+  if (scene.experiment == Experiment::kWaveP || scene.experiment == Experiment::kWaveS) {
+    const WaveRun w = run_wave(law, scene);
+    out = to_json(scene, w);
+    out["estimators"] = estimators_json(w.record);
+    // The speed along the drive: the estimators' arrival, or the solver's own front arrival
+    // when the estimators cannot read the record (0 when neither can).
+    const bool p = scene.experiment == Experiment::kWaveP;
+    const double front = out["front_arrival_m_s"].is_number() ? out["front_arrival_m_s"].get<double>() : 0.0;
+    out[p ? "c_l_m_s" : "c_s_m_s"] = out["estimators"].value("arrival_m_s", front);
+  } else {
+    out = to_json(scene, run_static(law, scene));
+  }
+  out["law"] = to_json(law, law_path);
+  return out;
 }
 
 }  // namespace granlab::continuum

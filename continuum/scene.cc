@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -13,58 +11,6 @@
 #include "core/toml_input.h"
 
 namespace granlab::continuum {
-
-PlaneElasticity Law::material(Plane plane) const {
-  if (C_Pa) return continuum::orthotropic((*C_Pa)[0], (*C_Pa)[1], (*C_Pa)[2], (*C_Pa)[3], rho_bulk_kg_m3);
-  return isotropic(*E_Pa, *nu, rho_bulk_kg_m3, plane);
-}
-
-Law read_law(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the law file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
-  Law law;
-  law.file = path;
-  auto number = [&](const nlohmann::json& obj, const std::string& key, const std::string& where, bool required,
-                    double lo, double hi, const char* allowed) -> std::optional<double> {
-    if (!obj.contains(key) || obj[key].is_null()) {
-      if (required) throw InputError(path + ": missing key '" + where + key + "' (" + allowed + ")");
-      return std::nullopt;
-    }
-    if (!obj[key].is_number()) throw InputError(path + ": key '" + where + key + "' = " + obj[key].dump() + " must be a number (" + allowed + ")");
-    const double v = obj[key].get<double>();
-    if (!(v > lo && v < hi)) throw InputError(path + ": key '" + where + key + "' = " + obj[key].dump() + " out of range (" + allowed + ")");
-    return v;
-  };
-  if (!j.is_object()) throw InputError(path + ": the law must be a JSON object");
-  const double inf = INFINITY;
-  law.rho_bulk_kg_m3 = *number(j, "rho_bulk_kg_m3", "", true, 0, inf, "> 0");
-  law.K_Ic_Pa_sqrt_m = number(j, "K_Ic_Pa_sqrt_m", "", false, 0, inf, "> 0");
-  law.a0_m = number(j, "a0_m", "", false, -inf, inf, "a number");
-  if (j.contains("C_Pa")) {
-    if (!j["C_Pa"].is_object()) throw InputError(path + ": key 'C_Pa' must be an object {C11, C22, C12, C66}");
-    const auto& c = j["C_Pa"];
-    law.C_Pa = Eigen::Vector4d(*number(c, "C11", "C_Pa.", true, 0, inf, "> 0"), *number(c, "C22", "C_Pa.", true, 0, inf, "> 0"),
-                               *number(c, "C12", "C_Pa.", true, -inf, inf, "C12^2 < C11 C22"),
-                               *number(c, "C66", "C_Pa.", true, 0, inf, "> 0"));
-    if ((*law.C_Pa)[2] * (*law.C_Pa)[2] >= (*law.C_Pa)[0] * (*law.C_Pa)[1])
-      throw InputError(path + ": key 'C_Pa.C12' makes C not positive definite (allowed: C12^2 < C11 C22)");
-  } else {
-    law.E_Pa = number(j, "E_Pa", "", true, 0, inf, "> 0; or give C_Pa {C11, C22, C12, C66}");
-    law.nu = number(j, "nu", "", true, -1, 0.5, "-1 < nu < 0.5");
-  }
-  if (j.contains("convention")) {
-    if (!j["convention"].is_string() || (j["convention"] != "plane_strain" && j["convention"] != "plane_stress"))
-      throw InputError(path + ": key 'convention' = " + j["convention"].dump() + " (allowed: \"plane_strain\", \"plane_stress\")");
-    law.convention = j["convention"];
-  }
-  return law;
-}
 
 const char* to_string(Experiment e) {
   switch (e) {
@@ -166,5 +112,13 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   top.finish();
   return s;
 }
+
+std::string real_override(const std::string& key, double value) {
+  std::string text = exact_number(value);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // a TOML float, not an integer
+  return key + "=" + text;
+}
+
+std::string integer_override(const std::string& key, int value) { return key + "=" + std::to_string(value); }
 
 }  // namespace granlab::continuum

@@ -1,6 +1,6 @@
-// Plain data read once from files and validated: the fitted law (JSON, cli.md) and the
-// continuum scene (TOML, data/continuum/*.toml). Bad input throws InputError naming the file,
-// the key, the value and what is allowed.
+// The continuum scene (TOML, data/continuum/*.toml), plain data read once and validated. Bad
+// input throws InputError naming the file, the key, the value and what is allowed. The law a
+// scene runs with is the law file's (core/law.h).
 #pragma once
 #include <Eigen/Dense>
 #include <optional>
@@ -12,18 +12,6 @@
 #include "continuum/mesh.h"
 
 namespace granlab::continuum {
-
-struct Law {
-  std::string file;
-  std::optional<double> E_Pa, nu;       // isotropic (3D constants, read as plane strain)
-  std::optional<Eigen::Vector4d> C_Pa;  // orthotropic plane stiffness C11, C22, C12, C66
-  double rho_bulk_kg_m3 = 0.0;
-  std::optional<double> K_Ic_Pa_sqrt_m, a0_m;
-  std::string convention = "plane_strain";
-  bool orthotropic() const { return C_Pa.has_value(); }
-  PlaneElasticity material(Plane plane) const;  // plane is ignored for an orthotropic law
-};
-Law read_law(const std::string& path);
 
 enum class Experiment { kWaveP, kWaveS, kTension, kStaticUniaxial };
 const char* to_string(Experiment e);
@@ -61,5 +49,10 @@ struct Scene {
 // `overrides` are "dotted.key=value" strings applied to the file before validation (the value
 // is read as TOML: 1e10, true, "text" or bare text).
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// An override "key=value" whose value reads back as the same TOML float: 17 significant
+// digits, and ".0" on a whole number, which TOML would otherwise read as an integer.
+std::string real_override(const std::string& key, double value);
+std::string integer_override(const std::string& key, int value);
 
 }  // namespace granlab::continuum

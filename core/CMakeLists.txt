@@ -1,11 +1,13 @@
 # granlab_core: what every library shares: the error kinds (exit codes), the one TOML input
-# reader and its error format, the elastic relations, number formatting, thread queries.
+# reader and its error format, the elastic relations, number formatting, thread queries, and
+# the law file (the one law type that calibrate writes and the continuum runs).
 add_library(granlab_core
   data_dir.cc
+  law.cc
   toml_input.cc)
 set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS GRANLAB_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(granlab_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(granlab_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -163,6 +163,45 @@ TEST(Law, FromFitsKeepsUndeterminedAbsent) {
   EXPECT_NO_THROW(law_from_json(j, "test"));
 }
 
+// A hand-written law says where its numbers come from in provenance.note; a fit's law has no
+// note, and its file no "note" key.
+TEST(Law, HandWrittenNoteIsKeptAndAFitsLawHasNone) {
+  Law law = sample_law();
+  law.provenance.note = "example only: E and nu from the paper's Table 1";
+  TempFile f("", ".json");
+  write_law(f.path(), law);
+  EXPECT_EQ(read_law(f.path()).provenance.note, law.provenance.note);
+  EXPECT_FALSE(law_to_json(sample_law())["provenance"].contains("note"));
+  const std::string m = input_error_of([] {
+    law_from_json(nlohmann::json::parse(R"({"convention": "plane_strain", "provenance": {"note": 3}})"), "test");
+  });
+  EXPECT_NE(m.find("provenance.note"), std::string::npos) << m;
+}
+
+// The steps of `granlab calibrate`: the griffith law records its robust loss; merging law
+// files records each file as an input of kind "law".
+TEST(Law, CalibrationStepsRecordTheirInputs) {
+  const std::string csv = std::string(GRANLAB_CALIBRATE_DATA_DIR) + "/griffith_flat.csv";
+  GriffithOptions options;
+  options.loss = RobustLoss::kHuber;
+  const GriffithCalibration g = calibrate_griffith(csv, std::nullopt, options);
+  EXPECT_EQ(g.law.provenance.fits["griffith"]["loss"]["kind"], "huber");
+  EXPECT_EQ(g.law.provenance.fits["griffith"]["loss"]["scale_log"], options.loss_scale);
+  ASSERT_EQ(g.law.provenance.inputs.size(), 1u);
+  EXPECT_EQ(g.law.provenance.inputs[0].kind, "griffith");
+
+  const ElasticCalibration e = calibrate_elastic(std::string(GRANLAB_CALIBRATE_DATA_DIR) + "/elastic_waves.csv");
+  TempFile ef("", ".json"), gf("", ".json");
+  write_law(ef.path(), e.law);
+  write_law(gf.path(), g.law);
+  const Law merged = merge_law_files({ef.path(), gf.path()});
+  expect_same(merged.E_Pa, e.law.E_Pa);
+  expect_same(merged.K_Ic_Pa_sqrt_m, g.law.K_Ic_Pa_sqrt_m);
+  ASSERT_EQ(merged.provenance.inputs.size(), 4u);
+  EXPECT_EQ(merged.provenance.inputs[2].path, ef.path());
+  EXPECT_EQ(merged.provenance.inputs[3].kind, "law");
+}
+
 TEST(Law, ProvenanceHashesTheInput) {
   TempFile f("abc", ".csv");
   const Provenance p = make_provenance(f.path(), "elastic", {4, 5});

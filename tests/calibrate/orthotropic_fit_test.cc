@@ -34,7 +34,7 @@ Synthetic fit_synthetic(const std::array<double, 4>& truth, bool free_c12) {
   const ContinuumWaveSetup across =
       wave_setup(kWaveScene, {0.032, 0.042, 1e-3, 2e-6, 250e-6}, FrontSign::kDrive, WaveReading::kSpectrum);
   const double rho = 1600.0;
-  const continuum::Law law = orthotropic_law(truth, rho);
+  const Law law = orthotropic_law(truth[0], truth[1], truth[2], truth[3], rho);
   OrthotropicFitOptions options;
   options.free_c12 = free_c12;
   // The readings' step (the fit holds one step fixed, as continuum_fit.h).

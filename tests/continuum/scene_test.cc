@@ -35,8 +35,9 @@ std::string input_error(F f) {
 
 TEST(Scene, ShippedExamplesLoad) {
   const Law law = read_law(kData + "example_law.json");
-  EXPECT_DOUBLE_EQ(*law.E_Pa, 2.92e9);
+  EXPECT_DOUBLE_EQ(law.E_Pa->value, 2.92e9);
   EXPECT_FALSE(law.orthotropic());
+  EXPECT_NE(law.provenance.note.find("example only"), std::string::npos);
   for (const char* f : {"wave_p.toml", "wave_s_outline.toml", "griffith_paper.toml", "static_uniaxial.toml"})
     EXPECT_NO_THROW(read_scene(kData + f)) << f;
   const Scene s = read_scene(kData + "wave_s_outline.toml");
@@ -70,7 +71,29 @@ TEST(Scene, BadInputNamesFileKeyAndAllowed) {
   m = input_error([&] { read_law(write_temp("law2.json", R"({"C_Pa": {"C11": 1e9, "C22": 1e9, "C12": 2e9, "C66": 1e8}, "rho_bulk_kg_m3": 1})")); });
   EXPECT_NE(m.find("C_Pa.C12"), std::string::npos) << m;
   m = input_error([&] { read_law(write_temp("law3.json", R"({"E_Pa": "big", "nu": 0.2, "rho_bulk_kg_m3": 1})")); });
-  EXPECT_NE(m.find("'E_Pa' = \"big\""), std::string::npos) << m;
+  EXPECT_NE(m.find("'E_Pa': '\"big\"' is not a number"), std::string::npos) << m;
+}
+
+// The law file is the calibrated law's (core/law.h); what the continuum needs of it besides
+// (a density, and E with nu or all four plane constants) is checked before it runs.
+TEST(Scene, LawMissingWhatTheContinuumNeedsIsNamed) {
+  auto need = [](const std::string& name, const std::string& text) {
+    const std::string path = write_temp(name, text);
+    return input_error([&] { check_material(read_law(path), path); });
+  };
+  std::string m = need("law4.json", R"({"E_Pa": 1e9, "nu": 0.2, "convention": "plane_strain"})");
+  EXPECT_NE(m.find("law4.json: key 'rho_bulk_kg_m3': missing"), std::string::npos) << m;
+  m = need("law5.json", R"({"C_Pa": {"C11": 1e9, "C22": 1e9, "C12": 0}, "rho_bulk_kg_m3": 1, "convention": "plane_strain"})");
+  EXPECT_NE(m.find("'C_Pa.C66': missing"), std::string::npos) << m;
+  m = need("law6.json", R"({"K_Ic_Pa_sqrt_m": 1e6, "rho_bulk_kg_m3": 1, "convention": "plane_strain"})");
+  EXPECT_NE(m.find("'E_Pa': missing"), std::string::npos) << m;
+  EXPECT_EQ(need("law7.json", R"({"E_Pa": 1e9, "nu": 0.2, "rho_bulk_kg_m3": 1, "convention": "plane_strain"})"), "");
+  // An in-memory law and the same law written and read back make the same material, bit for
+  // bit: the commands pass laws in memory where they used to read their own law files back.
+  const Law law = isotropic_law(2.9234567890123e9, 0.2705918, 1670.25);
+  const std::string path = testing::TempDir() + "law8.json";
+  write_law(path, law);
+  EXPECT_EQ(material(read_law(path), Plane::kStrain).C, material(law, Plane::kStrain).C);
 }
 
 // The wave experiment with rollers (uniaxial strain) on the shipped P scene, coarsened: the
@@ -92,18 +115,13 @@ TEST(Experiments, WavePSceneMatchesClWithRollers) {
 // the gauge reads the plane-strain E' = E / (1 - nu^2), where the grips, restraining the
 // lateral contraction at the ends, read more.
 TEST(Experiments, GaugeStiffnessReadsTheMiddleOfTheSample) {
-  Law ortho;
-  ortho.C_Pa = Eigen::Vector4d(6e10, 5e10, 0.0, 2e10);
-  ortho.rho_bulk_kg_m3 = 2000;
+  const Law ortho = orthotropic_law(6e10, 5e10, 0.0, 2e10, 2000);
   const StaticRun o = run_static(ortho, read_scene(kData + "static_uniaxial.toml",
                                                    {"geometry.width_m=0.03", "geometry.height_m=0.02", "geometry.nx=30",
                                                     "geometry.ny=20"}));
   EXPECT_NEAR(o.stiffness_Pa / 5e10, 1.0, 1e-9);
   EXPECT_NEAR(o.gauge_stiffness_Pa / 5e10, 1.0, 1e-9);
-  Law iso;
-  iso.E_Pa = 4e10;
-  iso.nu = 0.25;
-  iso.rho_bulk_kg_m3 = 2000;
+  const Law iso = isotropic_law(4e10, 0.25, 2000);
   const StaticRun strip = run_static(iso, read_scene(kData + "static_uniaxial.toml",
                                                      {"geometry.width_m=0.01", "geometry.height_m=0.06", "geometry.nx=10",
                                                       "geometry.ny=60"}));
@@ -117,7 +135,7 @@ TEST(Experiments, GaugeStiffnessReadsTheMiddleOfTheSample) {
 TEST(Experiments, StaticStiffnessAndCrack) {
   const Law law = read_law(kData + "example_law.json");
   const StaticRun intact = run_static(law, read_scene(kData + "static_uniaxial.toml"));
-  const double C22 = law.material(Plane::kStrain).C(1, 1);
+  const double C22 = material(law, Plane::kStrain).C(1, 1);
   EXPECT_GT(intact.stiffness_Pa, 0.9 * C22);
   EXPECT_LE(intact.stiffness_Pa, C22 * (1 + 1e-9));
   const StaticRun cracked = run_static(law, read_scene(kData + "griffith_paper.toml"));
@@ -126,7 +144,7 @@ TEST(Experiments, StaticStiffnessAndCrack) {
   ASSERT_TRUE(cracked.K_dc.has_value());
   EXPECT_NEAR(*cracked.K_dc / cracked.K_J, 1.0, 0.08);
   ASSERT_TRUE(cracked.strength_Pa.has_value());
-  EXPECT_NEAR(*cracked.strength_Pa, *law.K_Ic_Pa_sqrt_m * 1e6 / cracked.K_J, 1e-6);
+  EXPECT_NEAR(*cracked.strength_Pa, law.K_Ic_Pa_sqrt_m->value * 1e6 / cracked.K_J, 1e-6);
 }
 
 // The crack seam duplicates the face nodes (not the tips) and reconnects the upper elements.

@@ -1,6 +1,6 @@
 // The shared arrival estimator (analysis/) on continuum records: where the wave is a plane
 // wave (a long strip, lateral rollers) it reads the plane-wave speed; the departures on the
-// DEM's free-sided block (issue 6) come from the geometry, not from the estimator or the solver.
+// DEM's free-sided block come from the geometry, not from the estimator or the solver.
 #include <gtest/gtest.h>
 
 #include "analysis/wave_estimators.h"
@@ -19,7 +19,7 @@ TEST(WaveReading, ArrivalEstimatorReadsPlaneWaveSpeedsOnALongStrip) {
   const Law law = read_law(kData + "example_law.json");
   for (const char* kind : {"wave_p", "wave_s"}) {
     const bool p = std::string(kind) == "wave_p";
-    const double c = p ? p_speed_y(law.material(Plane::kStrain)) : s_speed(law.material(Plane::kStrain));
+    const double c = p ? p_speed_y(material(law, Plane::kStrain)) : s_speed(material(law, Plane::kStrain));
     const Scene s = read_scene(kData + "wave_p.toml",
                                {std::string("experiment.kind=") + kind, "drive.lateral=roller", "geometry.width_m=0.004",
                                 "geometry.height_m=0.096", "geometry.nx=16", "geometry.ny=384", "drive.duration_s=2e-6",

@@ -1,4 +1,4 @@
-// The DEM-against-continuum end-to-end check (physics.md section 7, issue 6), as functions
+// The DEM-against-continuum end-to-end check (docs/physics.md section 7), as functions
 // returning JSON so that `granlab compare` and `granlab demo` share them.
 //
 // A check is only worth something where the law was not fitted:
@@ -9,13 +9,17 @@
 //   2. predictions: (a) the same wave test, region by region; (b) experiments the law never
 //      saw: the quasi-static uniaxial stiffness of the wave sample, and a wave test on a
 //      twice-as-tall sample; (c) the strength of the paper's 8 x 59 array against crack length.
+//
+// The parts, each a file: wave_fit.h (step 1, the laws), wave_check.h (the wave tests),
+// static_check.h (the stiffness), strength_check.h (the square array and its strengths),
+// report.cc (the Markdown report).
 #pragma once
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-namespace granlab::app {
+namespace granlab::compare {
 
 struct CompareOptions {
   std::string out = "out/compare";
@@ -28,10 +32,10 @@ struct CompareOptions {
 };
 
 // Runs everything, writes PNGs, law files, compare.json and report.md under opt.out, and
-// returns the JSON of cli.md (`granlab compare --json`) plus details. Progress on stderr.
+// returns the JSON of docs/cli.md (`granlab compare --json`) plus details. Progress on stderr.
 nlohmann::json run_compare(const CompareOptions& opt);
 
 // The Markdown report of a run_compare result.
 std::string compare_report(const nlohmann::json& j);
 
-}  // namespace granlab::app
+}  // namespace granlab::compare

@@ -1,0 +1,31 @@
+// What the checks of the end-to-end comparison share: the continuum mesh they run on, the
+// reading the laws are judged by, and the JSON of wave speeds and relative errors.
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include "calibrate/continuum_fit.h"
+#include "calibrate/elastic.h"
+
+namespace granlab::compare {
+
+// Continuum wave and static meshes: 0.5 mm elements (4 per disk diameter). On the paper's
+// block the arrival readings at 0.5 mm are within 0.3 % (c_l) and 0.1 % (c_s) of those at
+// 0.25 mm when the band boundaries lie on node rows (calibrate::wave_setup); 1 mm is 2 % low on c_l.
+constexpr double kElementSize_m = 0.5e-3;
+
+// The reading the main law is fitted to and judged by: the spectrum, 4 L / T of the block's
+// fundamental ringing, the long-wave limit, which is what a dispersion-free continuum (and a
+// static test) carries. The arrival regression of the first front is a short-wavelength
+// reading (the 2 us pulse is two spacings long) and on the dispersive packing it lags.
+constexpr calibrate::WaveReading kLawReading = calibrate::WaveReading::kSpectrum;
+
+// Relative error of a prediction against its reference.
+inline double rel(double pred, double ref) { return (pred - ref) / ref; }
+
+inline nlohmann::json speeds_json(double c_l, double c_s) { return {{"c_l_m_s", c_l}, {"c_s_m_s", c_s}}; }
+inline nlohmann::json speeds_json(const calibrate::WaveSpeeds& c) { return speeds_json(c.c_l_m_s, c.c_s_m_s); }
+inline nlohmann::json errors_json(const calibrate::WaveSpeeds& c, const calibrate::WaveSpeeds& ref) {
+  return {{"c_l", rel(c.c_l_m_s, ref.c_l_m_s)}, {"c_s", rel(c.c_s_m_s, ref.c_s_m_s)}};
+}
+
+}  // namespace granlab::compare

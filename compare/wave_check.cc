@@ -1,0 +1,163 @@
+#include "compare/wave_check.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "calibrate/continuum_fit.h"
+#include "compare/common.h"
+#include "core/data_dir.h"
+#include "dem/scene.h"
+#include "plot/plot.h"
+
+namespace granlab::compare {
+
+namespace {
+
+using nlohmann::json;
+
+// The continuum wave test on the DEM sample's block: width of the box, height from the
+// driven base to the top, the same drive and duration, the same reading.
+calibrate::ContinuumReading continuum_wave(const Law& law, const dem::WaveLabResult& d, double drive_s) {
+  const calibrate::ContinuumWaveSetup setup =
+      calibrate::wave_setup(data_path("continuum/wave_p.toml"),
+                            {d.width_m, d.length_m, kElementSize_m, drive_s, d.p.run.time_s.back()}, calibrate::FrontSign::kDrive);
+  const double rho = law.rho_bulk_kg_m3->value;
+  return calibrate::continuum_reading({law.nu->value, law.E_Pa->value / rho}, rho, setup);
+}
+
+// The continuum's arrival speeds by the shared estimator unchanged (a front of either sign).
+json shared_arrival(const calibrate::ContinuumReading& c) {
+  return speeds_json(calibrate::read_record(c.p_record, -1.0, calibrate::FrontSign::kEstimator).arrival_m_s,
+                     calibrate::read_record(c.s_record, +1.0, calibrate::FrontSign::kEstimator).arrival_m_s);
+}
+
+void print_wave(const std::string& what, const calibrate::WaveSpeeds& dem, const calibrate::WaveSpeeds& c, const json& j) {
+  std::fprintf(stderr,
+               "  %s (%s): c_l DEM %.0f continuum %.0f (%+.1f %%), c_s DEM %.0f continuum %.0f (%+.1f %%); arrival: "
+               "c_l %+.1f %%, c_s %+.1f %% (arrival law %+.1f %%, %+.1f %%; plane-wave law %+.1f %%, %+.1f %%)\n",
+               what.c_str(), calibrate::to_string(kLawReading), dem.c_l_m_s, c.c_l_m_s,
+               100 * j["relative_error"]["c_l"].get<double>(), dem.c_s_m_s, c.c_s_m_s,
+               100 * j["relative_error"]["c_s"].get<double>(), 100 * j["arrival_relative_error"]["c_l"].get<double>(),
+               100 * j["arrival_relative_error"]["c_s"].get<double>(),
+               100 * j["arrival_law"]["relative_error"]["c_l"].get<double>(),
+               100 * j["arrival_law"]["relative_error"]["c_s"].get<double>(),
+               100 * j["plane_wave_law"]["relative_error"]["c_l"].get<double>(),
+               100 * j["plane_wave_law"]["relative_error"]["c_s"].get<double>());
+}
+
+// The mean over samples of each reading (DEM and continuum, each on its own sample) and the
+// relative errors of the means, for the keys compare_wave writes.
+json mean_wave(const json& runs) {
+  auto mean = [&runs](const std::vector<std::string>& path) {
+    double c_l = 0, c_s = 0;
+    for (const auto& r : runs) {
+      const json* v = &r;
+      for (const auto& k : path) v = &(*v)[k];
+      c_l += (*v)["c_l_m_s"].get<double>() / double(runs.size());
+      c_s += (*v)["c_s_m_s"].get<double>() / double(runs.size());
+    }
+    return calibrate::WaveSpeeds{c_l, c_s};
+  };
+  json j;
+  j["samples"] = runs.size();
+  j["reading"] = runs.at(0)["reading"];
+  j["dem"] = speeds_json(mean({"dem"}));
+  j["continuum"] = speeds_json(mean({"continuum"}));
+  j["relative_error"] = errors_json(mean({"continuum"}), mean({"dem"}));
+  j["dem_arrival"] = speeds_json(mean({"dem_arrival"}));
+  j["continuum_arrival"] = speeds_json(mean({"continuum_arrival"}));
+  j["arrival_relative_error"] = errors_json(mean({"continuum_arrival"}), mean({"dem_arrival"}));
+  j["arrival_law"] = {{"continuum", speeds_json(mean({"arrival_law", "continuum"}))},
+                      {"relative_error", errors_json(mean({"arrival_law", "continuum"}), mean({"dem_arrival"}))}};
+  j["plane_wave_law"] = {{"continuum", speeds_json(mean({"plane_wave_law", "continuum"}))},
+                         {"relative_error", errors_json(mean({"plane_wave_law", "continuum"}), mean({"dem_arrival"}))}};
+  return j;
+}
+
+}  // namespace
+
+void overlay(const std::string& path, const std::string& title, const analysis::WaveRecord& d,
+             const analysis::WaveRecord& c) {
+  std::vector<std::pair<plot::Axes, std::vector<plot::Series>>> panels;
+  const std::size_t n = std::min(d.velocity.size(), c.velocity.size());
+  for (int g = int(n) - 1; g >= 0; --g) {
+    plot::Series sd, sc;
+    sd.color = 0;
+    sc.color = 1;
+    sc.style = plot::Series::Style::Dashed;
+    if (g == int(n) - 1) sd.label = "DEM", sc.label = "continuum";
+    for (std::size_t k = 0; k < d.velocity[g].size(); ++k) sd.x.push_back(k * d.dt_s * 1e6), sd.y.push_back(d.velocity[g][k]);
+    for (std::size_t k = 0; k < c.velocity[g].size(); ++k) sc.x.push_back(k * c.dt_s * 1e6), sc.y.push_back(c.velocity[g][k]);
+    plot::Axes ax;
+    ax.ylabel = "region " + std::to_string(g + 1) + " (m/s)";
+    ax.xlabel = "time (us)";
+    panels.push_back({ax, {sd, sc}});
+  }
+  plot::panels_plot(path, title, panels);
+}
+
+// Every law is judged by the reading it was fitted to; the main law's arrival reading shows
+// the dispersion.
+json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double drive_s, const std::string& out,
+                  const std::string& tag, const std::string& what, bool plots) {
+  const calibrate::ContinuumReading c = continuum_wave(laws.main, d, drive_s);
+  const calibrate::ContinuumReading ca = continuum_wave(laws.arrival, d, drive_s);
+  const calibrate::ContinuumReading c0 = continuum_wave(laws.plane, d, drive_s);
+  const analysis::WaveSpeeds dp = calibrate::read_record(d.p.record, -1.0, calibrate::FrontSign::kDrive);
+  const analysis::WaveSpeeds ds = calibrate::read_record(d.s.record, +1.0, calibrate::FrontSign::kDrive);
+  const calibrate::WaveSpeeds dem_arrival{dp.arrival_m_s, ds.arrival_m_s}, dem_spectrum{dp.spectrum_m_s, ds.spectrum_m_s};
+  const calibrate::WaveSpeeds& dem = kLawReading == calibrate::WaveReading::kSpectrum ? dem_spectrum : dem_arrival;
+  json j;
+  if (plots) {
+    overlay(out + "/overlay_" + tag + "p.png", "P wave, " + what + ": DEM (solid) against continuum (dashed)", d.p.record,
+            c.p_record);
+    overlay(out + "/overlay_" + tag + "s.png", "S wave, " + what + ": DEM (solid) against continuum (dashed)", d.s.record,
+            c.s_record);
+    j["plots"] = {"overlay_" + tag + "p.png", "overlay_" + tag + "s.png"};
+  }
+  j["reading"] = calibrate::to_string(kLawReading);
+  j["dem"] = speeds_json(dem);
+  j["continuum"] = speeds_json(c.speeds(kLawReading));
+  j["relative_error"] = errors_json(c.speeds(kLawReading), dem);
+  j["dem_arrival"] = speeds_json(dem_arrival);
+  j["continuum_arrival"] = speeds_json(c.arrival);
+  j["arrival_relative_error"] = errors_json(c.arrival, dem_arrival);
+  j["dem_spectrum"] = speeds_json(dem_spectrum);
+  j["continuum_spectrum"] = speeds_json(c.spectrum);
+  j["continuum_plane_wave"] = speeds_json(c.plane_wave);
+  j["arrival_law"] = {{"continuum", speeds_json(ca.arrival)}, {"relative_error", errors_json(ca.arrival, dem_arrival)},
+                      {"continuum_spectrum", speeds_json(ca.spectrum)},
+                      {"spectrum_relative_error", errors_json(ca.spectrum, dem_spectrum)},
+                      {"continuum_plane_wave", speeds_json(ca.plane_wave)}};
+  j["plane_wave_law"] = {{"continuum", speeds_json(c0.arrival)}, {"relative_error", errors_json(c0.arrival, dem_arrival)},
+                         {"continuum_plane_wave", speeds_json(c0.plane_wave)},
+                         {"continuum_shared_estimator", shared_arrival(c0)}};
+  j["dem_shared_estimator"] = speeds_json(d.p.speeds.arrival_m_s, d.s.speeds.arrival_m_s);
+  j["continuum_shared_estimator"] = shared_arrival(c);
+  j["dem_arrival_time_s"] = {{"p", dp.arrival_time_s}, {"s", ds.arrival_time_s}};
+  j["continuum_arrival_time_s"] = {{"p", c.p.arrival_time_s}, {"s", c.s.arrival_time_s}};
+  j["sample"] = {{"n_particles", d.n_particles}, {"n_bonds", d.n_bonds}, {"width_m", d.width_m},
+                 {"length_m", d.length_m}, {"rho_bulk_kg_m3", d.rho_bulk_kg_m3}};
+  j["convention"] = "physical speeds; dem/continuum: the law's reading (spectrum: 4 L / T of the fundamental ringing); "
+                    "*_arrival: arrival-time regression over the six regions, the front moving with the drive "
+                    "(shared_estimator: a front of either sign)";
+  print_wave(what, dem, c.speeds(kLawReading), j);
+  return j;
+}
+
+void compare_tall_waves(const WaveLaws& laws, const std::string& scene, int seeds, double drive_s,
+                        const std::string& out, json& j) {
+  json tall_runs = json::array();
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const dem::WaveLabResult tall = dem::run_wave_lab(
+        dem::load_scene(scene, {"sample.deposit.count=540", "sample.deposit.seed=" + std::to_string(seed)}));
+    json t = compare_wave(laws, tall, drive_s, out, "tall_", "twice as tall, seed " + std::to_string(seed), seed == 1);
+    t["seed"] = seed;
+    if (seed == 1) j["wave_tall"] = t;
+    tall_runs.push_back(std::move(t));
+  }
+  j["wave_tall_mean"] = mean_wave(tall_runs);
+}
+
+}  // namespace granlab::compare

@@ -1,0 +1,6 @@
+# The end-to-end check's report and figures, on results made up for the test (the check
+# itself runs for minutes: `granlab compare`, scripts/same_results.sh).
+add_executable(test_compare
+  compare_test.cc)
+target_link_libraries(test_compare PRIVATE granlab_compare granlab_analysis GTest::gtest_main)
+gtest_discover_tests(test_compare DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,91 @@
+// The end-to-end check's report and overlays (compare/), on a result made up for the test:
+// the report prints each number where it belongs, and leaves out the square array's sections
+// when the run had none (`granlab compare --no-griffith`).
+#include "compare/compare.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "analysis/wave_estimators.h"
+#include "compare/wave_check.h"
+
+namespace granlab::compare {
+namespace {
+
+using nlohmann::json;
+
+json speeds(double c_l, double c_s) { return {{"c_l_m_s", c_l}, {"c_s_m_s", c_s}}; }
+json errors(double c_l, double c_s) { return {{"c_l", c_l}, {"c_s", c_s}}; }
+
+// One wave comparison as compare_wave writes it (the keys the report reads).
+json wave(double err) {
+  return {{"dem", speeds(5000, 2500)}, {"continuum", speeds(5000 * (1 + err), 2500)},
+          {"relative_error", errors(err, 0.0)}, {"arrival_relative_error", errors(0.02, 0.03)},
+          {"arrival_law", {{"relative_error", errors(0.001, 0.002)}}},
+          {"plane_wave_law", {{"relative_error", errors(-0.1, -0.2)}}}};
+}
+
+// A run of steps 1-4 only (no square array).
+json wave_only_result() {
+  json j;
+  const json law = {{"E_Pa", 3.5e10}, {"nu", 0.25}};
+  j["laws"] = {{"wave", law}, {"wave_arrival", law}, {"wave_plane", law}};
+  j["packings"] = json::array();
+  for (double c : {5000.0, 5100.0, 4900.0}) j["packings"].push_back({{"spectrum", speeds(c, c / 2)}});
+  const json fit = {{"dem", speeds(5000, 2500)}, {"continuum", speeds(5050, 2500)}, {"law_plane_wave_speeds", speeds(5200, 2900)}};
+  j["wave_fit"] = fit;
+  j["wave_fit_arrival"] = fit;
+  j["wave"] = wave(0.004);
+  j["wave_tall"] = wave(0.005);
+  j["wave_tall_mean"] = wave(0.006);
+  const json other = {{"continuum_Pa", 4e10}, {"relative_error", 0.07}};
+  j["static_stiffness"] = {{"dem_Pa", 4.1e10}, {"continuum_Pa", 4.2e10}, {"relative_error", 0.0243},
+                           {"arrival_law", other}, {"plane_wave_law", other}, {"grip_height_m", 0.03},
+                           {"law_E_Pa", 3.5e10}, {"law_plane_strain_E_prime_Pa", 3.7e10},
+                           {"law_uniaxial_strain_M_Pa", 4.2e10}};
+  const json ag = {{"wave_c_l", 0.004}, {"wave_c_s", 0.0}, {"wave_tall_c_l", 0.006}, {"wave_tall_c_s", 0.0},
+                   {"static_stiffness", 0.0243}, {"static_gauge", -0.011}, {"paper_flat_N_ge_6_max_abs", nullptr}};
+  j["agreement"] = ag;
+  j["agreement_arrival_law"] = ag;
+  j["agreement_plane_wave_law"] = ag;
+  j["wall_s"] = 12.5;
+  return j;
+}
+
+TEST(CompareReport, PrintsEachNumberWhereItBelongs) {
+  const std::string r = compare_report(wave_only_result());
+  EXPECT_EQ(r.rfind("# DEM against continuum (granlab compare)\n", 0), 0u);
+  EXPECT_NE(r.find("`law_wave.json` (E = 3.5e+10 Pa, nu = 0.2500)"), std::string::npos) << r;
+  EXPECT_NE(r.find("| seed 1, its own block | fitted (one of the seeds) | 5000 | 5020 | +0.4 %"), std::string::npos) << r;
+  // The seeds' spread: sample standard deviation 100 of a mean 5000, 2 %.
+  EXPECT_NE(r.find("is 2.0 % on c_l"), std::string::npos) << r;
+  EXPECT_NE(r.find("Continuum 4.2e+10 Pa (+2.4 %) with the main law"), std::string::npos) << r;
+  EXPECT_NE(r.find("- static stiffness within 5 % (predicted): +2.4 % grip to grip, -1.1 % by the extensometer"),
+            std::string::npos) << r;
+  EXPECT_NE(r.find("Wall time 12.5 s."), std::string::npos) << r;
+}
+
+TEST(CompareReport, LeavesOutTheSquareArrayWhenTheRunHadNone) {
+  const std::string r = compare_report(wave_only_result());
+  EXPECT_EQ(r.find("law_lattice.json"), std::string::npos);
+  EXPECT_EQ(r.find("## Strength against crack length"), std::string::npos);
+  EXPECT_EQ(r.find("8 x 59 strength within"), std::string::npos);
+  EXPECT_EQ(r.find("Across the deposition direction"), std::string::npos);
+}
+
+TEST(CompareOverlay, DrawsTheRegionsOfBothRecords) {
+  analysis::WaveRecord d, c;
+  d.dt_s = c.dt_s = 1e-7;
+  d.velocity = {{0.0, 1.0, 0.5}, {0.0, 0.2, 1.0}};
+  c.velocity = {{0.0, 0.9, 0.6}, {0.0, 0.1, 1.1}};
+  const std::string path = testing::TempDir() + "compare_overlay.png";
+  std::filesystem::remove(path);
+  overlay(path, "P wave: DEM (solid) against continuum (dashed)", d, c);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_GT(std::filesystem::file_size(path), 1000u);
+}
+
+}  // namespace
+}  // namespace granlab::compare
