@@ -5,21 +5,19 @@
 
 #include "apps/commands.h"
 #include "compare/compare.h"
-#include "dem/griffith.h"
-#include "lab/crack_list.h"
 
 namespace granlab::app {
 
 void register_compare(CLI::App& app) {
   auto opt = std::make_shared<compare::CompareOptions>();
   auto json = std::make_shared<bool>(false);
-  auto cracks = std::make_shared<std::string>("1,2,3,4,6,9,13,18,25");
+  auto cracks = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand("compare", "DEM against continuum, as numbers, plots and a report");
   cmd->add_option("--out", opt->out, "output directory (default out/compare)");
   cmd->add_flag("--json", *json, "print one JSON object on stdout");
   cmd->add_option("--seeds", opt->seeds, "packings of the wave sample for the E, nu fit (default 3)")
       ->check(CLI::Range(1, 20));
-  cmd->add_option("--large-cracks", *cracks, "crack lengths (bonds) of the large-sample sweep for K_Ic, a0");
+  CLI::Option* large = cmd->add_option("--large-cracks", *cracks, "crack lengths (bonds) of the large-sample sweep for K_Ic, a0");
   cmd->add_option("--paper-max-crack", opt->paper_max_crack, "8 x 59 sweep N = 1..this (default 25)")
       ->check(CLI::Range(1, 57));
   cmd->add_flag("--reuse-large", opt->reuse_large, "reuse DIR/griffith_large_flat.csv from an earlier run");
@@ -27,9 +25,8 @@ void register_compare(CLI::App& app) {
                 "skip the continuum on the large geometry");
   cmd->add_flag("--no-griffith", [opt](std::int64_t) { opt->griffith = false; },
                 "the wave sample's checks only (steps 1-4): no square array, no strengths");
-  cmd->callback([opt, json, cracks] {
-    // The large sample compare sweeps (dem::large_spec(2)); the K_Ic, a0 fit needs 3 lengths.
-    opt->large_cracks = lab::parse_crack_list("--large-cracks", *cracks, dem::large_spec(2).columns - 2, 3);
+  cmd->callback([opt, json, cracks, large] {
+    if (*large) opt->large_cracks = compare::parse_large_cracks("--large-cracks", *cracks);
     const nlohmann::json j = compare::run_compare(*opt);
     if (*json) std::cout << j.dump(2) << "\n";
     else std::cout << compare::compare_report(j);

@@ -19,6 +19,11 @@ constexpr double kElementSize_m = 0.5e-3;
 // reading (the 2 us pulse is two spacings long) and on the dispersive packing it lags.
 constexpr calibrate::WaveReading kLawReading = calibrate::WaveReading::kSpectrum;
 
+// The large Griffith sample of the strength checks, dem::large_spec(kLargeSampleScale): the
+// 150 x 301 array, whose strength at N = 25 moves by under 2 % when grown further
+// (dem/griffith.h).
+constexpr int kLargeSampleScale = 2;
+
 // Relative error of a prediction against its reference.
 inline double rel(double pred, double ref) { return (pred - ref) / ref; }
 

@@ -12,7 +12,9 @@
 #include "compare/wave_fit.h"
 #include "core/data_dir.h"
 #include "core/law.h"
+#include "dem/griffith.h"
 #include "dem/scene.h"
+#include "lab/crack_list.h"
 
 namespace granlab::compare {
 
@@ -58,7 +60,16 @@ void put_agreement(const StrengthAgreement& s, json& j) {
         {"static_stiffness", j["static_stiffness"][law]["relative_error"]}};
 }
 
+// The fewest crack lengths of the large-sample fits: power_a0 has three parameters (A, m, a0),
+// and the Griffith regime takes 3 points or more (calibrate/griffith.h).
+constexpr std::size_t kFewestLargeCracks = 3;
+
 }  // namespace
+
+std::vector<int> parse_large_cracks(const std::string& option, const std::string& list) {
+  // A crack of N bonds fits in the large sample's row of columns with a bond either side.
+  return lab::parse_crack_list(option, list, dem::large_spec(kLargeSampleScale).columns - 2, kFewestLargeCracks);
+}
 
 json run_compare(const CompareOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();

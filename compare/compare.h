@@ -31,6 +31,10 @@ struct CompareOptions {
   bool griffith = true;                // the square array's laws and strengths (steps 5-6)
 };
 
+// The large-sample sweep named by an option ("1:4,6,9", lab/crack_list.h): each crack within
+// the large sample compare sweeps, and at least the 3 lengths the K_Ic, a0 fit needs.
+std::vector<int> parse_large_cracks(const std::string& option, const std::string& list);
+
 // Runs everything, writes PNGs, law files, compare.json and report.md under opt.out, and
 // returns the JSON of docs/cli.md (`granlab compare --json`) plus details. Progress on stderr.
 nlohmann::json run_compare(const CompareOptions& opt);

@@ -281,7 +281,7 @@ double point_stress_check(const Law& law, const calibrate::GriffithFit& gf, cons
 StrengthAgreement compare_strength(const CompareOptions& opt, const Law& wave_law, json& j) {
   const LatticeLaw L = lattice_law();
   j["lattice_checks"] = L.checks;
-  const dem::GriffithSpec large = dem::large_spec(2), paper = dem::paper_spec();
+  const dem::GriffithSpec large = dem::large_spec(kLargeSampleScale), paper = dem::paper_spec();
   const std::vector<Strength> large_pts = large_sweep(opt, large);
   std::vector<calibrate::CrackStrength> rows;
   for (const auto& p : large_pts) rows.push_back({p.a_m, p.dem_Pa, dem::width_m(large)});

@@ -7,9 +7,11 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "analysis/wave_estimators.h"
 #include "compare/wave_check.h"
+#include "core/errors.h"
 
 namespace granlab::compare {
 namespace {
@@ -73,6 +75,13 @@ TEST(CompareReport, LeavesOutTheSquareArrayWhenTheRunHadNone) {
   EXPECT_EQ(r.find("## Strength against crack length"), std::string::npos);
   EXPECT_EQ(r.find("8 x 59 strength within"), std::string::npos);
   EXPECT_EQ(r.find("Across the deposition direction"), std::string::npos);
+}
+
+// The large-sample sweep: at least three lengths (the fits need them), each inside the sample.
+TEST(CompareOptions, LargeCracksNeedThreeLengthsInsideTheSample) {
+  EXPECT_EQ(parse_large_cracks("--large-cracks", "1:3,9"), (std::vector<int>{1, 2, 3, 9}));
+  EXPECT_THROW(parse_large_cracks("--large-cracks", "1,2"), InputError);
+  EXPECT_THROW(parse_large_cracks("--large-cracks", "1,2,100000"), InputError);
 }
 
 TEST(CompareOverlay, DrawsTheRegionsOfBothRecords) {
