@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Diffs the JSON files of two folders number by number, wall times aside.
 
-A key whose name says it is a wall time (wall, elapsed, seconds, per_second, timing) is
-skipped. Prints one line per file and every difference; exits 1 when any number differs."""
+A key whose name says it is a wall time (wall, elapsed, seconds, per_second, timing) or the
+date of the run (date_utc) is skipped. Prints one line per file and every difference; exits 1 when any number differs."""
 import json
 import pathlib
 import re
