@@ -43,6 +43,7 @@ add_subdirectory(analysis)
 add_subdirectory(plot)
 add_subdirectory(lab)
 add_subdirectory(calibrate)
+add_subdirectory(inverse)
 add_subdirectory(continuum)
 add_subdirectory(apps)
 

@@ -22,15 +22,15 @@
 
 #include "apps/commands.h"
 #include "lab/table1.h"
-#include "calibrate/inverse.h"
-#include "calibrate/study.h"
+#include "inverse/inverse.h"
+#include "inverse/study.h"
 #include "core/errors.h"
 
 namespace granlab::app {
 
 namespace {
 
-namespace cal = granlab::calibrate;
+namespace cal = granlab::inverse;
 
 constexpr double kPaperBondModulusPa = 20e9;  // physics.md 6.1: 2920 MPa is 14.6 % of E_b
 

@@ -10,14 +10,11 @@ add_library(granlab_calibrate
   csv.cc
   elastic.cc
   griffith.cc
-  inverse.cc
-  inverse_log.cc
   lattice.cc
   law.cc
   sha256.cc
-  solve.cc
-  study.cc)
+  solve.cc)
 target_include_directories(granlab_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_calibrate
   PUBLIC granlab_core Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_dem granlab_continuum granlab_analysis
-  PRIVATE OpenSSL::Crypto NLopt::nlopt hdf5::hdf5)
+  PRIVATE OpenSSL::Crypto)

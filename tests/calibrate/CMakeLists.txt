@@ -5,7 +5,6 @@ add_executable(test_calibrate
   csv_test.cc
   elastic_test.cc
   griffith_test.cc
-  inverse_test.cc
   lattice_test.cc
   orthotropic_fit_test.cc
   law_test.cc

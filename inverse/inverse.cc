@@ -1,4 +1,4 @@
-#include "calibrate/inverse.h"
+#include "inverse/inverse.h"
 #include "core/format.h"
 
 #include <algorithm>
@@ -14,14 +14,14 @@
 #include <nlopt.hpp>
 
 #include "calibrate/griffith.h"
-#include "calibrate/inverse_log.h"
+#include "inverse/inverse_log.h"
 #include "calibrate/sha256.h"
 #include "core/errors.h"
 #include "dem/griffith.h"
 #include "dem/scene.h"
 #include "dem/wave_lab.h"
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 
 const std::array<const char*, kNumOutputs>& output_names() {
   static const std::array<const char*, kNumOutputs> names = {
@@ -97,7 +97,7 @@ GriffithLabResult run_griffith_lab(const std::string& scene, const std::vector<s
   GriffithLabResult out;
   out.width_m = dem::width_m(spec);
   out.bond_K_Ic_Pa_sqrt_m = sc.bond.K_Ic_Pa_sqrt_m;
-  std::vector<CrackStrength> rows;
+  std::vector<calibrate::CrackStrength> rows;
   for (int n : g.cracks) {
     const dem::StrengthResult r = dem::static_strength(spec, dem::CrackSet::Flat, n, dem::CrackLaw{});
     const double a = dem::half_length_m(spec, n);
@@ -109,7 +109,7 @@ GriffithLabResult run_griffith_lab(const std::string& scene, const std::vector<s
     out.K_Ic_Pa_sqrt_m = out.a0_m = std::nan("");
     out.diagnostics.push_back("griffith: fewer than 3 cracks broke a bond; no K_Ic");
   } else {
-    const GriffithFit f = fit_griffith(rows);
+    const calibrate::GriffithFit f = calibrate::fit_griffith(rows);
     out.K_Ic_Pa_sqrt_m = f.griffith.K_Ic_Pa_sqrt_m ? f.griffith.K_Ic_Pa_sqrt_m->value : std::nan("");
     out.a0_m = f.griffith.a0_m ? f.griffith.a0_m->value : std::nan("");
     out.diagnostics = f.diagnostics;
@@ -212,7 +212,7 @@ bool targets_reached(const Study& s, const Outputs& y) {
 
 std::string study_fingerprint(const Study& s) {
   std::ostringstream f;
-  f << "scene " << std::filesystem::weakly_canonical(s.scene).string() << " sha256 " << sha256_file(s.scene)
+  f << "scene " << std::filesystem::weakly_canonical(s.scene).string() << " sha256 " << calibrate::sha256_file(s.scene)
     << "\npackings " << s.packings << "\nfixed";
   for (const auto& e : s.fixed) f << " " << e;
   f << "\nfree";
@@ -501,4 +501,4 @@ StudyResult run_study(Objective& objective, bool progress) {
   return out;
 }
 
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse

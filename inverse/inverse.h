@@ -53,9 +53,9 @@
 #include <tuple>
 #include <vector>
 
-#include "calibrate/study.h"
+#include "inverse/study.h"
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 
 // What one evaluation records. "paper": the paper's convention (cycle counting,
 // c = 2 L cycles / time); "physical": arrival speeds. E = (E / rho) rho_bulk.
@@ -243,4 +243,4 @@ struct StudyResult {
 // validation stage when the study asks for it (validate_candidates > 0; needs a PackingModel).
 StudyResult run_study(Objective& objective, bool progress = false);
 
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse

@@ -1,4 +1,4 @@
-#include "calibrate/study.h"
+#include "inverse/study.h"
 #include "core/format.h"
 
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/toml_input.h"
 #include "dem/scene.h"
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 
 const char* algorithm_name(Algorithm a) {
   switch (a) {
@@ -233,4 +233,4 @@ Study load_study(const std::string& path) {
   return s;
 }
 
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse

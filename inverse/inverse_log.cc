@@ -1,5 +1,5 @@
 #include <cmath>
-#include "calibrate/inverse_log.h"
+#include "inverse/inverse_log.h"
 
 #include <hdf5.h>
 
@@ -9,7 +9,7 @@
 
 #include "core/errors.h"
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 
 namespace {
 
@@ -197,4 +197,4 @@ InverseLog read_inverse_log(const std::string& path) {
   return log;
 }
 
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse

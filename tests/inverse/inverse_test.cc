@@ -1,6 +1,6 @@
 // Inverse studies: the study parser, the optimiser on a surrogate with a known minimum,
 // the cache, resuming from the HDF5 log, and one tiny study through the DEM.
-#include "calibrate/inverse.h"
+#include "inverse/inverse.h"
 
 #include <cmath>
 #include <cstdint>
@@ -10,15 +10,15 @@
 
 #include <gtest/gtest.h>
 
-#include "calibrate/inverse_log.h"
-#include "calibrate/study.h"
+#include "inverse/inverse_log.h"
+#include "inverse/study.h"
 #include "tests/calibrate/temp_file.h"
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 namespace {
 
-using testing::input_error_of;
-using testing::TempFile;
+using calibrate::testing::input_error_of;
+using calibrate::testing::TempFile;
 
 const std::string kScene = std::string(GRANLAB_STUDY_DATA_DIR) + "/scenes/paper_wave.toml";
 
@@ -499,4 +499,4 @@ TEST(GriffithTarget, TargetRockStudyParses) {
 }
 
 }  // namespace
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 
 enum class Algorithm { kSbplx, kBobyqa, kCobyla };
 const char* algorithm_name(Algorithm a);
@@ -100,4 +100,4 @@ const Target* find_target(const Study& s, Quantity q);
 // here, before any evaluation runs.
 Study load_study(const std::string& path);
 
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "calibrate/inverse.h"
+#include "inverse/inverse.h"
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 
 struct InverseLog {
   std::string fingerprint, study;
@@ -27,4 +27,4 @@ void write_inverse_log(const std::string& path, const InverseLog& log);
 // Throws InputError when the file is not an inverse log.
 InverseLog read_inverse_log(const std::string& path);
 
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse
