@@ -1,10 +1,16 @@
-# granlab_inverse: NLopt inverse studies: the study file, the objective with its cache and
-# HDF5 log, the optimiser and its validation stage.
+# granlab_inverse: NLopt inverse studies: the study file, the laboratories behind it (the wave
+# laboratory and, for K_Ic, the Griffith laboratory with calibrate's fit), the objective with
+# its cache and HDF5 log, the optimiser and its validation stage, the verification and the
+# Table 1 predictions (lab's Table 1), and their JSON report.
 add_library(granlab_inverse
   inverse.cc
   inverse_log.cc
+  laboratories.cc
+  report.cc
+  run.cc
+  stages.cc
   study.cc)
 target_include_directories(granlab_inverse PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_inverse
-  PUBLIC granlab_core
-  PRIVATE granlab_dem granlab_calibrate NLopt::nlopt hdf5::hdf5)
+  PUBLIC granlab_core nlohmann_json::nlohmann_json
+  PRIVATE granlab_dem granlab_calibrate granlab_lab NLopt::nlopt hdf5::hdf5)

@@ -13,156 +13,12 @@
 
 #include <nlopt.hpp>
 
-#include "calibrate/griffith.h"
-#include "inverse/inverse_log.h"
 #include "calibrate/sha256.h"
 #include "core/errors.h"
-#include "dem/griffith.h"
-#include "dem/scene.h"
-#include "dem/wave_lab.h"
+#include "inverse/inverse_log.h"
+#include "inverse/wall_clock.h"
 
 namespace granlab::inverse {
-
-const std::array<const char*, kNumOutputs>& output_names() {
-  static const std::array<const char*, kNumOutputs> names = {
-      "c_l_paper_m_s", "c_s_paper_m_s", "nu_paper", "E_paper_Pa",
-      "c_l_physical_m_s", "c_s_physical_m_s", "nu_physical", "E_physical_Pa",
-      "n_bonds", "porosity", "rho_bulk_kg_m3",
-      "K_Ic_Pa_sqrt_m", "K_Ic_per_bond_K_Ic", "bond_K_Ic_Pa_sqrt_m", "a0_m", "porosity_bulk"};
-  return names;
-}
-
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-Outputs outputs_of(const dem::WaveLabResult& r) {
-  Outputs y{};
-  y[kClPaper] = r.paper.c_l_m_s;
-  y[kCsPaper] = r.paper.c_s_m_s;
-  y[kNuPaper] = r.paper.nu;
-  y[kEPaper] = r.paper.E_over_rho_m2_s2 * r.rho_bulk_kg_m3;
-  y[kClPhysical] = r.physical.c_l_m_s;
-  y[kCsPhysical] = r.physical.c_s_m_s;
-  y[kNuPhysical] = r.physical.nu;
-  y[kEPhysical] = r.E_Pa;
-  y[kNBonds] = double(r.n_bonds);
-  y[kPorosity] = r.porosity;
-  y[kRhoBulk] = r.rho_bulk_kg_m3;
-  y[kPorosityBulk] = r.porosity_bulk;
-  y[kKIc] = y[kKIcPerBondKIc] = y[kBondKIc] = y[kA0] = std::nan("");
-  return y;
-}
-
-Outputs wave_mean(const std::string& scene, const std::vector<std::string>& sets, const std::vector<int>& seeds,
-                  bool set_seed) {
-  Outputs mean{};
-  for (int seed : seeds) {
-    std::vector<std::string> s = sets;
-    if (set_seed) s.push_back("sample.deposit.seed=" + std::to_string(seed));
-    const Outputs y = outputs_of(dem::run_wave_lab(dem::load_scene(scene, s)));
-    for (int j = 0; j < kNumOutputs; ++j) mean[j] += y[j] / double(seeds.size());
-  }
-  return mean;
-}
-
-// What k = K_Ic / K_Ic_b depends on (not E_b, not K_Ic_b, not the deposition): see inverse.h.
-using GriffithKey = std::array<double, 6>;
-GriffithKey griffith_key(const dem::Scene& sc, const GriffithLabSettings& g) {
-  return {sc.bond.nu, sc.bond.alpha, sc.bond.beta, sc.radius_m, g.gap_m, double(g.rows * 100000 + g.columns)};
-}
-
-}  // namespace
-
-Outputs evaluate_wave_lab(const std::string& scene, const std::vector<std::string>& sets, int packings) {
-  std::vector<int> seeds;
-  for (int seed = 1; seed <= packings; ++seed) seeds.push_back(seed);
-  return wave_mean(scene, sets, seeds, packings > 1);
-}
-
-GriffithLabResult run_griffith_lab(const std::string& scene, const std::vector<std::string>& sets,
-                                   const GriffithLabSettings& g) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const dem::Scene sc = dem::load_scene(scene, sets);
-  dem::GriffithSpec spec;
-  spec.name = "study";
-  spec.rows = g.rows;
-  spec.columns = g.columns;
-  spec.radius_m = sc.radius_m;
-  spec.gap_m = g.gap_m;
-  spec.density_kg_m3 = sc.density_kg_m3;
-  spec.material = sc.bond;
-  GriffithLabResult out;
-  out.width_m = dem::width_m(spec);
-  out.bond_K_Ic_Pa_sqrt_m = sc.bond.K_Ic_Pa_sqrt_m;
-  std::vector<calibrate::CrackStrength> rows;
-  for (int n : g.cracks) {
-    const dem::StrengthResult r = dem::static_strength(spec, dem::CrackSet::Flat, n, dem::CrackLaw{});
-    const double a = dem::half_length_m(spec, n);
-    out.half_length_m.push_back(a);
-    out.strength_Pa.push_back(r.strength_Pa);
-    if (r.strength_Pa > 0) rows.push_back({a, r.strength_Pa, out.width_m});
-  }
-  if (rows.size() < 3) {
-    out.K_Ic_Pa_sqrt_m = out.a0_m = std::nan("");
-    out.diagnostics.push_back("griffith: fewer than 3 cracks broke a bond; no K_Ic");
-  } else {
-    const calibrate::GriffithFit f = calibrate::fit_griffith(rows);
-    out.K_Ic_Pa_sqrt_m = f.griffith.K_Ic_Pa_sqrt_m ? f.griffith.K_Ic_Pa_sqrt_m->value : std::nan("");
-    out.a0_m = f.griffith.a0_m ? f.griffith.a0_m->value : std::nan("");
-    out.diagnostics = f.diagnostics;
-    for (const auto& d : f.griffith.summary.diagnostics) out.diagnostics.push_back(d);
-  }
-  out.wall_s = seconds_since(t0);
-  return out;
-}
-
-Outputs evaluate_study(const Study& s, const std::vector<double>& x, const std::vector<int>& seeds,
-                       bool derive_bond_toughness, GriffithLabResult* griffith_out) {
-  const std::vector<std::string> sets = overrides_for(s, x);
-  Outputs y = wave_mean(s.scene, sets, seeds, seeds.size() > 1 || (!seeds.empty() && seeds[0] != 1));
-  const Target* k_target = find_target(s, Quantity::kKIc);
-  if (!k_target) return y;  // no K_Ic target: the Griffith laboratory does not run
-  GriffithLabResult g;
-  if (derive_bond_toughness) {
-    // One sweep per (nu_b, alpha, beta, radius, gap) at the scene's K_Ic_b gives k; the cache
-    // is per process and keyed on exactly what k depends on (inverse.h).
-    static std::map<GriffithKey, GriffithLabResult> cache;
-    const GriffithKey key = griffith_key(dem::load_scene(s.scene, sets), s.griffith);
-    auto it = cache.find(key);
-    if (it == cache.end()) it = cache.emplace(key, run_griffith_lab(s.scene, sets, s.griffith)).first;
-    g = it->second;
-  } else {
-    g = run_griffith_lab(s.scene, sets, s.griffith);
-  }
-  const double k = g.K_Ic_Pa_sqrt_m / g.bond_K_Ic_Pa_sqrt_m;
-  y[kKIcPerBondKIc] = k;
-  y[kA0] = g.a0_m;
-  if (derive_bond_toughness) {
-    y[kBondKIc] = k_target->value / k;
-    y[kKIc] = k * y[kBondKIc];  // the target, by the exact proportionality
-  } else {
-    y[kBondKIc] = g.bond_K_Ic_Pa_sqrt_m;
-    y[kKIc] = g.K_Ic_Pa_sqrt_m;
-  }
-  if (griffith_out) *griffith_out = g;
-  return y;
-}
-
-std::vector<std::string> overrides_for(const Study& s, const std::vector<double>& x) {
-  std::vector<std::string> sets = s.fixed;
-  for (std::size_t i = 0; i < s.parameters.size(); ++i) sets.push_back(s.parameters[i].key + "=" + exact_number(x[i]));
-  return sets;
-}
-
-PackingModel wave_lab_model(const Study& s) {
-  // evaluate_study on {1} keeps the scene's own seed (which a packings = 1 study may fix), and
-  // sets every other seed; averaged by the objective in seed order, the mean is bit for bit the
-  // one evaluate_study gives on the whole block.
-  return [s](const std::vector<double>& x, int seed) { return evaluate_study(s, x, {seed}); };
-}
 
 SeedBlock training_seeds(const Study& s) { return {1, s.packings}; }
 SeedBlock validation_seeds(const Study& s) {
@@ -388,82 +244,122 @@ Validation run_validation(Objective& objective, std::size_t k) {
   return out;
 }
 
-StudyResult run_study(Objective& objective, bool progress) {
+namespace {
+
+nlopt::algorithm nlopt_algorithm(Algorithm a) {
+  return a == Algorithm::kBobyqa ? nlopt::LN_BOBYQA : a == Algorithm::kCobyla ? nlopt::LN_COBYLA : nlopt::LN_SBPLX;
+}
+
+std::string stop_reason_of(nlopt::result r) {
+  return r == nlopt::MAXEVAL_REACHED   ? "evaluation budget reached"
+         : r == nlopt::XTOL_REACHED    ? "parameter tolerance reached"
+         : r == nlopt::FTOL_REACHED    ? "objective tolerance reached"
+         : r == nlopt::STOPVAL_REACHED ? "objective stop value reached"
+                                       : "converged (nlopt code " + std::to_string(int(r)) + ")";
+}
+
+// What the NLopt callback needs; an exception inside it is kept and rethrown after the
+// optimiser returns, since it may not cross NLopt's C code.
+struct SearchContext {
+  Objective* objective;
+  nlopt::opt* opt;
+  bool validating;
+  std::exception_ptr error;
+  bool reached = false;
+  std::vector<double> last_checked;  // the last training best checked on the validation seeds
+};
+
+// The training objective at the unit-box point u, and the stop_when_reached check.
+double search_objective(unsigned m, const double* u, double*, void* data) {
+  auto* c = static_cast<SearchContext*>(data);
+  const Study& st = c->objective->study();
+  std::vector<double> x(m);
+  for (unsigned i = 0; i < m; ++i) x[i] = st.parameters[i].to_value(std::min(1.0, std::max(0.0, u[i])));
+  try {
+    const double v = (*c->objective)(x);
+    const Evaluation& best = c->objective->best();
+    if (st.stop_when_reached && targets_reached(st, best.y)) {
+      // With validation, a training best within the tolerances may be a lucky draw of the
+      // training seeds: stop only if it holds on the validation seeds too.
+      if (!c->validating) {
+        c->reached = true;
+        c->opt->force_stop();
+      } else if (best.x != c->last_checked) {
+        c->last_checked = best.x;  // a copy: validate() may move the evaluations `best` is in
+        if (targets_reached(st, c->objective->validate(c->last_checked).y)) {
+          c->reached = true;
+          c->opt->force_stop();
+        }
+      }
+    }
+    return v;
+  } catch (...) {
+    c->error = std::current_exception();
+    c->opt->force_stop();
+    return HUGE_VAL;
+  }
+}
+
+// NLopt on the training objective from the study's start; returns the stop reason.
+std::string search(Objective& objective, bool validating) {
   const Study& s = objective.study();
-  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = s.parameters.size();
-  const nlopt::algorithm alg = s.algorithm == Algorithm::kBobyqa   ? nlopt::LN_BOBYQA
-                               : s.algorithm == Algorithm::kCobyla ? nlopt::LN_COBYLA
-                                                                   : nlopt::LN_SBPLX;
   nlopt::srand(1);  // the local algorithms are deterministic; this pins any tie-breaking
-  nlopt::opt opt(alg, unsigned(n));
+  nlopt::opt opt(nlopt_algorithm(s.algorithm), unsigned(n));
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_maxeval(s.max_evaluations);
   opt.set_initial_step(std::vector<double>(n, s.initial_step));
   opt.set_xtol_abs(1e-6);
-
-  const bool validating = s.validate_candidates > 0;
-  if (validating && !objective.can_validate())
-    throw std::logic_error("inverse: validate_candidates > 0 needs a per-packing model");
-  struct Context {
-    Objective* objective;
-    nlopt::opt* opt;
-    bool validating;
-    std::exception_ptr error;
-    bool reached = false;
-    std::vector<double> last_checked;  // the last training best checked on the validation seeds
-  } ctx{&objective, &opt, validating, nullptr, false, {}};
-  auto f = [](unsigned m, const double* u, double*, void* data) -> double {
-    auto* c = static_cast<Context*>(data);
-    const Study& st = c->objective->study();
-    std::vector<double> x(m);
-    for (unsigned i = 0; i < m; ++i) x[i] = st.parameters[i].to_value(std::min(1.0, std::max(0.0, u[i])));
-    try {
-      const double v = (*c->objective)(x);
-      const Evaluation& best = c->objective->best();
-      if (st.stop_when_reached && targets_reached(st, best.y)) {
-        // With validation, a training best within the tolerances may be a lucky draw of the
-        // training seeds: stop only if it holds on the validation seeds too.
-        if (!c->validating) {
-          c->reached = true;
-          c->opt->force_stop();
-        } else if (best.x != c->last_checked) {
-          c->last_checked = best.x;  // a copy: validate() may move the evaluations `best` is in
-          if (targets_reached(st, c->objective->validate(c->last_checked).y)) {
-            c->reached = true;
-            c->opt->force_stop();
-          }
-        }
-      }
-      return v;
-    } catch (...) {
-      c->error = std::current_exception();
-      c->opt->force_stop();
-      return HUGE_VAL;
-    }
-  };
-  opt.set_min_objective(f, &ctx);
+  SearchContext ctx{&objective, &opt, validating, nullptr, false, {}};
+  opt.set_min_objective(search_objective, &ctx);
 
   std::vector<double> u(n);
   for (std::size_t i = 0; i < n; ++i) u[i] = s.parameters[i].to_unit(s.parameters[i].start);
   double fmin = 0;
-  StudyResult out;
+  std::string reason;
   try {
-    const nlopt::result r = opt.optimize(u, fmin);
-    out.stop_reason = r == nlopt::MAXEVAL_REACHED   ? "evaluation budget reached"
-                      : r == nlopt::XTOL_REACHED    ? "parameter tolerance reached"
-                      : r == nlopt::FTOL_REACHED    ? "objective tolerance reached"
-                      : r == nlopt::STOPVAL_REACHED ? "objective stop value reached"
-                                                    : "converged (nlopt code " + std::to_string(int(r)) + ")";
+    reason = stop_reason_of(opt.optimize(u, fmin));
   } catch (const nlopt::forced_stop&) {
     if (ctx.error) std::rethrow_exception(ctx.error);
-    out.stop_reason = validating ? "every target within its tolerance on the validation seeds"
-                                 : "every target within its tolerance";
+    reason = validating ? "every target within its tolerance on the validation seeds"
+                        : "every target within its tolerance";
   } catch (const nlopt::roundoff_limited&) {
-    out.stop_reason = "round-off limited";
+    reason = "round-off limited";
   }
   if (ctx.error) std::rethrow_exception(ctx.error);
+  return reason;
+}
+
+void copy_counts(const Objective& objective, StudyResult& out) {
+  out.calls = objective.calls();
+  out.runs = objective.runs();
+  out.cache_hits = objective.cache_hits();
+  out.resumed = objective.resumed();
+  out.validation_calls = objective.validation_calls();
+  out.validation_runs = objective.validation_runs();
+  out.validation_cache_hits = objective.validation_cache_hits();
+}
+
+void print_summary(const StudyResult& out, bool validating) {
+  std::cerr << "inverse: " << out.stop_reason << "; " << out.calls << " evaluations (" << out.runs << " run, "
+            << out.cache_hits << " from the cache)";
+  if (validating)
+    std::cerr << ", " << out.validation_calls << " validations (" << out.validation_runs << " run); targets "
+              << (out.reached ? "reached" : "NOT reached") << " on the validation seeds";
+  std::cerr << ", " << out.wall_s << " s\n";
+}
+
+}  // namespace
+
+StudyResult run_study(Objective& objective, bool progress) {
+  const Study& s = objective.study();
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool validating = s.validate_candidates > 0;
+  if (validating && !objective.can_validate())
+    throw std::logic_error("inverse: validate_candidates > 0 needs a per-packing model");
+  StudyResult out;
+  out.stop_reason = search(objective, validating);
   out.best = objective.best();
   if (validating) {
     // The K best distinct training candidates on the validation seeds; the answer is the one
@@ -482,22 +378,9 @@ StudyResult run_study(Objective& objective, bool progress) {
     out.reached = targets_reached(s, out.best.y);
   }
   out.reached_on_training = targets_reached(s, out.best.y);
-  out.calls = objective.calls();
-  out.runs = objective.runs();
-  out.cache_hits = objective.cache_hits();
-  out.resumed = objective.resumed();
-  out.validation_calls = objective.validation_calls();
-  out.validation_runs = objective.validation_runs();
-  out.validation_cache_hits = objective.validation_cache_hits();
+  copy_counts(objective, out);
   out.wall_s = seconds_since(t0);
-  if (progress) {
-    std::cerr << "inverse: " << out.stop_reason << "; " << out.calls << " evaluations (" << out.runs << " run, "
-              << out.cache_hits << " from the cache)";
-    if (validating)
-      std::cerr << ", " << out.validation_calls << " validations (" << out.validation_runs << " run); targets "
-                << (out.reached ? "reached" : "NOT reached") << " on the validation seeds";
-    std::cerr << ", " << out.wall_s << " s\n";
-  }
+  if (progress) print_summary(out, validating);
   return out;
 }
 

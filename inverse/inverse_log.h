@@ -1,6 +1,6 @@
 // The HDF5 log of an inverse study: one row per evaluation that ran.
 //   /parameters [n x p]  scene values, attribute "keys" (newline-separated)
-//   /outputs    [n x m]  attribute "names" (calibrate::output_names())
+//   /outputs    [n x m]  attribute "names" (output_names(), laboratories.h)
 //   /standard_error [n x m]  of each mean over its packings (NaN: unknown)
 //   /objective  [n], /wall_s [n]
 //   /stage      [n]      0 training, 1 validation (inverse.h)

@@ -1,5 +1,5 @@
-// An inverse study (issue 5, "Inverse studies"): which scene keys are free, within which
-// bounds, which wave-laboratory outputs should reach which values, and how NLopt searches.
+// An inverse study: which scene keys are free, within which bounds, which laboratory outputs
+// should reach which values, and how NLopt searches.
 // A study is plain data read from a TOML file under data/studies/, validated once; every
 // error names the file, the key, the value and what is allowed (InputError, exit code 2).
 //
@@ -44,10 +44,10 @@ struct FreeParameter {
   double to_unit(double value) const;
 };
 
-// What a target compares. The wave speeds, nu and E come in two conventions
-// (physics.md 6.1): the paper's cycle count c = 2 L cycles / time, and the physical arrival
+// What a target compares. The wave speeds, nu and E come in two conventions (docs/physics.md
+// section 6.1): the paper's cycle count c = 2 L cycles / time, and the physical arrival
 // speeds; E = (E / rho) rho_bulk in the chosen convention. K_Ic is the Griffith laboratory's
-// macroscopic toughness (fit_griffith with a0 and the width correction; inverse.h).
+// macroscopic toughness (fit_griffith with a0 and the width correction; laboratories.h).
 enum class Quantity { kCl, kCs, kNu, kE, kNBonds, kPorosity, kPorosityBulk, kKIc };
 const char* quantity_name(Quantity q);
 bool has_convention(Quantity q);
