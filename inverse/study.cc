@@ -147,6 +147,45 @@ void check_against_scene(const Study& s) {
   }
 }
 
+// The [griffith] table: the Griffith laboratory behind a K_Ic target.
+void read_griffith(TableReader& gr, GriffithLabSettings& g) {
+  g.rows = gr.integer("rows", g.rows, 4, 10000);
+  g.columns = gr.integer("columns", g.columns, 5, 10000);
+  g.gap_m = gr.real("gap_m", g.gap_m, 0, 1);
+  g.cracks = ints(gr.integers("cracks", {g.cracks.begin(), g.cracks.end()}, 1, 10000));
+  gr.finish();
+  for (int n : g.cracks)
+    if (2 * n >= g.columns)
+      gr.fail("cracks", "a crack of " + std::to_string(n) + " bonds is not below half the " +
+                            std::to_string(g.columns) + " columns (the width correction needs 2a < W)");
+  if (g.cracks.size() < 3)
+    gr.fail("cracks", "at least 3 crack lengths are needed to fit K_Ic and a0");
+}
+
+// The seed blocks: a fixed deposition seed conflicts with more than one packing and with the
+// validation stage, and the verification seeds must lie outside the training and validation
+// blocks.
+void check_seed_blocks(TableReader& r, const Study& s) {
+  for (const auto& f : s.fixed)
+    if (f.rfind("sample.deposit.seed=", 0) == 0 && s.packings > 1)
+      r.fail("fixed", "'" + f + "' conflicts with packings = " + std::to_string(s.packings) +
+                          " (packings set the seeds 1..packings)");
+  if (s.validate_candidates > 0) {
+    const int v0 = s.validation_seed_offset + 1, v1 = s.validation_seed_offset + s.validation_packings;
+    for (int seed : s.verify_seeds)
+      if ((seed >= 1 && seed <= s.packings) || (seed >= v0 && seed <= v1))
+        r.fail("verify_seeds", "value " + std::to_string(seed) + " is a " +
+                                   (seed <= s.packings ? "training" : "validation") +
+                                   " seed; allowed: seeds outside the training block 1.." +
+                                   std::to_string(s.packings) + " and the validation block " + std::to_string(v0) +
+                                   ".." + std::to_string(v1) + " (the verification must be independent)");
+    for (const auto& f : s.fixed)
+      if (f.rfind("sample.deposit.seed=", 0) == 0)
+        r.fail("fixed", "'" + f + "' conflicts with validate_candidates = " +
+                            std::to_string(s.validate_candidates) + " (the validation stage sets its own seeds)");
+  }
+}
+
 }  // namespace
 
 Study load_study(const std::string& path) {
@@ -174,37 +213,9 @@ Study load_study(const std::string& path) {
   s.validation_packings = r.integer("validation_packings", s.packings, s.packings, 1000);
   if (const toml::table* g = r.table("griffith")) {
     TableReader gr(path, g, "griffith");
-    s.griffith.rows = gr.integer("rows", s.griffith.rows, 4, 10000);
-    s.griffith.columns = gr.integer("columns", s.griffith.columns, 5, 10000);
-    s.griffith.gap_m = gr.real("gap_m", s.griffith.gap_m, 0, 1);
-    s.griffith.cracks = ints(gr.integers("cracks", {s.griffith.cracks.begin(), s.griffith.cracks.end()}, 1, 10000));
-    gr.finish();
-    for (int n : s.griffith.cracks)
-      if (2 * n >= s.griffith.columns)
-        gr.fail("cracks", "a crack of " + std::to_string(n) + " bonds is not below half the " +
-                              std::to_string(s.griffith.columns) + " columns (the width correction needs 2a < W)");
-    if (s.griffith.cracks.size() < 3)
-      gr.fail("cracks", "at least 3 crack lengths are needed to fit K_Ic and a0");
+    read_griffith(gr, s.griffith);
   }
-  for (const auto& f : s.fixed)
-    if (f.rfind("sample.deposit.seed=", 0) == 0 && s.packings > 1)
-      r.fail("fixed", "'" + f + "' conflicts with packings = " + std::to_string(s.packings) +
-                          " (packings set the seeds 1..packings)");
-
-  if (s.validate_candidates > 0) {
-    const int v0 = s.validation_seed_offset + 1, v1 = s.validation_seed_offset + s.validation_packings;
-    for (int seed : s.verify_seeds)
-      if ((seed >= 1 && seed <= s.packings) || (seed >= v0 && seed <= v1))
-        r.fail("verify_seeds", "value " + std::to_string(seed) + " is a " +
-                                   (seed <= s.packings ? "training" : "validation") +
-                                   " seed; allowed: seeds outside the training block 1.." +
-                                   std::to_string(s.packings) + " and the validation block " + std::to_string(v0) +
-                                   ".." + std::to_string(v1) + " (the verification must be independent)");
-    for (const auto& f : s.fixed)
-      if (f.rfind("sample.deposit.seed=", 0) == 0)
-        r.fail("fixed", "'" + f + "' conflicts with validate_candidates = " +
-                            std::to_string(s.validate_candidates) + " (the validation stage sets its own seeds)");
-  }
+  check_seed_blocks(r, s);
 
   const toml::array* params = r.array_of_tables("parameter");
   if (!params || params->empty()) r.fail("parameter", "missing (at least one [[parameter]] table is required)");
