@@ -3,6 +3,8 @@
 add_library(granlab_lab
   wave_report.cc
   table1.cc
-  crack_list.cc)
+  crack_list.cc
+  griffith_sweep.cc
+  griffith_figures.cc)
 target_include_directories(granlab_lab PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_lab PUBLIC granlab_core granlab_dem granlab_plot nlohmann_json::nlohmann_json)

@@ -1,0 +1,169 @@
+#include "lab/griffith_sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/errors.h"
+#include "dem/stable_step.h"
+#include "lab/crack_list.h"
+#include "lab/griffith_figures.h"
+
+namespace granlab::lab {
+
+namespace {
+
+dem::GriffithSpec make_spec(const GriffithSweepOptions& a) {
+  dem::GriffithSpec s;
+  if (a.geometry == "paper") s = dem::paper_spec();
+  else if (a.geometry == "large") s = dem::large_spec(a.large_scale);
+  else throw InputError("--geometry '" + a.geometry + "': allowed are paper, large");
+  if (!(a.gap_m > 0 && a.gap_m < s.radius_m)) throw InputError("--gap: need 0 < gap < R = 1 mm");
+  s.gap_m = a.gap_m;
+  return s;
+}
+
+dem::CrackLaw make_law(const GriffithSweepOptions& a) {
+  dem::CrackLaw law;
+  law.kind = dem::parse_crack_law(a.law);
+  if (!(a.m_II >= 0)) throw InputError("--mII: need >= 0");
+  law.m_II = a.m_II;
+  return law;
+}
+
+// One strength: the static event loop, or the explicit run at a rate that reaches the static
+// first-break load after about `steps_to_break` steps.
+dem::StrengthResult strength(const GriffithSweepOptions& a, const dem::GriffithSpec& s, dem::CrackSet set, int n,
+                             const dem::CrackLaw& law) {
+  dem::StaticOptions opt;
+  if (a.peak) {
+    // Past the first break to failure (the reaction falling below a fraction of its peak).
+    opt.stop_at_first_break = false;
+    opt.max_events = 20000;
+  }
+  dem::StrengthResult st = dem::static_strength(s, set, n, law, opt);
+  if (a.method == "static") return st;
+  dem::World w = dem::build_tensile_sample(s);
+  const dem::DynamicOptions o = pull_to_load(st.load_m, a.steps_to_break, dem::stable_step(w.p, w.bonds).dt_stable_s);
+  const dem::DynamicResult d = dem::dynamic_strength(s, set, n, law, o);
+  dem::StrengthResult r;
+  r.strength_Pa = d.strength_Pa;
+  r.load_m = d.load_m;
+  if (!d.log.breaks.empty()) {
+    r.first_bond = d.log.breaks[0].bond;
+    r.first_x_m = d.log.breaks[0].x_m;
+    r.first_y_m = d.log.breaks[0].y_m;
+  }
+  return r;
+}
+
+std::vector<CrackSweep> run_sweeps(const GriffithSweepOptions& a, const dem::GriffithSpec& s,
+                                   const dem::CrackLaw& law, const std::vector<int>& lengths) {
+  std::vector<dem::CrackSet> sets;
+  if (a.set == "all") sets = {dem::CrackSet::Flat, dem::CrackSet::Irregular, dem::CrackSet::Connected};
+  else sets = {dem::parse_crack_set(a.set)};
+  std::vector<CrackSweep> out;
+  for (dem::CrackSet set : sets) {
+    CrackSweep sw{set, {}};
+    for (int n : lengths) {
+      sw.points.push_back({n, dem::half_length_m(s, n), strength(a, s, set, n, law)});
+      std::fprintf(stderr, "  %-9s N = %3d  a = %.3f mm  strength %.4g Pa\n", dem::to_string(set), n,
+                   sw.points.back().a_m * 1e3, sw.points.back().r.strength_Pa);
+    }
+    out.push_back(std::move(sw));
+  }
+  return out;
+}
+
+nlohmann::json fits_json(const std::vector<CrackSweep>& sweeps, const dem::GriffithSpec& s) {
+  nlohmann::json f = nlohmann::json::object();
+  for (const CrackSweep& sw : sweeps) {
+    std::vector<double> a, sig;
+    for (const auto& p : sw.points) a.push_back(p.a_m), sig.push_back(p.r.strength_Pa);
+    const dem::LogLogFit ll = dem::loglog_fit(a, sig, dem::half_length_m(s, 6));
+    const dem::OffsetPowerFit op = dem::offset_power_fit(a, sig, dem::half_length_m(s, 4));
+    nlohmann::json j;
+    j["loglog_slope_N_ge_6"] = {{"slope", ll.slope}, {"intercept_log_Pa", ll.intercept}, {"points", ll.points}};
+    if (op.points >= 3)
+      j["offset_power_N_ge_4"] = {{"m", op.m}, {"A", op.A}, {"a0_m", op.a0_m}, {"rms_log", op.rms_log},
+                                  {"points", op.points}, {"a0_at_bound", op.a0_at_bound},
+                                  {"model", "sigma = A (a + a0)^-m"}};
+    f[dem::to_string(sw.set)] = j;
+  }
+  return f;
+}
+
+// The sweep's points and fits with the geometry and conventions they are read in.
+nlohmann::json sweep_json(const GriffithSweepOptions& a, const dem::GriffithSpec& s,
+                          const dem::StrengthResult& intact, const std::vector<CrackSweep>& sweeps) {
+  const bool peaks = a.peak && a.method == "static";
+  nlohmann::json j;
+  j["geometry"] = s.name;
+  j["rows"] = s.rows;
+  j["columns"] = s.columns;
+  j["gap_m"] = s.gap_m;
+  j["spacing_m"] = dem::spacing_m(s);
+  j["width_m"] = dem::width_m(s);
+  j["method"] = a.method;
+  j["law"] = a.law;
+  j["half_length_convention"] = "a = N s / 2, s = 2R + gap (horizontal projection, all sets)";
+  j["stress_convention"] = "reaction on the top row / (columns * s), per unit thickness";
+  j["intact_strength_Pa"] = intact.strength_Pa;
+  if (peaks) j["intact_peak_Pa"] = intact.peak_Pa;
+  j["sets"] = nlohmann::json::object();
+  for (const CrackSweep& sw : sweeps) {
+    nlohmann::json arr = nlohmann::json::array();
+    for (const auto& p : sw.points) {
+      arr.push_back({{"n_bonds", p.n}, {"half_length_m", p.a_m}, {"strength_Pa", p.r.strength_Pa},
+                     {"first_break_x_m", p.r.first_x_m}, {"first_break_y_m", p.r.first_y_m}});
+      if (peaks) arr.back()["peak_Pa"] = p.r.peak_Pa;
+    }
+    j["sets"][dem::to_string(sw.set)] = arr;
+  }
+  j["fits"] = fits_json(sweeps, s);
+  return j;
+}
+
+}  // namespace
+
+dem::DynamicOptions pull_to_load(double load_m, double steps, double dt_stable_s) {
+  dem::DynamicOptions o;
+  const double dt = o.dt_fraction * dt_stable_s;
+  o.pull_m_s = load_m / (steps * dt);
+  o.duration_s = 1.5 * load_m / o.pull_m_s;
+  return o;
+}
+
+nlohmann::json run_griffith_sweep(const GriffithSweepOptions& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const dem::GriffithSpec s = make_spec(a);
+  const dem::CrackLaw law = make_law(a);
+  if (a.method != "static" && a.method != "dynamic")
+    throw InputError("--method '" + a.method + "': allowed are static, dynamic");
+  const std::vector<int> lengths = parse_crack_list("--cracks", a.cracks, s.columns - 2);
+  std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
+               s.columns, s.gap_m, a.method.c_str());
+  const dem::StrengthResult intact = strength(a, s, dem::CrackSet::Flat, 0, law);
+  std::fprintf(stderr, "  intact strength %.4g Pa\n", intact.strength_Pa);
+  const std::vector<CrackSweep> sweeps = run_sweeps(a, s, law, lengths);
+  const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json j = sweep_json(a, s, intact, sweeps);
+  j["sweep_wall_s"] = sweep_s;
+
+  if (!a.out.empty()) {
+    std::filesystem::create_directories(a.out);
+    write_fig6(a.out + "/fig6.png", sweeps, s, intact.strength_Pa);
+    write_crack_sets(a.out + "/crack_sets.png", dem::paper_spec(), std::min(12, lengths.back()));
+    write_failure(a.out + "/failure.png", s, sweeps.front().set, lengths.back(), law);
+    std::fprintf(stderr, "figures in %s (fig6.png, crack_sets.png, failure.png)\n", a.out.c_str());
+  }
+  std::fprintf(stderr, "sweep wall time %.2f s\n", sweep_s);
+  if (!a.plot.empty()) {
+    write_fig6(a.plot, sweeps, s, intact.strength_Pa);
+    std::fprintf(stderr, "strength plot in %s\n", a.plot.c_str());
+  }
+  return j;
+}
+
+}  // namespace granlab::lab
