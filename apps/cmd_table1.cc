@@ -2,21 +2,19 @@
 // The six cases of the paper's Table 1 on the paper's sample, side by side with the paper.
 // Each case is the baseline scene with the overrides listed in data/paper/table1.json.
 #include <chrono>
-#include <fstream>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "apps/commands.h"
-#include "core/data_dir.h"
 #include "lab/table1.h"
-#include "lab/wave_report.h"
-#include "core/errors.h"
 
 namespace granlab::app {
 
 namespace {
 
 struct Table1Args {
-  std::string scene = data_path("scenes/paper_wave.toml");
+  std::string scene = lab::paper_table1_scene();
   std::string out;
   bool json = false;
 };

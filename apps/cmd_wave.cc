@@ -1,10 +1,12 @@
 // granlab wave SCENE [--set key=value]... [--out DIR] [--json]
-// Steps: load the scene, build the sample, run the P and S tests, report.
+// The P and S tests on one sample (lab/wave_report.h). Steps: parse, run, print the JSON
+// (--json) or a summary table.
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "apps/commands.h"
 #include "lab/wave_report.h"
-#include "dem/scene.h"
 
 namespace granlab::app {
 
@@ -15,20 +17,7 @@ struct WaveArgs {
   bool json = false;
 };
 
-void run_wave(const WaveArgs& a) {
-  const dem::Scene sc = dem::load_scene(a.scene, a.sets);
-  std::cerr << "wave test on " << a.scene << "\n";
-  const dem::WaveLabResult r = dem::run_wave_lab(sc, true);
-  std::cerr << r.p.run.plan.describe();
-  const nlohmann::json j = lab::wave_json(r);
-  if (!a.out.empty()) {
-    lab::write_wave_figures(r, a.out, "");
-    std::cerr << "figures in " << a.out << "\n";
-  }
-  if (a.json) {
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
+void print_summary(const dem::WaveLabResult& r) {
   std::fprintf(stderr,
                "%zu disks, %zu bonds, porosity %.3f (bulk %.3f), height %.2f mm\n"
                "physical (arrival):   c_l %.0f m/s  c_s %.0f m/s  nu %.3f  E/rho %.3g m2/s2  E %.3g Pa\n"
@@ -47,7 +36,11 @@ void register_wave(CLI::App& app) {
   cmd->add_option("--set", a->sets, "override a scene key: dotted.key=value");
   cmd->add_option("--out", a->out, "directory for the figures (PNG)");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
-  cmd->callback([a] { run_wave(*a); });
+  cmd->callback([a] {
+    const lab::WaveReport w = lab::run_wave_report(a->scene, a->sets, a->out);
+    if (a->json) std::cout << w.json.dump(2) << "\n";
+    else print_summary(w.result);
+  });
 }
 
 }  // namespace granlab::app

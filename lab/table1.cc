@@ -18,6 +18,8 @@ nlohmann::json load_paper_table1() {
   return nlohmann::json::parse(in);
 }
 
+std::string paper_table1_scene() { return data_path("scenes/paper_wave.toml"); }
+
 nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, bool progress) {
   const nlohmann::json paper = load_paper_table1();
   nlohmann::json cases = nlohmann::json::array();

@@ -7,6 +7,8 @@
 namespace granlab::lab {
 
 nlohmann::json load_paper_table1();
+// The baseline scene of Table 1: the paper's sample (data/scenes/paper_wave.toml).
+std::string paper_table1_scene();
 // Runs the six cases; writes Figs. 2-4 of test 1 into out_dir when it is not empty.
 nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, bool progress);
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
+#include "dem/scene.h"
 #include "plot/plot.h"
 
 namespace granlab::lab {
@@ -103,6 +105,19 @@ void write_wave_figures(const dem::WaveLabResult& r, const std::string& dir, con
   };
   histories(r.p, "fig3_p_histories.png", "vertical");
   histories(r.s, "fig4_s_histories.png", "horizontal");
+}
+
+WaveReport run_wave_report(const std::string& scene, const std::vector<std::string>& sets, const std::string& out_dir) {
+  const dem::Scene sc = dem::load_scene(scene, sets);
+  std::cerr << "wave test on " << scene << "\n";
+  WaveReport out{dem::run_wave_lab(sc, true), {}};
+  std::cerr << out.result.p.run.plan.describe();
+  out.json = wave_json(out.result);
+  if (!out_dir.empty()) {
+    write_wave_figures(out.result, out_dir, "");
+    std::cerr << "figures in " << out_dir << "\n";
+  }
+  return out;
 }
 
 }  // namespace granlab::lab
