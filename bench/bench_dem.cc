@@ -3,11 +3,10 @@
 // --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <random>
 
+#include "bench/lattice.h"
 #include "dem/bond_kernel.h"
-#include "dem/scene.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
 
@@ -15,11 +14,9 @@ using namespace granlab::dem;
 
 namespace {
 
+// The benchmarks' lattice with a random velocity field.
 World lattice(int n_particles) {
-  const int side = int(std::lround(std::sqrt(double(n_particles))));
-  World w;
-  build_lattice(w, {"square", side, side, 1e-4}, 1e-3, 2650.0);
-  bond_pairs_within(w, 1.5e-4);
+  World w = granlab::bench::square_lattice(n_particles);
   std::mt19937_64 rng(1);
   std::normal_distribution<double> nd;
   for (std::size_t k = 0; k < w.p.size(); ++k) {

@@ -6,14 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bench/lattice.h"
 #include "dem/bond_kernel.h"
-#include "dem/scene.h"
 
 int main() {
   using namespace granlab::dem;
-  World w;
-  build_lattice(w, {"square", 100, 100, 1e-4}, 1e-3, 2650.0);
-  bond_pairs_within(w, 1.5e-4);
+  World w = granlab::bench::square_lattice(100 * 100);
   for (std::size_t k = 0; k < w.p.size(); ++k) w.p.x[k] += 1e-7 * std::sin(double(k));
   const BondSchedule s = colour_bonds(w.bonds, w.p.size());
   const int evaluations = 10;

@@ -1,0 +1,18 @@
+// The benchmark suite behind `granlab bench` (docs/cli.md): kernel timings, the run plan's
+// saving, the trade-off curves and the continuum kernel, as one JSON object. Progress on stderr.
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace granlab::bench {
+
+struct SuiteOptions {
+  bool quick = false;  // small sizes and single repetitions (a smoke run)
+  std::string out;     // folder for the trade-off plots (empty: none)
+  std::string only;    // one part: kernel, plan, tradeoffs or continuum (empty: all)
+};
+
+nlohmann::json run_suite(const SuiteOptions& o);
+
+}  // namespace granlab::bench
