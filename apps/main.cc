@@ -1,5 +1,5 @@
 // granlab: the bonded-particle numerical laboratory, its calibration and its continuum check.
-// Exit codes (cli.md): 0 success, 1 other failure, 2 bad input, 3 unstable run.
+// Exit codes (docs/cli.md): 0 success, 1 other failure, 2 bad input, 3 unstable run.
 #include <iostream>
 
 #include "apps/commands.h"

@@ -12,5 +12,5 @@ add_library(granlab_inverse
   study.cc)
 target_include_directories(granlab_inverse PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_inverse
-  PUBLIC granlab_core nlohmann_json::nlohmann_json
-  PRIVATE granlab_dem granlab_calibrate granlab_lab NLopt::nlopt hdf5::hdf5)
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE granlab_core granlab_dem granlab_calibrate granlab_lab NLopt::nlopt hdf5::hdf5)

@@ -1,5 +1,4 @@
 #include "inverse/inverse.h"
-#include "core/format.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,14 +6,15 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlopt.hpp>
 
 #include "calibrate/sha256.h"
 #include "core/errors.h"
+#include "core/format.h"
 #include "inverse/inverse_log.h"
 #include "inverse/wall_clock.h"
 

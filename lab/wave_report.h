@@ -9,7 +9,7 @@
 
 namespace granlab::lab {
 
-// The cli.md fields of `granlab wave --json`, every convention named.
+// The docs/cli.md fields of `granlab wave --json`, every convention named.
 nlohmann::json wave_json(const dem::WaveLabResult& r);
 
 // Fig. 2 (the sample, its bonds and the six regions), Figs. 3-4 (six P and six S velocity
