@@ -1,6 +1,6 @@
 // The HDF5 log of an inverse study: one row per evaluation that ran.
 //   /parameters [n x p]  scene values, attribute "keys" (newline-separated)
-//   /outputs    [n x m]  attribute "names" (calibrate::output_names())
+//   /outputs    [n x m]  attribute "names" (output_names(), laboratories.h)
 //   /standard_error [n x m]  of each mean over its packings (NaN: unknown)
 //   /objective  [n], /wall_s [n]
 //   /stage      [n]      0 training, 1 validation (inverse.h)
@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "calibrate/inverse.h"
+#include "inverse/inverse.h"
 
-namespace granlab::calibrate {
+namespace granlab::inverse {
 
 struct InverseLog {
   std::string fingerprint, study;
@@ -27,4 +27,4 @@ void write_inverse_log(const std::string& path, const InverseLog& log);
 // Throws InputError when the file is not an inverse log.
 InverseLog read_inverse_log(const std::string& path);
 
-}  // namespace granlab::calibrate
+}  // namespace granlab::inverse
