@@ -16,5 +16,5 @@ add_library(granlab_calibrate
   solve.cc)
 target_include_directories(granlab_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_calibrate
-  PUBLIC granlab_core Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_dem granlab_continuum granlab_analysis
+  PUBLIC granlab_core Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_continuum granlab_analysis
   PRIVATE OpenSSL::Crypto)

@@ -1,4 +1,4 @@
-// Cost and accuracy of the continuum solver, for `granlab bench` (issue 7): the explicit
+// Cost and accuracy of the continuum solver, for `granlab bench`: the explicit
 // internal-force kernel's time per element, and mesh resolution against wave-speed error and
 // run time. Wall-clock numbers; nothing here asserts on them.
 #pragma once

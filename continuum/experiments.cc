@@ -19,6 +19,107 @@ double slope_through(const std::vector<double>& x, const std::vector<double>& y)
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+
+// `count` equal horizontal bands between the base and the lowest point of the top, each
+// averaging the velocity component of the nodes in it (the driven base excluded).
+std::vector<RegionProbe> region_bands(const Mesh& mesh, const Scene& s, const std::vector<char>& driven, int component,
+                                      double tol) {
+  double top_min = INFINITY;
+  for (int n : top_nodes(mesh, s.top_outline_m, tol)) top_min = std::min(top_min, mesh.x[n].y());
+  std::vector<RegionProbe> bands(s.region_count);
+  for (int b = 0; b < s.region_count; ++b) {
+    const double lo = top_min * b / s.region_count, hi = top_min * (b + 1) / s.region_count;
+    bands[b].component = component;
+    bands[b].height_m = 0.5 * (lo + hi);
+    for (int n = 0; n < mesh.num_nodes(); ++n)
+      if (!driven[n] && mesh.x[n].y() >= lo - tol && (mesh.x[n].y() < hi - tol || b == s.region_count - 1)) bands[b].nodes.push_back(n);
+    if (bands[b].nodes.empty()) throw InputError(s.file + ": region " + std::to_string(b) + " holds no nodes; raise geometry.ny");
+  }
+  return bands;
+}
+
+// The bands' histories as the estimators' record, and the front-arrival speed: the slope of
+// band height on the time each band first reaches half the drive speed (or half its peak).
+void record_bands(WaveRun& w, const History& h, const std::vector<RegionProbe>& bands, const Scene& s, double sign) {
+  w.record.dt_s = h.sample_dt_s;
+  w.record.length_m = s.height_m;
+  w.record.drive_end_s = s.drive_duration_s;
+  std::vector<double> heights, times;
+  w.record.drive_sign = sign;
+  for (int b = 0; b < s.region_count; ++b) {
+    w.record.region_height_m.push_back(bands[b].height_m);
+    w.record.velocity.push_back(h.region[b]);
+    double peak = 0.0;
+    for (double x : h.region[b]) peak = std::max(peak, sign * x);
+    const double level = 0.5 * std::min(s.drive_velocity_m_s, peak);
+    double t_arr = NAN;
+    for (std::size_t k = 1; k < h.region[b].size() && level > 0; ++k)
+      if (sign * h.region[b][k] >= level) {
+        const double a = sign * h.region[b][k - 1], c = sign * h.region[b][k];
+        t_arr = h.t_s[k - 1] + (level - a) / (c - a) * (h.t_s[k] - h.t_s[k - 1]);
+        break;
+      }
+    w.front_arrival_s.push_back(t_arr);
+    if (std::isfinite(t_arr)) heights.push_back(bands[b].height_m), times.push_back(t_arr);
+  }
+  w.front_m_s = times.size() >= 2 ? slope_through(times, heights) : NAN;
+}
+
+// A grip test is linear: scale the solution to the requested stress, and read the stiffness
+// grip to grip and by the extensometer between the bands at a quarter and three quarters.
+void read_grip(StaticRun& r, const Mesh& mesh, const ElasticOperator& elastic, Vec& u, const std::vector<int>& top,
+               const Scene& s, double delta, bool cracked) {
+  const double hy = s.height_m / s.ny, tol = 1e-6 * std::min(s.width_m / s.nx, hy);
+  Vec f_int;
+  elastic.internal_force(u, f_int);
+  double reaction = 0.0;
+  for (int n : top) reaction -= f_int[2 * n + 1];
+  // Linear: scale the solution to the requested stress.
+  const double scale = s.stress_Pa / (reaction / s.width_m);
+  u *= scale;
+  r.applied_stress_Pa = s.stress_Pa;
+  r.applied_strain = delta * scale / s.height_m;
+  r.stiffness_Pa = r.applied_stress_Pa / r.applied_strain;
+  const int j1 = int(std::lround(0.25 * s.ny)), j2 = int(std::lround(0.75 * s.ny));
+  double u1 = 0, u2 = 0;
+  int n1 = 0, n2 = 0;
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    if (std::abs(mesh.x[n].y() - j1 * hy) < tol) u1 += u[2 * n + 1], ++n1;
+    if (std::abs(mesh.x[n].y() - j2 * hy) < tol) u2 += u[2 * n + 1], ++n2;
+  }
+  if (!cracked && n1 > 0 && n2 > 0 && j2 > j1)
+    r.gauge_stiffness_Pa = r.applied_stress_Pa / ((u2 / n2 - u1 / n1) / ((j2 - j1) * hy));
+}
+
+// The crack tip: J on a ring of elements (radii in elements, kept inside the body and short of
+//    the other tip), displacement correlation from 4 elements to the ring's outer radius.
+void read_crack_tip(StaticRun& r, const Mesh& mesh, const ElasticOperator& elastic, const Vec& u, const CrackSeam& seam,
+                    const PlaneElasticity& mat, const Scene& s, const Law& law) {
+  const double h = s.width_m / s.nx;  // the element width
+  const double room = std::min({0.5 * s.height_m, 2.0 * r.half_length_m, 0.5 * s.width_m - r.half_length_m});
+  const double r_out = std::min(s.j_outer_elements * h, room), r_in = std::min(s.j_inner_elements * h, 0.5 * r_out);
+  r.E_prime_Pa = crack_modulus_x(mat);
+  r.J_right = j_integral(mesh, elastic, u, {mesh.x[seam.tip_right], {1, 0}}, r_in, r_out);
+  r.J_left = j_integral(mesh, elastic, u, {mesh.x[seam.tip_left], {-1, 0}}, r_in, r_out);
+  r.K_J = k_from_j(0.5 * (r.J_right + r.J_left), r.E_prime_Pa);
+  try {
+    r.K_dc = displacement_correlation(mesh, seam.lower, seam.upper, u, mesh.x[seam.tip_right], r.E_prime_Pa,
+                                      std::min(4 * h, 0.5 * r.half_length_m), std::min(r.half_length_m, std::max(r_out, 8 * h)))
+                 .K_Pa_sqrt_m;
+  } catch (const InputError&) {
+    r.K_dc.reset();  // too few face nodes: the J value stands alone
+  }
+  if (s.point_stress_m > 0)
+    r.point_stress_Pa = opening_stress_at(mesh, elastic, u, mesh.x[seam.tip_right] + Eigen::Vector2d(s.point_stress_m, 0.0));
+  const double pi = std::acos(-1.0);
+  r.feddersen_K = r.applied_stress_Pa * std::sqrt(pi * r.half_length_m / std::cos(pi * r.half_length_m / s.width_m));
+  if (law.K_Ic_Pa_sqrt_m) {
+    // Linear elasticity: K_I is proportional to the load, so sigma_c = K_Ic sigma / K_I(sigma).
+    r.strength_Pa = law.K_Ic_Pa_sqrt_m->value * r.applied_stress_Pa / r.K_J;
+    if (r.K_dc && *r.K_dc > 0) r.strength_dc_Pa = law.K_Ic_Pa_sqrt_m->value * r.applied_stress_Pa / *r.K_dc;
+  }
+}
+
 }  // namespace
 
 WaveRun run_wave(const Law& law, const Scene& s) {
@@ -52,17 +153,7 @@ WaveRun run_wave(const Law& law, const Scene& s) {
   ElasticDynamics op(elastic, bc, s.damping);
 
   // 3. Probes: `count` equal bands between the base and the lowest point of the top.
-  double top_min = INFINITY;
-  for (int n : top_nodes(mesh, s.top_outline_m, tol)) top_min = std::min(top_min, mesh.x[n].y());
-  std::vector<RegionProbe> bands(s.region_count);
-  for (int b = 0; b < s.region_count; ++b) {
-    const double lo = top_min * b / s.region_count, hi = top_min * (b + 1) / s.region_count;
-    bands[b].component = w.component;
-    bands[b].height_m = 0.5 * (lo + hi);
-    for (int n = 0; n < mesh.num_nodes(); ++n)
-      if (!driven[n] && mesh.x[n].y() >= lo - tol && (mesh.x[n].y() < hi - tol || b == s.region_count - 1)) bands[b].nodes.push_back(n);
-    if (bands[b].nodes.empty()) throw InputError(s.file + ": region " + std::to_string(b) + " holds no nodes; raise geometry.ny");
-  }
+  const std::vector<RegionProbe> bands = region_bands(mesh, s, driven, w.component, tol);
 
   // 4. Run.
   w.stable_dt_s = elastic.stable_step();
@@ -80,29 +171,7 @@ WaveRun run_wave(const Law& law, const Scene& s) {
   w.max_ledger_error = h.max_ledger_error;
 
   // 5. Record and the front-arrival speed.
-  w.record.dt_s = h.sample_dt_s;
-  w.record.length_m = s.height_m;
-  w.record.drive_end_s = s.drive_duration_s;
-  std::vector<double> heights, times;
-  const double sign = drive.value_m_s > 0 ? 1.0 : -1.0;
-  w.record.drive_sign = sign;
-  for (int b = 0; b < s.region_count; ++b) {
-    w.record.region_height_m.push_back(bands[b].height_m);
-    w.record.velocity.push_back(h.region[b]);
-    double peak = 0.0;
-    for (double x : h.region[b]) peak = std::max(peak, sign * x);
-    const double level = 0.5 * std::min(s.drive_velocity_m_s, peak);
-    double t_arr = NAN;
-    for (std::size_t k = 1; k < h.region[b].size() && level > 0; ++k)
-      if (sign * h.region[b][k] >= level) {
-        const double a = sign * h.region[b][k - 1], c = sign * h.region[b][k];
-        t_arr = h.t_s[k - 1] + (level - a) / (c - a) * (h.t_s[k] - h.t_s[k - 1]);
-        break;
-      }
-    w.front_arrival_s.push_back(t_arr);
-    if (std::isfinite(t_arr)) heights.push_back(bands[b].height_m), times.push_back(t_arr);
-  }
-  w.front_m_s = times.size() >= 2 ? slope_through(times, heights) : NAN;
+  record_bands(w, h, bands, s, drive.value_m_s > 0 ? 1.0 : -1.0);
   return w;
 }
 
@@ -111,7 +180,7 @@ StaticRun run_static(const Law& law, const Scene& s) {
   if (s.top_outline_m.size() != 2 || s.top_outline_m[0].y() != s.top_outline_m[1].y())
     throw InputError(s.file + ": key 'geometry.top_outline_m': static experiments need a flat top (give height_m only)");
   Mesh mesh = rectangle(s.width_m, s.height_m, s.nx, s.ny, s.pattern);
-  const double hx = s.width_m / s.nx, hy = s.height_m / s.ny, tol = 1e-6 * std::min(hx, hy);
+  const double hx = s.width_m / s.nx, tol = 1e-6 * std::min(hx, s.height_m / s.ny);
   StaticRun r;
   const bool cracked = s.experiment == Experiment::kTension && s.crack_half_length_m > 0;
   CrackSeam seam;
@@ -153,55 +222,13 @@ StaticRun run_static(const Law& law, const Scene& s) {
   }
   Vec u = solve_static(elastic, fixed, f);
   if (s.grip) {
-    Vec f_int;
-    elastic.internal_force(u, f_int);
-    double reaction = 0.0;
-    for (int n : top) reaction -= f_int[2 * n + 1];
-    // Linear: scale the solution to the requested stress.
-    const double scale = s.stress_Pa / (reaction / s.width_m);
-    u *= scale;
-    r.applied_stress_Pa = s.stress_Pa;
-    r.applied_strain = delta * scale / s.height_m;
-    r.stiffness_Pa = r.applied_stress_Pa / r.applied_strain;
-    const int j1 = int(std::lround(0.25 * s.ny)), j2 = int(std::lround(0.75 * s.ny));
-    double u1 = 0, u2 = 0;
-    int n1 = 0, n2 = 0;
-    for (int n = 0; n < mesh.num_nodes(); ++n) {
-      if (std::abs(mesh.x[n].y() - j1 * hy) < tol) u1 += u[2 * n + 1], ++n1;
-      if (std::abs(mesh.x[n].y() - j2 * hy) < tol) u2 += u[2 * n + 1], ++n2;
-    }
-    if (!cracked && n1 > 0 && n2 > 0 && j2 > j1)
-      r.gauge_stiffness_Pa = r.applied_stress_Pa / ((u2 / n2 - u1 / n1) / ((j2 - j1) * hy));
+    read_grip(r, mesh, elastic, u, top, s, delta, cracked);
   } else {
     r.applied_stress_Pa = s.stress_Pa;
   }
   if (!cracked) return r;
 
-  // 3. Crack tip: J on a ring of elements (radii in elements, kept inside the body and short of
-  //    the other tip), displacement correlation from 4 elements to the ring's outer radius.
-  const double h = hx;
-  const double room = std::min({0.5 * s.height_m, 2.0 * r.half_length_m, 0.5 * s.width_m - r.half_length_m});
-  const double r_out = std::min(s.j_outer_elements * h, room), r_in = std::min(s.j_inner_elements * h, 0.5 * r_out);
-  r.E_prime_Pa = crack_modulus_x(mat);
-  r.J_right = j_integral(mesh, elastic, u, {mesh.x[seam.tip_right], {1, 0}}, r_in, r_out);
-  r.J_left = j_integral(mesh, elastic, u, {mesh.x[seam.tip_left], {-1, 0}}, r_in, r_out);
-  r.K_J = k_from_j(0.5 * (r.J_right + r.J_left), r.E_prime_Pa);
-  try {
-    r.K_dc = displacement_correlation(mesh, seam.lower, seam.upper, u, mesh.x[seam.tip_right], r.E_prime_Pa,
-                                      std::min(4 * h, 0.5 * r.half_length_m), std::min(r.half_length_m, std::max(r_out, 8 * h)))
-                 .K_Pa_sqrt_m;
-  } catch (const InputError&) {
-    r.K_dc.reset();  // too few face nodes: the J value stands alone
-  }
-  if (s.point_stress_m > 0)
-    r.point_stress_Pa = opening_stress_at(mesh, elastic, u, mesh.x[seam.tip_right] + Eigen::Vector2d(s.point_stress_m, 0.0));
-  const double pi = std::acos(-1.0);
-  r.feddersen_K = r.applied_stress_Pa * std::sqrt(pi * r.half_length_m / std::cos(pi * r.half_length_m / s.width_m));
-  if (law.K_Ic_Pa_sqrt_m) {
-    // Linear elasticity: K_I is proportional to the load, so sigma_c = K_Ic sigma / K_I(sigma).
-    r.strength_Pa = law.K_Ic_Pa_sqrt_m->value * r.applied_stress_Pa / r.K_J;
-    if (r.K_dc && *r.K_dc > 0) r.strength_dc_Pa = law.K_Ic_Pa_sqrt_m->value * r.applied_stress_Pa / *r.K_dc;
-  }
+  read_crack_tip(r, mesh, elastic, u, seam, mat, s, law);
   return r;
 }
 

@@ -28,23 +28,11 @@ using input::TableReader;
 
 Eigen::Vector2d point(const std::array<double, 2>& p) { return {p[0], p[1]}; }
 
-}  // namespace
-
-Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  const toml::table root = input::read_toml_file(path, "continuum scene", overrides);
-  TableReader top(path, &root, "");
-
-  Scene s;
-  s.file = path;
+// [geometry]: the block's width, its top (flat at height_m, or an outline), and its mesh
+// (nx by ny, or square elements of element_size_m).
+void read_geometry(TableReader& top, Scene& s) {
+  const std::string& path = s.file;
   const double inf = INFINITY;
-  TableReader ex(path, top.table("experiment"), "experiment");
-  const std::string kind = ex.choice("kind", "", {"wave_p", "wave_s", "tension", "static_uniaxial"});
-  if (kind.empty()) ex.fail("kind", "missing; allowed: \"wave_p\", \"wave_s\", \"tension\", \"static_uniaxial\"");
-  s.experiment = kind == "wave_p" ? Experiment::kWaveP : kind == "wave_s" ? Experiment::kWaveS
-               : kind == "tension" ? Experiment::kTension : Experiment::kStaticUniaxial;
-  s.plane = ex.choice("plane", "strain", {"strain", "stress"}) == "strain" ? Plane::kStrain : Plane::kStress;
-  ex.finish();
-
   TableReader g(path, top.table("geometry"), "geometry");
   s.width_m = g.real_described("width_m", 0.0, 1e-9, inf, "> 0 m");
   s.height_m = g.real_described("height_m", 0.0, 1e-9, inf, "> 0 m");
@@ -70,6 +58,26 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   }
   s.pattern = g.choice("pattern", "union_jack", {"union_jack", "crossed"}) == "crossed" ? Pattern::kCrossed : Pattern::kUnionJack;
   g.finish();
+}
+
+}  // namespace
+
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  const toml::table root = input::read_toml_file(path, "continuum scene", overrides);
+  TableReader top(path, &root, "");
+
+  Scene s;
+  s.file = path;
+  const double inf = INFINITY;
+  TableReader ex(path, top.table("experiment"), "experiment");
+  const std::string kind = ex.choice("kind", "", {"wave_p", "wave_s", "tension", "static_uniaxial"});
+  if (kind.empty()) ex.fail("kind", "missing; allowed: \"wave_p\", \"wave_s\", \"tension\", \"static_uniaxial\"");
+  s.experiment = kind == "wave_p" ? Experiment::kWaveP : kind == "wave_s" ? Experiment::kWaveS
+               : kind == "tension" ? Experiment::kTension : Experiment::kStaticUniaxial;
+  s.plane = ex.choice("plane", "strain", {"strain", "stress"}) == "strain" ? Plane::kStrain : Plane::kStress;
+  ex.finish();
+
+  read_geometry(top, s);
 
   const bool wave = s.experiment == Experiment::kWaveP || s.experiment == Experiment::kWaveS;
   TableReader d(path, top.table("drive"), "drive");
