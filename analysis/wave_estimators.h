@@ -1,6 +1,6 @@
 // Wave-speed estimators shared by the DEM and the continuum solver (one analysis code for
 // both). Input: region-averaged velocity histories of a column driven at its base and free
-// at its top (physics.md section 6.1).
+// at its top (docs/physics.md section 6.1).
 //
 // Three independent estimators, each stated in its own convention:
 //   arrival   physical speed: least-squares slope of region height against the time the

@@ -1,4 +1,4 @@
-// A small CSV table reader for the calibration inputs (cli.md: "Input files are CSV with a
+// A small CSV table reader for the calibration inputs (docs/cli.md: "Input files are CSV with a
 // header row"). Columns are found by name, in any order; a required column that is missing,
 // an empty or non-numeric cell, or a value out of range is an InputError that names the file,
 // the line, the column and the value. Lines that are empty or start with '#' are comments.

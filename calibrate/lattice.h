@@ -61,7 +61,7 @@ struct LatticeFit {
 LatticeFit fit_lattice(const std::vector<LatticeMeasurement>& rows, const LatticeOptions& options = {});
 
 // A square lattice of equal disks, spacing s (centre distance at bonding), radius R, each
-// nearest-neighbour pair bonded with the stiffnesses of physics.md sec. 2 (per unit
+// nearest-neighbour pair bonded with the stiffnesses of docs/physics.md section 2 (per unit
 // thickness): k_n (N/m per m, i.e. Pa), k_s (Pa), k_r (N m per rad per m, i.e. N).
 struct SquareLattice {
   double spacing_m = 0.0;
@@ -84,7 +84,7 @@ struct PlaneStiffness {
 //     one x-bond crosses each length s of a cut x = const, so sigma_xx = k_n eps_xx, C11 = k_n.
 //     The y-bonds neither stretch nor turn: sigma_yy = 0, so C12 = 0.
 //   - Pure shear eps_xy = gamma/2 with a uniform particle rotation phi: the x-bond line turns
-//     by +gamma/2, the y-bond line by -gamma/2, so (physics.md sec. 3, R_i + R_j = 2R)
+//     by +gamma/2, the y-bond line by -gamma/2, so (docs/physics.md section 3, R_i + R_j = 2R)
 //     u_s = 2R (gamma/2 - phi) and u_s = 2R (-gamma/2 - phi). The cell energy
 //     U = k_s/2 (2R)^2 [(gamma/2 - phi)^2 + (gamma/2 + phi)^2] is least at phi = 0 (rotations
 //     relaxed; simple shear gives the same with phi = -gamma/2, the material rotation).

@@ -1,4 +1,4 @@
-# The continuum end-to-end check (physics.md section 7): explicit plane FEM, fracture, scenes.
+# The continuum end-to-end check (docs/physics.md section 7): explicit plane FEM, fracture, scenes.
 add_library(granlab_continuum
   material.cc
   mesh.cc

@@ -1,5 +1,5 @@
 // The paper's two experiments on the continuum, with the DEM scene's geometry and boundary
-// conditions (physics.md sections 6 and 7): wave tests (explicit) and strength / stiffness
+// conditions (docs/physics.md sections 6 and 7): wave tests (explicit) and strength / stiffness
 // (static, linear elastic).
 #pragma once
 #include <optional>

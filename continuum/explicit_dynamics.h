@@ -113,7 +113,7 @@ struct ReactionProbe {
 //        (the reaction on the driven dofs, including what accelerates the driven nodes),
 //   D -= f_d,n . (u_{n+1} - u_{n-1}) / 2.
 // The plain energy T_n + U_n at full steps differs from H by a bounded O(dt^2) oscillation
-// (physics.md 5) and is what the blow-up check uses (H stays bounded even when unstable).
+// (docs/physics.md section 5) and is what the blow-up check uses (H stays bounded even when unstable).
 struct EnergySample {
   double t_s = 0.0;
   double kinetic_J = 0.0, strain_J = 0.0;  // T_n, U_n at the sample time

@@ -1,4 +1,4 @@
-// Error kinds that map to granlab's exit codes (cli.md): bad input is 2, a run that became
+// Error kinds that map to granlab's exit codes (docs/cli.md): bad input is 2, a run that became
 // numerically unstable is 3. Everything else that escapes is 1.
 #pragma once
 #include <stdexcept>

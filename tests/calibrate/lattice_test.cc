@@ -17,7 +17,7 @@ using testing::TempFile;
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 // Energy per unit area of the square lattice under a homogeneous deformation gradient F with a
-// uniform particle rotation phi, from the bond kinematics of physics.md sec. 3 (exact, not
+// uniform particle rotation phi, from the bond kinematics of docs/physics.md section 3 (exact, not
 // linearised): one x-bond and one y-bond per cell of area s^2.
 double cell_energy_density(const SquareLattice& l, const double F[2][2], double phi) {
   double U = 0.0;

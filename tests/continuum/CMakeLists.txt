@@ -11,7 +11,7 @@ add_executable(test_continuum
   wave_reading_test.cc)
 # granlab_analysis: the shared wave-speed estimators read the continuum's records.
 target_link_libraries(test_continuum PRIVATE granlab_continuum granlab_analysis GTest::gtest_main)
-# The command-line test runs the granlab binary (exit codes, cli.md).
+# The command-line test runs the granlab binary (exit codes, docs/cli.md).
 target_compile_definitions(test_continuum PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_continuum granlab)
 gtest_discover_tests(test_continuum DISCOVERY_TIMEOUT 60)

@@ -183,7 +183,7 @@ TEST(Energy, FreeVibrationConservesWithoutDrift) {
 
 // A driven column (a velocity pulse at the base that stops, then the base held), with and
 // without damping. The discrete ledger (shadow energy = boundary work - dissipation) balances
-// to 1e-9 of the work put in at every step (the brief asks 1e-3); the plain T + U at the end
+// to 1e-9 of the work put in at every step (1e-3 would do); the plain T + U at the end
 // agrees with W - D within 2e-2 (the O(dt^2) swing of the high modes the step drive excites).
 TEST(Energy, DrivenLedgerBalances) {
   const Mesh mesh = rectangle(0.04, 0.032, 40, 32, Pattern::kUnionJack);

@@ -64,7 +64,7 @@ struct CentreCrackPlate {
 // a/W = 0.1, H/W = 1.5 (tall enough that the height no longer changes K: Tada's tables), h = a/40
 // at the tips. Tolerances:
 //  - K from J (ring 0.03-0.06 m) within 2 % of Feddersen's sigma sqrt(pi a) sqrt(sec(pi a / W))
-//    (the brief; Feddersen itself is within 0.3 % of the exact strip solution at a/W = 0.1);
+//    (Feddersen itself is within 0.3 % of the exact strip solution at a/W = 0.1);
 //  - the two J domains within 2 % of each other (domain independence: equilibrium holds);
 //  - displacement correlation (r from 15 h to 0.8 a) within 2.5 % of K from J, and 3 % of
 //    Feddersen. It is the weaker of the two: it fits nodal openings, and linear triangles

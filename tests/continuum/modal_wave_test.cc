@@ -36,8 +36,8 @@ TEST(ModalWave, ExpectedSpeedsAreThePlaneStrainFormulas) {
   EXPECT_NEAR(s_speed(kMaterial) / cs, 1.0, 1e-14);
 }
 
-// At 20 elements per wavelength the dispersion estimate is (kh)^2 / 24 = 0.41 %; the brief
-// asks 1 %. Both patterns, P and S.
+// At 20 elements per wavelength the dispersion estimate is (kh)^2 / 24 = 0.41 %; the test
+// allows 1 %. Both patterns, P and S.
 TEST(ModalWave, PAndSSpeedsWithinOnePercentAt20ElementsPerWavelength) {
   for (Pattern pattern : {Pattern::kUnionJack, Pattern::kCrossed}) {
     for (WaveKind kind : {WaveKind::kP, WaveKind::kS}) {

@@ -79,10 +79,10 @@ EnergyRun free_block_energy(double dt_fraction, long steps) {
 }
 
 // 1e5 steps at 0.5 of the stable step and 2e5 at 0.25 (the same duration, ~3e3 periods of the
-// lowest mode). Tolerances: the mean plain error ratio 4 within 10 % (the brief); no drift:
+// lowest mode). Tolerances: the mean plain error ratio 4 within 10 %; no drift:
 // the tenth-to-tenth change below 1 % of the mean error itself (a drifting integrator would
 // grow it with time, a symplectic one only samples its oscillation); the shadow energy within
-// 1e-9 (round-off over 1e5 steps; the brief asks 1e-5).
+// 1e-9 (round-off over 1e5 steps; 1e-5 would do).
 TEST(LongRun, EnergyErrorIsSecondOrderWithoutDrift) {
   const EnergyRun coarse = free_block_energy(0.5, 100000), fine = free_block_energy(0.25, 200000);
   std::printf("plain energy error ratio (dt -> dt/2): mean %.4f, max %.4f\n", coarse.mean_error / fine.mean_error,
@@ -143,7 +143,7 @@ int run_cli(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// The command line maps the unstable run to exit code 3 (cli.md). The shipped P scene on an
+// The command line maps the unstable run to exit code 3 (docs/cli.md). The shipped P scene on an
 // 8 x 12 mesh, base held (driven in y, fixed in x): dt_fraction is relative to the element
 // bound, so the limit is converted with the exact omega_max of the constrained system.
 TEST(Stability, CommandLineExitsWithCode3AboveTheStableStep) {
