@@ -1,9 +1,11 @@
 // granlab: the bonded-particle numerical laboratory, its calibration and its continuum check.
-// Exit codes (docs/cli.md): 0 success, 1 other failure, 2 bad input, 3 unstable run.
+// Exit codes (docs/cli.md): 0 success, 1 other failure, 2 bad input, 3 unstable run,
+// 128 + signal for a run stopped by SIGINT (130) or SIGTERM (143).
 #include <iostream>
 
 #include "apps/commands.h"
 #include "core/errors.h"
+#include "core/interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"granlab: a numerical laboratory for cemented granular solids"};
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
   granlab::app::register_demo(app);
   granlab::app::register_bench(app);
 
+  granlab::interrupt::install_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -35,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const granlab::InputError& e) {
     std::cerr << "granlab: error: " << e.what() << "\n";
     return 2;
+  } catch (const granlab::interrupt::Interrupted& e) {
+    std::cerr << "granlab: interrupted: " << e.what() << "\n";
+    return 128 + e.signal;
   } catch (const granlab::UnstableError& e) {
     std::cerr << "granlab: unstable: " << e.what() << "\n";
     return 3;

@@ -11,6 +11,7 @@
 #include "compare/wave_check.h"
 #include "compare/wave_fit.h"
 #include "core/data_dir.h"
+#include "core/output.h"
 #include "core/law.h"
 #include "dem/griffith.h"
 #include "dem/scene.h"
@@ -99,8 +100,8 @@ json run_compare(const CompareOptions& opt) {
   }
   put_agreement(strength, j);
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_file_atomic(opt.out + "/compare.json", j.dump(2) + "\n");
-  write_file_atomic(opt.out + "/report.md", compare_report(j));
+  output::write_text(opt.out + "/compare.json", j.dump(2) + "\n");
+  output::write_text(opt.out + "/report.md", compare_report(j));
   std::fprintf(stderr, "compare done in %.1f s; outputs in %s\n", j["wall_s"].get<double>(), opt.out.c_str());
   return j;
 }

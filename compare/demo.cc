@@ -16,6 +16,7 @@
 #include "continuum/experiments.h"
 #include "continuum/scene.h"
 #include "core/data_dir.h"
+#include "core/output.h"
 #include "core/law.h"
 #include "dem/scene.h"
 #include "dem/wave_lab.h"
@@ -49,7 +50,7 @@ std::string packings_csv(const std::string& scene, const std::string& out, int s
                                {"n_bonds", r.n_bonds}, {"porosity", r.porosity}});
   }
   const std::string path = out + "/elastic_waves.csv";
-  write_file_atomic(path, csv);
+  output::write_text(path, csv);
   return path;
 }
 
@@ -155,7 +156,7 @@ std::string run_demo(const DemoOptions& opt) {
 
   std::cerr << "[1/6] the paper's sample and Table 1\n";
   const json t1 = lab::run_table1(scene, out, true);
-  write_file_atomic(out + "/table1.json", t1.dump(2) + "\n");
+  output::write_text(out + "/table1.json", t1.dump(2) + "\n");
   summary["table1"] = t1;
 
   std::cerr << "[2/6] wave tests on four packings (seeds 1-4)\n";
@@ -186,10 +187,10 @@ std::string run_demo(const DemoOptions& opt) {
   summary["end_to_end"] = e2e["agreement"];
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   summary["wall_s"] = wall;
-  write_file_atomic(out + "/summary.json", summary.dump(2) + "\n");
+  output::write_text(out + "/summary.json", summary.dump(2) + "\n");
 
   const std::string report = pipeline_report(t1, dem_r, cal.fit, c, wall) + end_to_end_report(e2e);
-  write_file_atomic(out + "/report.md", report);
+  output::write_text(out + "/report.md", report);
   print_outputs(out, wall);
   return report;
 }

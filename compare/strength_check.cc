@@ -13,6 +13,7 @@
 #include "continuum/experiments.h"
 #include "continuum/scene.h"
 #include "core/data_dir.h"
+#include "core/output.h"
 #include "dem/griffith.h"
 #include "dem/scene.h"
 #include "dem/uniaxial.h"
@@ -125,7 +126,7 @@ std::vector<Strength> large_sweep(const CompareOptions& opt, const dem::Griffith
     std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g\n", s.a_m, s.dem_Pa, dem::width_m(spec));
     csv += line;
   }
-  write_file_atomic(csv_path, csv);
+  output::write_text(csv_path, csv);
   return out;
 }
 

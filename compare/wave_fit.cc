@@ -8,6 +8,7 @@
 #include "calibrate/law.h"
 #include "compare/common.h"
 #include "core/data_dir.h"
+#include "core/output.h"
 #include "dem/scene.h"
 
 namespace granlab::compare {
@@ -123,8 +124,8 @@ WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds
   Packings k = run_packings(scene, seeds);
   f.packings = std::move(k.packings);
   const std::string csv_path = out + "/elastic_waves.csv", csv_spectrum_path = out + "/elastic_waves_spectrum.csv";
-  write_file_atomic(csv_path, k.csv);
-  write_file_atomic(csv_spectrum_path, k.csv_spectrum);
+  output::write_text(csv_path, k.csv);
+  output::write_text(csv_spectrum_path, k.csv_spectrum);
   const calibrate::ElasticData data = calibrate::read_elastic_csv(csv_path);
   const calibrate::ElasticData data_spectrum = calibrate::read_elastic_csv(csv_spectrum_path);
 

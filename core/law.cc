@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "core/errors.h"
+#include "core/output.h"
 
 namespace granlab {
 
@@ -265,27 +266,8 @@ Law law_from_json(const json& j, const std::string& source) {
   return law;
 }
 
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (temporary file " + tmp + ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
-}
-
 void write_law(const std::string& path, const Law& law) {
-  write_file_atomic(path, law_to_json(law).dump(2) + "\n");
+  output::write_text(path, law_to_json(law).dump(2) + "\n");
 }
 
 Law read_law(const std::string& path) {

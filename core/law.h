@@ -80,9 +80,4 @@ Law law_from_json(const nlohmann::json& j, const std::string& source);
 void write_law(const std::string& path, const Law& law);
 Law read_law(const std::string& path);
 
-// Writes `text` to `path` atomically (temporary file + rename), as write_law does; the other
-// outputs beside a law (CSV tables, reports) are written the same way. Throws
-// std::runtime_error.
-void write_file_atomic(const std::string& path, const std::string& text);
-
 }  // namespace granlab

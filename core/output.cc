@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -75,6 +76,18 @@ void TempFile::commit() {
   if (ec) throw std::runtime_error("cannot rename " + tmp_ + " to " + target_ + ": " + ec.message());
   committed_ = true;
   interrupt::unregister_temporary(tmp_);
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  TempFile tmp(path);
+  {
+    std::ofstream out(tmp.path(), std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot write (temporary file " + tmp.path() + ")");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(path + ": write failed (temporary file " + tmp.path() + ")");
+  }
+  tmp.commit();
 }
 
 }  // namespace granlab::output

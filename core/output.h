@@ -37,4 +37,7 @@ class TempFile {
   bool committed_ = false;
 };
 
+// Writes text whole or not at all: through a TempFile renamed over the target.
+void write_text(const std::string& path, const std::string& text);
+
 }  // namespace granlab::output

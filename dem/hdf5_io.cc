@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/output.h"
+
 namespace granlab::dem {
 
 namespace {
@@ -97,22 +99,17 @@ hid_t make_group(hid_t loc, const char* name) {
   return g;
 }
 
-// Writes through `body` into path.tmp, then renames; removes the temporary on failure.
+// Writes through `body` into a temporary file renamed over path when complete (core/output.h).
 template <typename F>
 void atomic_h5(const std::string& path, F body) {
-  const std::string tmp = path + ".tmp";
+  output::TempFile tmp(path);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  try {
-    {
-      H5File f{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)};
-      if (f.id < 0) throw std::runtime_error("cannot create " + tmp);
-      body(f.id);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
+  {
+    H5File f{H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)};
+    if (f.id < 0) throw std::runtime_error("cannot create " + tmp.path());
+    body(f.id);
   }
+  tmp.commit();
 }
 
 }  // namespace

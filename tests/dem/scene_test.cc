@@ -154,7 +154,8 @@ TEST(Cli, UnstableRunExitsWith3AndWritesNoOutput) {
                            "[initial]\nrandom_velocity_m_s = 1e-3\nrandom_spin_rad_s = 1.0\n");
   EXPECT_EQ(exit_code("run " + scene + " --out " + out), 3);
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(out + ".tmp"));
+  for (const auto& e : fs::directory_iterator(fs::path(out).parent_path()))  // no temporary left (out.tmp.PID)
+    EXPECT_NE(e.path().filename().string().rfind("unstable.h5.tmp", 0), 0u) << e.path();
 }
 
 TEST(Cli, RunWritesHdf5WithProbesAndLedger) {
