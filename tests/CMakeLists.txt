@@ -1,7 +1,45 @@
 include(GoogleTest)
+# Three tiers, as CTest labels (tests/README.md): unit, verification (against analytic
+# results or conservation laws) and regression (stored reference outputs).
+
+# granlab_test_tiers(TARGET ENTRY...): labels the tests that gtest_discover_tests found in
+# TARGET. An ENTRY is a suite ("Conservation") or one test ("Contact.ElasticCollision...");
+# the tests it names are verification, every other test of TARGET is unit, so a new suite is
+# never left without a tier. Call it after gtest_discover_tests(TARGET) in the same folder:
+# the discovered names exist only when CTest reads the folder, so the labels are set by a
+# script that CTest includes after the discovered tests (the list <TARGET>_TESTS).
+function(granlab_test_tiers target)
+  set(patterns "")
+  foreach(entry IN LISTS ARGN)
+    string(REPLACE "." "\\." pattern "${entry}")
+    if(NOT entry MATCHES "\\.")
+      string(APPEND pattern "\\..*")
+    endif()
+    list(APPEND patterns "${pattern}")
+  endforeach()
+  list(JOIN patterns "|" verification)
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${target}_tiers.cmake")
+  file(WRITE "${script}"
+    "set(verification [==[^(${verification})$]==])\n"
+    "foreach(name IN LISTS ${target}_TESTS)\n"
+    "  if(name MATCHES \"\${verification}\")\n"
+    "    set_tests_properties(\"\${name}\" PROPERTIES LABELS verification)\n"
+    "  else()\n"
+    "    set_tests_properties(\"\${name}\" PROPERTIES LABELS unit)\n"
+    "  endif()\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
+endfunction()
+
 # One test program per library; each folder lists its own sources.
 add_subdirectory(dem)
 add_subdirectory(analysis)
 add_subdirectory(plot)
 add_subdirectory(calibrate)
 add_subdirectory(continuum)
+
+# Every test has a tier: a test program added without granlab_test_tiers fails this one.
+add_test(NAME Tiers.EveryTestHasATier
+  COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/every_test_has_a_tier.cmake)
+set_tests_properties(Tiers.EveryTestHasATier PROPERTIES LABELS unit)

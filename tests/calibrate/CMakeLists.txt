@@ -15,3 +15,8 @@ target_compile_definitions(test_calibrate PRIVATE
   GRANLAB_CALIBRATE_DATA_DIR="${CMAKE_SOURCE_DIR}/data/calibrate"
   GRANLAB_STUDY_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 gtest_discover_tests(test_calibrate DISCOVERY_TIMEOUT 60)
+# Tiers (tests/README.md): fits that recover the known law behind synthetic data, the
+# equations against Table 1, exact scalings; the rest (files, parsing, logs, studies) are unit.
+granlab_test_tiers(test_calibrate
+  ElasticEquations ElasticFit GriffithFit SquareLattice LatticeFit OrthotropicFit ContinuumFit
+  Surrogate GriffithTarget.MacroscopicToughnessScalesExactlyWithBondToughness)

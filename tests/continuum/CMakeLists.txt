@@ -15,3 +15,9 @@ target_link_libraries(test_continuum PRIVATE granlab_continuum granlab_analysis 
 target_compile_definitions(test_continuum PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_continuum granlab)
 gtest_discover_tests(test_continuum DISCOVERY_TIMEOUT 60)
+# Tiers (tests/README.md), as the comment above: the verification suites below; the unit ones
+# are the element and patch tests, mesh, scene files, force-kernel colouring, bench entry
+# points and the command line's exit code 3.
+granlab_test_tiers(test_continuum
+  Fracture LongRun WaveReading ModalWave Experiments WaveSpeed Energy
+  Stability.TimeStepSweepAcrossTheExactLimit Stability.StepAboveStableStepIsDetected)

@@ -16,3 +16,9 @@ target_link_libraries(test_dem PRIVATE granlab_dem GTest::gtest_main)
 target_compile_definitions(test_dem PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_dem granlab)
 gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60)
+# Tiers (tests/README.md): these suites check analytic results and conservation laws; the
+# rest (scene parsing, the command line, ordering, reproducibility, extreme inputs) are unit.
+granlab_test_tiers(test_dem
+  BondStiffness TwoDisks Conservation Stability StabilitySweep Properties LatticeWaves WaveLab
+  CrackGrowth Griffith Uniaxial Porosity
+  Contact.ElasticCollisionBouncesBackInHalfAPeriod Contact.DampedCollisionFollowsTheRestitutionLaw)
