@@ -37,6 +37,8 @@ add_subdirectory(analysis)
 add_subdirectory(plot)
 add_subdirectory(calibrate)
 add_subdirectory(continuum)
+# The command line's contract (docs/cli.md) and the stored reference outputs.
+add_subdirectory(apps)
 
 # Every test has a tier: a test program added without granlab_test_tiers fails this one.
 add_test(NAME Tiers.EveryTestHasATier

@@ -1,0 +1,18 @@
+# The command line's contract (docs/cli.md), command by command, on the built granlab: --help,
+# exit code 2 with a message naming the bad input, --json printing one JSON object and nothing
+# else. All unit: each run takes the cheapest input that reaches the code under test.
+# granlab_test_cli runs the binary; the regression driver (tests/regression) uses it too.
+add_library(granlab_test_cli STATIC
+  run_granlab.cc)
+target_include_directories(granlab_test_cli PUBLIC ${CMAKE_SOURCE_DIR})
+
+add_executable(test_apps
+  bad_input_test.cc
+  help_test.cc
+  json_output_test.cc)
+# granlab_core: the data folder (core/data_dir.h) the commands read.
+target_link_libraries(test_apps PRIVATE granlab_test_cli granlab_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_apps PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
+add_dependencies(test_apps granlab)
+gtest_discover_tests(test_apps DISCOVERY_TIMEOUT 60)
+granlab_test_tiers(test_apps)
