@@ -39,6 +39,7 @@ add_subdirectory(calibrate)
 add_subdirectory(continuum)
 # The command line's contract (docs/cli.md) and the stored reference outputs.
 add_subdirectory(apps)
+add_subdirectory(regression)
 
 # Every test has a tier: a test program added without granlab_test_tiers fails this one.
 add_test(NAME Tiers.EveryTestHasATier
