@@ -1,8 +1,6 @@
 // Numerical stability under stress (issue: speed, run time against error, stability):
 // the step across the stable limit, extreme but legal inputs, property tests over random
 // lattices, and reproducibility across runs and thread counts.
-#include <omp.h>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 
 #include "dem/bond_kernel.h"
 #include "core/errors.h"
+#include "core/threads.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
 #include "test_util.h"
@@ -175,12 +174,13 @@ TEST(Reproducibility, OneAndTwoThreadsAreBitIdentical) {
   o.dt_s = 0.5 * st.dt_stable_s;
   o.steps = 50;
   o.sample_every = 50;
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
+  // Without OpenMP both runs are serial (core/threads.h) and the test checks reproducibility.
+  const int saved = granlab::threads::max_threads();
+  granlab::threads::set_max_threads(1);
   run(a, o, st);
-  omp_set_num_threads(2);
+  granlab::threads::set_max_threads(2);
   run(b, o, st);
-  omp_set_num_threads(saved);
+  granlab::threads::set_max_threads(saved);
   for (std::size_t k = 0; k < a.p.size(); ++k) {
     ASSERT_EQ(a.p.x[k], b.p.x[k]) << k;
     ASSERT_EQ(a.p.y[k], b.p.y[k]) << k;
