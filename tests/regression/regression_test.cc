@@ -8,7 +8,7 @@
 //              (also the working directory)
 //   tolerance  {"relative": r, "why": "..."}: |now - reference| <= r |reference| per number
 //   check      JSON pointers to compare, or ["all"]
-//   skip_keys  regex of object keys left out on both sides (wall times)
+//   skip_keys  regex of object keys left out on both sides (wall times, dates)
 //   reference  the stored output, with the data folder and <tmp> written as placeholders
 // Environment: GRANLAB_REGRESSION_BINARY runs another build's granlab (to generate the
 // references with the build before a refactoring); GRANLAB_DATA_DIR the data folder.
@@ -38,6 +38,11 @@ std::string read_text(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+
+// The longest case (compare --no-griffith) takes about 2 minutes on 2 idle cores and up to
+// 10 on a loaded machine; the limit stops a hung run before CTest's TIMEOUT (2400 s), so the
+// message says which command hung and the run is ended with it.
+constexpr double kLimitS = 1800;
 
 std::string binary() {
   const char* env = std::getenv("GRANLAB_REGRESSION_BINARY");
@@ -88,7 +93,8 @@ class ReferenceTest : public testing::Test {
     fs::remove_all(dir);
     fs::create_directories(dir / "tmp");
 
-    const granlab::cli_test::Result r = granlab::cli_test::run(binary(), arguments(command, dir / "tmp"), dir / "tmp");
+    const granlab::cli_test::Result r = granlab::cli_test::run(binary(), arguments(command, dir / "tmp"), dir / "tmp", kLimitS);
+    ASSERT_FALSE(r.timed_out) << "granlab " << command << ": stopped after " << kLimitS << " s\n" << tail(r.err);
     ASSERT_EQ(r.exit_code, 0) << "granlab " << command << "\n" << tail(r.err);
     Json output;
     ASSERT_NO_THROW(output = Json::parse(r.out)) << "granlab " << command << ": stdout is not one JSON object\n"
