@@ -7,6 +7,7 @@
 
 #include "apps/commands.h"
 #include "bench/suite.h"
+#include "core/output.h"
 
 namespace granlab::app {
 
@@ -20,6 +21,7 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--only", a->only, "one part: kernel, plan, tradeoffs or continuum")
       ->check(CLI::IsMember({"kernel", "plan", "tradeoffs", "continuum"}));
   cmd->callback([a, json] {
+    if (!a->out.empty()) output::check_dir("--out", a->out);
     const nlohmann::json j = bench::run_suite(*a);
     if (*json) std::cout << j.dump(2) << "\n";
     else std::cerr << j.dump(2) << "\n";

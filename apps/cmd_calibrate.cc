@@ -23,6 +23,7 @@
 #include "calibrate/law.h"
 #include "core/errors.h"
 #include "core/law.h"
+#include "core/output.h"
 
 namespace granlab::app {
 namespace {
@@ -56,11 +57,9 @@ void print_diagnostics(const std::vector<std::string>& diagnostics) {
   for (const auto& d : diagnostics) std::fprintf(stderr, "  note: %s\n", d.c_str());
 }
 
-void check_out_path(const std::string& out) {
-  if (out.empty()) return;
-  const auto dir = std::filesystem::path(out).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw InputError("--out " + out + ": the directory '" + dir.string() + "' does not exist");
+// Before any fit: the law file may not be an input, and its folder must take it.
+void check_out_path(const std::string& out, const std::vector<std::string>& inputs) {
+  if (!out.empty()) output::check_file("--out", out, inputs);
 }
 
 void emit(const Law& law, const Output& o) {
@@ -79,7 +78,7 @@ void print_ignored(const std::vector<std::string>& ignored) {
 }
 
 void run_elastic(const std::string& file, const Output& o) {
-  check_out_path(o.out);
+  check_out_path(o.out, {file});
   const cal::ElasticCalibration c = cal::calibrate_elastic(file);
   const cal::ElasticFit& fit = c.fit;
 
@@ -97,7 +96,7 @@ void run_elastic(const std::string& file, const Output& o) {
 }
 
 void run_lattice(const std::string& file, const Output& o) {
-  check_out_path(o.out);
+  check_out_path(o.out, {file});
   const cal::LatticeCalibration c = cal::calibrate_lattice(file);
   const cal::LatticeFit& fit = c.fit;
 
@@ -138,7 +137,7 @@ void print_model(const cal::StrengthLawFit& m) {
 }
 
 void run_griffith(const std::string& file, const GriffithArgs& g, const Output& o) {
-  check_out_path(o.out);
+  check_out_path(o.out, {file});
   cal::GriffithOptions options;
   options.loss = g.loss == "huber" ? cal::RobustLoss::kHuber
                : g.loss == "cauchy" ? cal::RobustLoss::kCauchy
@@ -167,7 +166,7 @@ void run_griffith(const std::string& file, const GriffithArgs& g, const Output& 
 }
 
 void run_merge(const std::vector<std::string>& files, const Output& o) {
-  check_out_path(o.out);
+  check_out_path(o.out, files);
   const Law law = cal::merge_law_files(files);
   std::fprintf(stderr, "calibrate merge: %zu laws\n", files.size());
   print_estimate("E", law.E_Pa, "Pa");

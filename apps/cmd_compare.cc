@@ -5,6 +5,7 @@
 
 #include "apps/commands.h"
 #include "compare/compare.h"
+#include "core/output.h"
 
 namespace granlab::app {
 
@@ -26,6 +27,7 @@ void register_compare(CLI::App& app) {
   cmd->add_flag("--no-griffith", [opt](std::int64_t) { opt->griffith = false; },
                 "the wave sample's checks only (steps 1-4): no square array, no strengths");
   cmd->callback([opt, json, cracks, large] {
+    output::check_dir("--out", opt->out);
     if (*large) opt->large_cracks = compare::parse_large_cracks("--large-cracks", *cracks);
     const nlohmann::json j = compare::run_compare(*opt);
     if (*json) std::cout << j.dump(2) << "\n";

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "core/output.h"
 #include "lab/griffith_sweep.h"
 
 namespace granlab::app {
@@ -34,6 +35,8 @@ void register_griffith(CLI::App& app) {
   cmd->add_option("--steps-to-break", a->steps_to_break, "dynamic path: steps to reach the static strength")
       ->capture_default_str();
   cmd->callback([a, json] {
+    if (!a->out.empty()) output::check_dir("--out", a->out);
+    if (!a->plot.empty()) output::check_file("--plot", a->plot);
     const nlohmann::json j = lab::run_griffith_sweep(*a);
     if (*json) std::cout << j.dump(2) << "\n";
     else std::cerr << j["fits"].dump(2) << "\n";

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "core/output.h"
 #include "inverse/run.h"
 #include "inverse/stages.h"
 
@@ -138,6 +139,7 @@ void register_inverse(CLI::App& app) {
                 "default " + seeds + ")");
   cmd->add_flag("--json", *json, "print one JSON object on stdout");
   cmd->callback([o, json] {
+    output::check_file("--log", o->log.empty() ? inverse::default_log_path(o->study) : o->log, {o->study});
     const nlohmann::json j = inverse::run_inverse(*o);
     if (*json) std::cout << j.dump(2) << "\n";
     print_result(j);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "core/output.h"
 #include "dem/crack_growth.h"
 #include "dem/hdf5_io.h"
 #include "dem/run_options.h"
@@ -51,6 +52,7 @@ nlohmann::json summary(const dem::Scene& sc, const dem::World& w, const dem::Sta
 }
 
 void run_scene(const RunArgs& a) {
+  if (!a.out.empty()) output::check_file("--out", a.out, {a.scene});
   const dem::Scene sc = dem::load_scene(a.scene, a.sets);
   dem::PreparedRun prepared = dem::prepare_run(sc);
   dem::World& w = prepared.world;

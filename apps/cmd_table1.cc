@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "core/output.h"
 #include "lab/table1.h"
 
 namespace granlab::app {
@@ -46,6 +47,7 @@ void register_table1(CLI::App& app) {
   cmd->add_option("--out", a->out, "directory for the figures (Figs. 2-4 of test 1)");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
   cmd->callback([a] {
+    if (!a->out.empty()) output::check_dir("--out", a->out, {a->scene});
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::json t = lab::run_table1(a->scene, a->out, true);
     t["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

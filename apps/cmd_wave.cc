@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "core/output.h"
 #include "lab/wave_report.h"
 
 namespace granlab::app {
@@ -37,6 +38,7 @@ void register_wave(CLI::App& app) {
   cmd->add_option("--out", a->out, "directory for the figures (PNG)");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
   cmd->callback([a] {
+    if (!a->out.empty()) output::check_dir("--out", a->out, {a->scene});
     const lab::WaveReport w = lab::run_wave_report(a->scene, a->sets, a->out);
     if (a->json) std::cout << w.json.dump(2) << "\n";
     else print_summary(w.result);

@@ -25,7 +25,17 @@ void check_not_input(const std::string& option, const std::string& path, const s
     if (same_file(path, in)) refuse(option, path, "is the input '" + in + "'; allowed: a path that is not an input");
 }
 
-bool writable_dir(const fs::path& dir) { return ::access(dir.c_str(), W_OK | X_OK) == 0; }
+// Permission bits are not the whole answer (root passes every access() check, and /proc or a
+// read-only mount refuse files anyway): a probe file is created and removed at once.
+bool writable_dir(const fs::path& dir) {
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) return false;
+  const fs::path probe = dir / (".granlab-probe." + std::to_string(::getpid()));
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (!f) return false;
+  std::fclose(f);
+  std::remove(probe.c_str());
+  return true;
+}
 
 }  // namespace
 

@@ -44,6 +44,13 @@ add_subdirectory(compare)
 add_subdirectory(apps)
 add_subdirectory(regression)
 
+# The shape of the tree (scripts/check_layout.py): the link graph equals the include graph and
+# has no cycle, sizes, nothing pointing outside the repository.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Layout.LibraryGraphSizesAndSelfContainment
+  COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check_layout.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Layout.LibraryGraphSizesAndSelfContainment PROPERTIES LABELS unit)
+
 # Every test has a tier: a test program added without granlab_test_tiers fails this one.
 add_test(NAME Tiers.EveryTestHasATier
   COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}

@@ -146,13 +146,9 @@ TEST_F(CompareCommand, OutOfRangeOptionsAreNamed) {
                         {"--large-cracks '1,2'", "at least 3"}));
 }
 
-// docs/cli.md asks exit code 2 for bad input; an --out that is a file fails as exit code 1
-// today, naming the path, before any step runs.
-TEST_F(DemoCommand, OutThatIsAFileFailsNamingIt) {
+TEST_F(DemoCommand, OutThatIsAFileIsBadInputNamingIt) {
   const std::string file = write("a_file", "");
-  const granlab::cli_test::Result r = granlab({"demo", "--out", file}, 60);
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("a_file"), std::string::npos) << r.err;
+  EXPECT_TRUE(bad_input({"demo", "--out", file}, {"a_file", "is not a folder"}));
 }
 
 TEST_F(BenchCommand, UnknownPartIsNamedWithTheAllowedOnes) {

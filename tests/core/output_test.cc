@@ -57,9 +57,8 @@ TEST(Output, FoldersFilesAndUnwritablePlacesAreRefusedByName) {
   EXPECT_NE(error_of([&] { check_dir("--out", file, {}); }).find("is not a folder"), std::string::npos);
   EXPECT_NE(error_of([&] { check_dir("--out", file + "/sub", {}); }).find("is not a folder"), std::string::npos);
   EXPECT_EQ(error_of([&] { check_dir("--out", (s.dir / "a/b").string(), {}); }), "");
-  if (::geteuid() != 0) {  // root may write almost anywhere
-    EXPECT_NE(error_of([&] { check_file("--out", "/proc/x.h5", {}); }), "");
-  }
+  // /proc takes no new file, not even from root.
+  EXPECT_NE(error_of([&] { check_file("--out", "/proc/x.h5", {}); }).find("not writable"), std::string::npos);
 }
 
 TEST(Output, TempFileIsRemovedUnlessCommitted) {
