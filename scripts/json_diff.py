@@ -8,7 +8,7 @@ import pathlib
 import re
 import sys
 
-SKIP = re.compile(r"wall|elapsed|seconds|per_second|timing|_ms$|runs_per_s")
+SKIP = re.compile(r"wall|elapsed|seconds|per_second|timing|_ms$|runs_per_s|date_utc")
 
 
 def walk(a, b, path, out):
