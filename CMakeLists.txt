@@ -39,6 +39,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(GRANLAB_OPENMP)
   find_package(OpenMP REQUIRED)
+else()
+  # Without OpenMP the parallel regions run on one thread; their pragmas are meant to be ignored.
+  add_compile_options(-Wno-unknown-pragmas)
 endif()
 
 # The version string recorded in law files and HDF5 outputs. The data folder's path is

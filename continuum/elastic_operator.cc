@@ -118,7 +118,7 @@ void ElasticOperator::internal_force(const Vec& u, Vec& f) const {
   const Element* els = by_colour_.data();
   const double* ud = u.data();
   double* fd = f.data();
-  const int num_colours = this->num_colours();
+  [[maybe_unused]] const int num_colours = this->num_colours();
   const Eigen::Matrix3d& C = material_.C;
 #ifdef _OPENMP
   // Parallel only for meshes out of L2 cache: below that the serial pass is ~9 ns per element
