@@ -1,5 +1,6 @@
-#include <cmath>
 #include "inverse/inverse_log.h"
+
+#include <cmath>
 
 #include <hdf5.h>
 
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/output.h"
 
 namespace granlab::inverse {
 
@@ -86,9 +88,10 @@ std::vector<std::string> split(const std::string& s) {
 
 }  // namespace
 
+// Written through a TempFile (core/output.h): an interruption leaves the previous log whole.
 void write_inverse_log(const std::string& path, const InverseLog& log) {
-  const std::string tmp = path + ".tmp";
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  output::TempFile tmp(path);
+  const hid_t file = H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) throw InputError(path + ": cannot create the inverse-study log");
   try {
     const hsize_t n = log.evaluations.size(), p = log.keys.size();
@@ -130,11 +133,10 @@ void write_inverse_log(const std::string& path, const InverseLog& log) {
     H5Dclose(psd);
   } catch (...) {
     H5Fclose(file);
-    std::remove(tmp.c_str());
     throw;
   }
-  check(H5Fclose(file), "closing " + tmp);
-  std::filesystem::rename(tmp, path);
+  check(H5Fclose(file), "closing " + tmp.path());
+  tmp.commit();
 }
 
 InverseLog read_inverse_log(const std::string& path) {

@@ -7,7 +7,7 @@
 //   /seeds      [n x 2]  first seed, number of packings averaged
 //   (logs without /stage are read as training rows of unknown seeds and standard errors)
 //   root attributes "fingerprint" (study_fingerprint) and "study" (the study file).
-// Written to FILE.tmp and renamed over FILE, so an interruption leaves the previous
+// Written to FILE.tmp.PID and renamed over FILE, so an interruption leaves the previous
 // complete log, never a torn one.
 #pragma once
 #include <string>
