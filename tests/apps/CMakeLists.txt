@@ -17,3 +17,14 @@ target_compile_definitions(test_apps PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granl
 add_dependencies(test_apps granlab)
 gtest_discover_tests(test_apps DISCOVERY_TIMEOUT 60)
 granlab_test_tiers(test_apps)
+
+# The bad-input table: every input of every command, malformed one way per row, refused up
+# front (bad_input_table.h). Unit: each row exits within a fraction of a second.
+add_executable(test_bad_input_table
+  bad_input_table_test.cc
+  bad_input_table_fits_test.cc)
+target_link_libraries(test_bad_input_table PRIVATE granlab_test_cli granlab_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_bad_input_table PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
+add_dependencies(test_bad_input_table granlab)
+gtest_discover_tests(test_bad_input_table DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 30)
+granlab_test_tiers(test_bad_input_table)
