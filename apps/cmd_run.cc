@@ -11,6 +11,7 @@
 #include "dem/run_options.h"
 #include "dem/scene_file.h"
 #include "dem/simulation.h"
+#include "dem/size_estimate.h"
 
 namespace granlab::app {
 
@@ -65,6 +66,7 @@ void run_scene(const RunArgs& a) {
   std::cerr << plan.describe();
   std::cerr << "stable step " << st.dt_stable_s << " s (" << st.method << "), dt = " << o.dt_s << " s, "
             << o.steps << " steps\n";
+  std::cerr << "estimate: " << dem::describe(dem::estimate_run(w, o)) << "\n";
   if (a.plan_only) return;
   const dem::World initial = w;
   const dem::RunResult r = dem::run(w, o, st);

@@ -2,15 +2,44 @@
 // Exit codes (docs/cli.md): 0 success, 1 other failure, 2 bad input, 3 unstable run,
 // 128 + signal for a run stopped by SIGINT (130) or SIGTERM (143).
 #include <iostream>
+#include <string>
 
 #include "apps/commands.h"
 #include "core/errors.h"
 #include "core/interrupt.h"
 
+namespace {
+
+// CLI11 answers a misspelt command with "A subcommand is required"; this names the word and
+// the commands allowed at that level ("" when the command line has no such word).
+std::string unknown_command(CLI::App& app, int argc, char** argv) {
+  CLI::App* level = &app;
+  for (int i = 1; i < argc && level->get_require_subcommand_min() > 0; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') return "";
+    CLI::App* next = nullptr;
+    std::string allowed;
+    for (CLI::App* s : level->get_subcommands([](CLI::App*) { return true; })) {
+      if (s->get_name() == word) next = s;
+      allowed += (allowed.empty() ? "" : ", ") + s->get_name();
+    }
+    if (!next) return "unknown command '" + word + "'; allowed: " + allowed;
+    level = next;
+  }
+  return "";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"granlab: a numerical laboratory for cemented granular solids"};
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", GRANLAB_VERSION);
+  // Every error starts the same way (docs/cli.md), the option parser's too; set before the
+  // subcommands are made, which copy it.
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    return "granlab: error: " + CLI::FailureMessage::simple(a, e);
+  });
 
   granlab::app::register_run(app);
   granlab::app::register_wave(app);
@@ -24,6 +53,10 @@ int main(int argc, char** argv) {
   granlab::app::register_bench(app);
 
   granlab::interrupt::install_handlers();
+  if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+    std::cerr << "granlab: error: " << unknown << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,6 @@
 #include "calibrate/csv.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/input_file.h"
 
 namespace granlab::calibrate {
 namespace {
@@ -48,11 +50,45 @@ bool in_range(const CsvColumn& c, double v) {
   return true;
 }
 
+// A row equal to an earlier one in every column read is the same measurement pasted twice:
+// counted as a second one it would shrink the standard errors by about 1/sqrt(2).
+void refuse_repeated_rows(const CsvTable& t) {
+  std::vector<std::size_t> order(t.rows());
+  for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
+  auto row = [&](std::size_t r) {
+    std::vector<std::optional<double>> v;
+    for (const auto& column : t.values) v.push_back(column[r]);
+    return v;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return row(a) < row(b); });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (row(order[k]) == row(order[k - 1]))
+      throw InputError(t.path + ":" + std::to_string(t.line[order[k]]) + ": the row repeats line " +
+                       std::to_string(t.line[order[k - 1]]) +
+                       " in every column read; a repeated row would count as a second measurement and "
+                       "shrink the standard errors: remove it");
+}
+
+// One cell: a finite decimal number, whole where the column asks, in the column's range.
+double parse_cell(const std::string& cell, const CsvColumn& column, const std::string& where) {
+  // strtod also reads hexadecimal (0x10 as 16), which no measurement is written in.
+  if (cell.find_first_of("xX") != std::string::npos) throw InputError(where + ": '" + cell + "' is not a decimal number");
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (end == cell.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw InputError(where + ": '" + cell + "' is not a finite number");
+  if (column.integer && !(v == std::floor(v) && std::abs(v) < 9.007199254740992e15))
+    throw InputError(where + ": '" + cell + "' is not a whole number");
+  if (!in_range(column, v))
+    throw InputError(where + ": " + cell + " is out of range; allowed: " + range_text(column));
+  return v;
+}
+
 }  // namespace
 
 CsvTable read_csv(const std::string& path, const std::vector<CsvColumn>& columns) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the file for reading");
+  std::ifstream in = input::open_input(path, "calibration CSV");
 
   CsvTable table;
   table.path = path;
@@ -68,6 +104,10 @@ CsvTable read_csv(const std::string& path, const std::vector<CsvColumn>& columns
     ++line_no;
     const std::string line = trim(raw);
     if (line.empty() || line[0] == '#') continue;
+    for (unsigned char ch : line)
+      if (ch < 0x20 && ch != '\t')
+        throw InputError(path + ":" + std::to_string(line_no) + ": not a text file (control byte " +
+                         std::to_string(int(ch)) + "); a CSV of numbers is needed");
     const std::vector<std::string> cells = split(line);
 
     if (!have_header) {
@@ -111,23 +151,14 @@ CsvTable read_csv(const std::string& path, const std::vector<CsvColumn>& columns
         table.values[c].push_back(std::nullopt);
         continue;
       }
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-        throw InputError(where + ": '" + cell + "' is not a finite number");
-      if (columns[c].integer && !(v == std::floor(v) && std::abs(v) < 9.007199254740992e15))
-        throw InputError(where + ": '" + cell + "' is not a whole number");
-      if (!in_range(columns[c], v))
-        throw InputError(where + ": " + cell + " is out of range; allowed: " +
-                         range_text(columns[c]));
-      table.values[c].push_back(v);
+      table.values[c].push_back(parse_cell(cell, columns[c], where));
     }
   }
   if (!have_header) throw InputError(path + ": the file is empty; a header row is required");
   if (table.line.empty()) throw InputError(path + ": the header is not followed by any data row");
   for (std::size_t c = 0; c < columns.size(); ++c)
     if (index[c] < 0) table.values[c].assign(table.line.size(), std::nullopt);
+  refuse_repeated_rows(table);
   return table;
 }
 

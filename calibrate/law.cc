@@ -1,6 +1,7 @@
 #include "calibrate/law.h"
 
 #include <ctime>
+#include <utility>
 
 #include "calibrate/sha256.h"
 #include "core/errors.h"
@@ -42,6 +43,25 @@ std::string utc_now() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
+}
+
+// A law a calibration writes carries every constant its fit is for: one without them is no
+// law, and the continuum would fail on it much later. Missing constants come from the data
+// (too few rows, speeds no isotropic solid has), so this is bad input naming the file, the
+// missing constants and the fit's own diagnostics that say why.
+void require_constants(const Law& law, const std::string& path, const char* fit,
+                       const std::vector<std::pair<const char*, std::optional<Estimate> Law::*>>& needed) {
+  std::string missing;
+  for (const auto& [key, field] : needed)
+    if (!(law.*field)) missing += (missing.empty() ? "" : ", ") + std::string(key);
+  if (missing.empty()) {
+    law_from_json(law_to_json(law), path + " (the fitted law)");  // every value in its range
+    return;
+  }
+  std::string why;
+  for (const auto& d : law.diagnostics) why += "\n  " + d;
+  throw InputError(path + ": the " + fit + " fit of these rows does not determine " + missing +
+                   "; no law is written" + (why.empty() ? "" : ", because:" + why));
 }
 
 }  // namespace
@@ -190,6 +210,8 @@ ElasticCalibration calibrate_elastic(const std::string& csv_path) {
   c.data = read_elastic_csv(csv_path);
   c.fit = fit_elastic(c.data.rows);
   c.law = law_from_fit(c.fit, make_provenance(csv_path, "elastic", c.data.seeds));
+  require_constants(c.law, csv_path, "elastic",
+                    {{"E_Pa", &Law::E_Pa}, {"nu", &Law::nu}, {"rho_bulk_kg_m3", &Law::rho_bulk_kg_m3}});
   return c;
 }
 
@@ -198,6 +220,9 @@ LatticeCalibration calibrate_lattice(const std::string& csv_path) {
   c.data = read_lattice_csv(csv_path);
   c.fit = fit_lattice(c.data.rows);
   c.law = law_from_fit(c.fit, make_provenance(csv_path, "lattice", c.data.seeds));
+  require_constants(c.law, csv_path, "lattice",
+                    {{"C_Pa.C11", &Law::C11_Pa}, {"C_Pa.C22", &Law::C22_Pa}, {"C_Pa.C12", &Law::C12_Pa},
+                     {"C_Pa.C66", &Law::C66_Pa}, {"rho_bulk_kg_m3", &Law::rho_bulk_kg_m3}});
   return c;
 }
 
@@ -217,6 +242,7 @@ GriffithCalibration calibrate_griffith(const std::string& csv_path, std::optiona
   c.fit = fit_griffith(c.data.rows, options);
   c.law = law_from_fit(c.fit, make_provenance(csv_path, "griffith", c.data.seeds));
   c.law.provenance.fits["griffith"]["loss"] = {{"kind", to_string(options.loss)}, {"scale_log", options.loss_scale}};
+  require_constants(c.law, csv_path, "griffith", {{"K_Ic_Pa_sqrt_m", &Law::K_Ic_Pa_sqrt_m}, {"a0_m", &Law::a0_m}});
   return c;
 }
 

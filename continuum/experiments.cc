@@ -161,6 +161,7 @@ WaveRun run_wave(const Law& law, const Scene& s) {
   w.dt_s = s.dt_fraction * w.stable_dt_s;
   RunOptions opt;
   opt.dt_s = w.dt_s;
+  check_steps(std::ceil(s.duration_s / w.dt_s), w.dt_s, s.limits, s.file + ": the scene");
   opt.steps = static_cast<long>(std::ceil(s.duration_s / w.dt_s));
   opt.sample_every = s.sample_every;
   Vec u = Vec::Zero(mesh.num_dofs()), v = Vec::Zero(mesh.num_dofs());

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/size_limits.h"
 #include "core/toml_input.h"
 
 namespace granlab::continuum {
@@ -38,6 +39,8 @@ void read_geometry(TableReader& top, Scene& s) {
   s.height_m = g.real_described("height_m", 0.0, 1e-9, inf, "> 0 m");
   if (s.width_m <= 0) g.fail("width_m", "missing; allowed: > 0 m");
   for (const auto& p : g.points("top_outline_m")) s.top_outline_m.push_back(point(p));
+  if (!s.top_outline_m.empty() && g.has("height_m"))
+    g.fail("height_m", "given together with top_outline_m; allowed: height_m (a flat top) or top_outline_m, not both");
   if (s.top_outline_m.empty()) {
     if (s.height_m <= 0) g.fail("height_m", "missing; allowed: > 0 m, or give top_outline_m");
     s.top_outline_m = {{0.0, s.height_m}, {s.width_m, s.height_m}};
@@ -58,6 +61,14 @@ void read_geometry(TableReader& top, Scene& s) {
   }
   s.pattern = g.choice("pattern", "union_jack", {"union_jack", "crossed"}) == "crossed" ? Pattern::kCrossed : Pattern::kUnionJack;
   g.finish();
+}
+
+// About 250 bytes per triangle (the element's geometry, its strain operator and stress, its
+// share of the nodal arrays and the sparse stiffness), measured as peak memory over 200 x 200
+// to 800 x 800 cells (docs/results.md, "Size estimates"), and a base for the program itself.
+double mesh_bytes(const Scene& s) {
+  const double triangles = double(s.nx) * double(s.ny) * (s.pattern == Pattern::kCrossed ? 4 : 2);
+  return 20.0 * (1 << 20) + 250.0 * triangles;
 }
 
 }  // namespace
@@ -117,7 +128,10 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   s.grip = l.choice("kind", "grip", {"grip", "traction"}) == "grip";
   s.stress_Pa = l.real_described("stress_Pa", 1e6, 1e-12, inf, "> 0 Pa");
   l.finish();
+  s.limits = read_limits(top);
   top.finish();
+  check_memory(mesh_bytes(s), "a mesh of " + count_text(double(s.nx) * s.ny) + " cells, about " +
+               memory_text(mesh_bytes(s)), s.limits, path, "coarsen the mesh (geometry.nx, geometry.ny)");
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include "continuum/explicit_dynamics.h"
 #include "continuum/material.h"
 #include "continuum/mesh.h"
+#include "core/size_limits.h"
 
 namespace granlab::continuum {
 
@@ -44,6 +45,8 @@ struct Scene {
   // "traction" (uniform stress on top and base, rigid motion held minimally).
   bool grip = true;
   double stress_Pa = 1e6;
+  // [limits]: memory and steps (core/size_limits.h)
+  SizeLimits limits;
 };
 
 // `overrides` are "dotted.key=value" strings applied to the file before validation (the value

@@ -3,9 +3,12 @@
 # the law file (the one law type that calibrate writes and the continuum runs).
 add_library(granlab_core
   data_dir.cc
+  input_file.cc
   interrupt.cc
   law.cc
   output.cc
+  result_check.cc
+  size_limits.cc
   toml_input.cc)
 set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS GRANLAB_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(granlab_core PUBLIC ${CMAKE_SOURCE_DIR})

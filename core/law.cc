@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "core/errors.h"
+#include "core/input_file.h"
 #include "core/output.h"
 
 namespace granlab {
@@ -271,13 +272,14 @@ void write_law(const std::string& path, const Law& law) {
 }
 
 Law read_law(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the law file for reading");
+  std::ifstream in = input::open_input(path, "law (JSON)");
   json j;
   try {
     j = json::parse(in);
   } catch (const json::parse_error& e) {
     throw InputError(path + ": not valid JSON at byte " + std::to_string(e.byte) + " (" + e.what() + ")");
+  } catch (const json::out_of_range& e) {
+    throw InputError(path + ": a number beyond the range of a double (" + e.what() + "); allowed: finite numbers");
   }
   return law_from_json(j, path);
 }

@@ -2,24 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/input_file.h"
 
 namespace granlab::input {
 
 toml::table read_toml_file(const std::string& path, const std::string& what,
                            const std::vector<std::string>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": is a directory; a " + what + " file (TOML) is needed");
-  {
-    std::ifstream probe(path);
-    if (!probe) throw InputError(path + ": cannot open the " + what + " file (missing or unreadable)");
-  }
+  open_input(path, what);
   toml::table root;
   try {
     root = toml::parse_file(path);
@@ -42,6 +38,12 @@ void apply_override(toml::table& root, const std::string& file, const std::strin
   try {
     parsed = toml::parse("v = " + text);
   } catch (const toml::parse_error&) {
+    // Not a TOML value: taken as a string, unless it is a number beyond a double's range
+    // (1e999), which TOML refuses and which must not read as a string.
+    char* end = nullptr;
+    std::strtod(text.c_str(), &end);
+    if (!text.empty() && end && *end == '\0')
+      throw InputError(file + ": --set '" + set + "': value " + text + " is not a finite number");
     parsed = toml::table{{"v", text}};
   }
   toml::table* t = &root;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/toml_input.h"
+#include "dem/size_estimate.h"
 
 namespace granlab::dem {
 
@@ -47,6 +48,9 @@ void read_deposit(TableReader& r, Scene& sc) {
 }
 
 void read_sample(TableReader& top, Scene& sc) {
+  if (!top.table("sample"))
+    top.fail("sample", "missing; a scene needs a [sample] table (source, radius_m, density_kg_m3) with its "
+                       "[sample.lattice] or [sample.deposit]");
   TableReader r(top.file(), top.table("sample"), "sample");
   sc.source = r.choice("source", "lattice", {"lattice", "deposit"});
   sc.radius_m = r.real("radius_m", 1e-3, 0, 1, true);
@@ -72,6 +76,9 @@ void read_sever(TableReader& r, Scene& sc) {
 }
 
 void read_bond(TableReader& top, Scene& sc) {
+  if (!top.table("bond"))
+    top.fail("bond", "missing; a scene needs a [bond] table (E_Pa, nu, alpha, beta): the bond material is never "
+                     "a default");
   TableReader r(top.file(), top.table("bond"), "bond");
   sc.bond.E_Pa = r.real("E_Pa", 20e9, 0, 1e15, true);
   sc.bond.nu = r.real("nu", 0.18, -1, 0.5, true, true);
@@ -170,7 +177,7 @@ void read_probes(TableReader& top, Scene& sc) {
   const toml::table* pt = top.table("probes");
   if (!pt) return;
   TableReader r(top.file(), pt, "probes");
-  sc.regions = int(r.integer("regions", 0, 0, 1000));
+  sc.regions = int(r.integer("regions", 0, 1, 1000));  // absent: no probe
   sc.region_component = r.choice("component", "y", {"x", "y"});
   sc.reaction_group = r.string("reaction_group", "");
   if (!sc.reaction_group.empty() && !has_group(sc, sc.reaction_group))
@@ -204,7 +211,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
   read_drives(top, sc);
   read_probes(top, sc);
   read_initial(top, sc);
+  sc.limits = read_limits(top);
   top.finish();
+  check_setup(estimate_setup(sc), sc.limits, path);
   return sc;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/sample_spec.h"
+#include "core/size_limits.h"
 #include "dem/stable_step.h"
 #include "dem/world.h"
 
@@ -48,9 +49,11 @@ struct Scene {
   double random_velocity_m_s = 0;
   double random_spin_rad_s = 0;
   std::uint64_t initial_seed = 1;
+  SizeLimits limits;  // [limits]: memory and steps (core/size_limits.h)
 };
 
-// Parses and validates; `sets` are "dotted.key=value" overrides.
+// Parses and validates; `sets` are "dotted.key=value" overrides. A sample above the memory
+// limit is refused here, before it is built (dem/size_estimate.h).
 Scene load_scene(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace granlab::dem

@@ -7,6 +7,7 @@
 
 #include "core/elastic.h"
 #include "core/errors.h"
+#include "core/format.h"
 #include "dem/build_world.h"
 #include "dem/probes.h"
 #include "dem/run_options.h"
@@ -79,6 +80,23 @@ Scene wave_scene(const Scene& scene) {
   return sc;
 }
 
+// The wave estimators need histories of at least EstimatorOptions::min_samples samples. Too few
+// comes from the scene: a run shorter than a few steps, or bonds nearly cut through (beta next
+// to alpha) whose low stiffness makes the stable step long.
+void require_enough_samples(const RunOptions& o, const Scene& sc) {
+  const std::size_t samples = o.steps / std::max<std::size_t>(1, o.sample_every) + 1;
+  const std::size_t need = analysis::EstimatorOptions{}.min_samples;
+  if (samples >= need) return;
+  std::string why = sc.path + ": the wave test would record " + std::to_string(samples) + " samples (" +
+                    std::to_string(o.steps) + " steps of " + short_number(o.dt_s) + " s, one sample every " +
+                    std::to_string(o.sample_every) + "); the wave estimators need at least " + std::to_string(need);
+  if (sc.bond.beta > 0.9 * sc.bond.alpha)
+    why += ". The bonds are nearly cut through (bond.beta = " + short_number(sc.bond.beta) + " next to bond.alpha = " +
+           short_number(sc.bond.alpha) + "), so their stiffness is low and the stable step long";
+  throw InputError(why + "; allowed: a longer time.duration_s, a smaller time.sample_every, or bond.beta further "
+                         "below bond.alpha");
+}
+
 }  // namespace
 
 WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
@@ -113,6 +131,7 @@ WaveLabResult run_wave_tests(World sample, const Scene& scene, bool progress) {
   if (sample.drives.empty())
     throw InputError(sc.path + ": a wave test needs a [[drive]] on the base group (speed and until_s)");
   PreparedRun prepared = prepare_run(std::move(sample), sc);
+  require_enough_samples(prepared.options, sc);
   const World& w = prepared.world;
   const StableStep& st = prepared.stable;
   WaveLabResult res;

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/errors.h"
+#include "core/format.h"
+#include "core/result_check.h"
 #include "dem/stable_step.h"
 #include "lab/crack_list.h"
 #include "lab/griffith_figures.h"
@@ -19,15 +22,20 @@ dem::GriffithSpec make_spec(const GriffithSweepOptions& a) {
   if (a.geometry == "paper") s = dem::paper_spec();
   else if (a.geometry == "large") s = dem::large_spec(a.large_scale);
   else throw InputError("--geometry '" + a.geometry + "': allowed are paper, large");
-  if (!(a.gap_m > 0 && a.gap_m < s.radius_m)) throw InputError("--gap: need 0 < gap < R = 1 mm");
+  if (!(a.gap_m > 0 && a.gap_m < s.radius_m))
+    throw InputError("--gap: value " + short_number(a.gap_m) + " m is out of range; allowed: 0 < gap < R = " +
+                     short_number(s.radius_m) + " m");
   s.gap_m = a.gap_m;
   return s;
 }
 
 dem::CrackLaw make_law(const GriffithSweepOptions& a) {
   dem::CrackLaw law;
+  if (a.law != "stress_intensity" && a.law != "energy_release")
+    throw InputError("--law '" + a.law + "': allowed are stress_intensity, energy_release");
   law.kind = dem::parse_crack_law(a.law);
-  if (!(a.m_II >= 0)) throw InputError("--mII: need >= 0");
+  if (!(a.m_II >= 0 && std::isfinite(a.m_II)))
+    throw InputError("--mII: value " + short_number(a.m_II) + " is out of range; allowed: a finite number >= 0");
   law.m_II = a.m_II;
   return law;
 }
@@ -68,6 +76,9 @@ std::vector<CrackSweep> run_sweeps(const GriffithSweepOptions& a, const dem::Gri
     CrackSweep sw{set, {}};
     for (int n : lengths) {
       sw.points.push_back({n, dem::half_length_m(s, n), strength(a, s, set, n, law)});
+      result::check_positive(sw.points.back().r.strength_Pa,
+                             std::string("griffith: the strength of the ") + dem::to_string(set) + " crack of " +
+                                 std::to_string(n) + " bonds", "Pa");
       std::fprintf(stderr, "  %-9s N = %3d  a = %.3f mm  strength %.4g Pa\n", dem::to_string(set), n,
                    sw.points.back().a_m * 1e3, sw.points.back().r.strength_Pa);
     }
@@ -84,7 +95,11 @@ nlohmann::json fits_json(const std::vector<CrackSweep>& sweeps, const dem::Griff
     const dem::LogLogFit ll = dem::loglog_fit(a, sig, dem::half_length_m(s, 6));
     const dem::OffsetPowerFit op = dem::offset_power_fit(a, sig, dem::half_length_m(s, 4));
     nlohmann::json j;
-    j["loglog_slope_N_ge_6"] = {{"slope", ll.slope}, {"intercept_log_Pa", ll.intercept}, {"points", ll.points}};
+    // Fewer than two crack lengths of N >= 6: no slope, written as null.
+    if (ll.points >= 2)
+      j["loglog_slope_N_ge_6"] = {{"slope", ll.slope}, {"intercept_log_Pa", ll.intercept}, {"points", ll.points}};
+    else
+      j["loglog_slope_N_ge_6"] = {{"slope", nullptr}, {"intercept_log_Pa", nullptr}, {"points", ll.points}};
     if (op.points >= 3)
       j["offset_power_N_ge_4"] = {{"m", op.m}, {"A", op.A}, {"a0_m", op.a0_m}, {"rms_log", op.rms_log},
                                   {"points", op.points}, {"a0_at_bound", op.a0_at_bound},
@@ -141,15 +156,22 @@ nlohmann::json run_griffith_sweep(const GriffithSweepOptions& a) {
   const dem::CrackLaw law = make_law(a);
   if (a.method != "static" && a.method != "dynamic")
     throw InputError("--method '" + a.method + "': allowed are static, dynamic");
+  if (a.set != "all" && a.set != "flat" && a.set != "irregular" && a.set != "connected")
+    throw InputError("--set '" + a.set + "': allowed are flat, irregular, connected, all");
+  if (!(a.steps_to_break >= 10 && a.steps_to_break <= 1e9))
+    throw InputError("--steps-to-break: value " + short_number(a.steps_to_break) +
+                     " is out of range; allowed: 10 to 1e9 (explicit steps to reach the static strength)");
   const std::vector<int> lengths = parse_crack_list("--cracks", a.cracks, s.columns - 2);
   std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
                s.columns, s.gap_m, a.method.c_str());
   const dem::StrengthResult intact = strength(a, s, dem::CrackSet::Flat, 0, law);
+  result::check_positive(intact.strength_Pa, "griffith: the intact strength", "Pa");
   std::fprintf(stderr, "  intact strength %.4g Pa\n", intact.strength_Pa);
   const std::vector<CrackSweep> sweeps = run_sweeps(a, s, law, lengths);
   const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = sweep_json(a, s, intact, sweeps);
   j["sweep_wall_s"] = sweep_s;
+  result::check_finite(j, "griffith");
 
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);

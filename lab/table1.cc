@@ -22,12 +22,27 @@ std::string paper_table1_scene() { return data_path("scenes/paper_wave.toml"); }
 
 nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, bool progress) {
   const nlohmann::json paper = load_paper_table1();
+  // Every case's scene (the file with that case's overrides) is read before the first runs, so
+  // a scene that one case's overrides make invalid stops the command before any output.
+  std::vector<dem::Scene> scenes;
+  for (const auto& pc : paper["cases"]) {
+    const std::vector<std::string> sets = pc["set"].get<std::vector<std::string>>();
+    try {
+      scenes.push_back(dem::load_scene(scene, sets));
+    } catch (const InputError& e) {
+      std::string list;
+      for (const auto& s : sets) list += (list.empty() ? "" : ", ") + s;
+      throw InputError(std::string(e.what()) + " (in Table 1's test " + std::to_string(pc["test"].get<int>()) +
+                       ", which sets " + list + ")");
+    }
+  }
   nlohmann::json cases = nlohmann::json::array();
+  std::size_t k = 0;
   for (const auto& pc : paper["cases"]) {
     const int test = pc["test"];
     const std::vector<std::string> sets = pc["set"].get<std::vector<std::string>>();
     if (progress) std::cerr << "table1: test " << test << " (" << pc["description"].get<std::string>() << ")\n";
-    const dem::Scene sc = dem::load_scene(scene, sets);
+    const dem::Scene& sc = scenes[k++];
     const dem::WaveLabResult r = dem::run_wave_lab(sc);
     nlohmann::json c = wave_json(r);
     c["test"] = test;

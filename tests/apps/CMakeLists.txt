@@ -10,7 +10,8 @@ add_executable(test_apps
   bad_input_test.cc
   help_test.cc
   json_output_test.cc
-  outputs_test.cc)
+  outputs_test.cc
+  result_checks_test.cc)
 # granlab_core: the data folder (core/data_dir.h) the commands read.
 target_link_libraries(test_apps PRIVATE granlab_test_cli granlab_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_apps PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")

@@ -46,9 +46,11 @@ class CommandTest : public ::testing::Test {
 
   static std::string data(const std::string& rel) { return data_path(rel); }
 
-  // Exit code 2, nothing on stdout, and every one of `named` in the message on stderr.
-  ::testing::AssertionResult bad_input(const std::vector<std::string>& args, const std::vector<std::string>& named) const {
-    const Result r = granlab(args);
+  // Exit code 2, nothing on stdout, and every one of `named` in the message on stderr; within
+  // `limit_s` where the input must be refused before any work.
+  ::testing::AssertionResult bad_input(const std::vector<std::string>& args, const std::vector<std::string>& named,
+                                       double limit_s = 120) const {
+    const Result r = granlab(args, limit_s);
     if (r.exit_code != 2)
       return ::testing::AssertionFailure() << command_line(args) << ": exit code " << r.exit_code
                                            << (r.timed_out ? " (timed out)" : "") << ", 2 expected; stderr:\n" << r.err;

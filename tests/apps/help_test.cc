@@ -45,11 +45,12 @@ TEST_F(Help, VersionPrintsTheVersionAndExits0) {
   EXPECT_EQ(r.out, std::string(GRANLAB_VERSION) + "\n");
 }
 
-// CLI11 takes an unknown word for a missing command: "A subcommand is required", exit code 2.
-TEST_F(Help, UnknownCommandExits2SayingACommandIsRequired) {
-  EXPECT_TRUE(bad_input({"frobnicate"}, {"A subcommand is required", "--help"}));
+// An unknown word where a command belongs is named with the commands allowed there; no word at
+// all is CLI11's "A subcommand is required". Exit code 2 either way.
+TEST_F(Help, UnknownCommandIsNamedWithTheAllowedOnes) {
+  EXPECT_TRUE(bad_input({"frobnicate"}, {"unknown command 'frobnicate'", "allowed: run, wave", "bench"}));
   EXPECT_TRUE(bad_input({}, {"A subcommand is required"}));
-  EXPECT_TRUE(bad_input({"calibrate", "frobnicate"}, {"A subcommand is required"}));
+  EXPECT_TRUE(bad_input({"calibrate", "frobnicate"}, {"unknown command 'frobnicate'", "elastic, lattice, griffith, merge"}));
   EXPECT_TRUE(bad_input({"calibrate"}, {"A subcommand is required"}));
 }
 

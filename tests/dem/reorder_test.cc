@@ -125,7 +125,7 @@ TEST(Reorder, SceneDecidesOnceAndThePlanSaysSo) {
     std::FILE* f = std::fopen(path.c_str(), "w");
     ASSERT_TRUE(f);
     std::fputs("[sample]\nsource = \"lattice\"\nreorder = \"hilbert\"\n[sample.lattice]\nkind = \"square\"\n"
-               "rows = 10\ncolumns = 12\ngap_m = 1e-4\n[time]\nsteps = 10\n",
+               "rows = 10\ncolumns = 12\ngap_m = 1e-4\n[bond]\nE_Pa = 2e10\n[time]\nsteps = 10\n",
                f);
     std::fclose(f);
   }
