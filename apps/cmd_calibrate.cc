@@ -24,6 +24,7 @@
 #include "core/errors.h"
 #include "core/law.h"
 #include "core/output.h"
+#include "core/result_check.h"
 
 namespace granlab::app {
 namespace {
@@ -63,6 +64,7 @@ void check_out_path(const std::string& out, const std::vector<std::string>& inpu
 }
 
 void emit(const Law& law, const Output& o) {
+  result::check_finite(law_to_json(law), "calibrate");
   if (!o.out.empty()) {
     write_law(o.out, law);
     std::fprintf(stderr, "wrote %s\n", o.out.c_str());

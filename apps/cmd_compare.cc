@@ -6,6 +6,7 @@
 #include "apps/commands.h"
 #include "compare/compare.h"
 #include "core/output.h"
+#include "core/result_check.h"
 
 namespace granlab::app {
 
@@ -30,6 +31,7 @@ void register_compare(CLI::App& app) {
     output::check_dir("--out", opt->out);
     if (*large) opt->large_cracks = compare::parse_large_cracks("--large-cracks", *cracks);
     const nlohmann::json j = compare::run_compare(*opt);
+    result::check_finite(j, "compare");
     if (*json) std::cout << j.dump(2) << "\n";
     else std::cout << compare::compare_report(j);
   });

@@ -7,6 +7,7 @@
 
 #include "apps/commands.h"
 #include "continuum/report.h"
+#include "core/result_check.h"
 
 namespace granlab::app {
 
@@ -20,6 +21,7 @@ struct ContinuumOptions {
 
 void run(const ContinuumOptions& o) {
   nlohmann::json out = continuum::run_files(o.law_file, o.scene_file, o.sets);
+  result::check_finite(out, "continuum");
   if (o.json) {
     std::cout << out.dump() << "\n";
     return;

@@ -13,6 +13,7 @@
 
 #include "apps/commands.h"
 #include "core/output.h"
+#include "core/result_check.h"
 #include "inverse/run.h"
 #include "inverse/stages.h"
 
@@ -141,6 +142,7 @@ void register_inverse(CLI::App& app) {
   cmd->callback([o, json] {
     output::check_file("--log", o->log.empty() ? inverse::default_log_path(o->study) : o->log, {o->study});
     const nlohmann::json j = inverse::run_inverse(*o);
+    result::check_finite(j, "inverse");
     if (*json) std::cout << j.dump(2) << "\n";
     print_result(j);
   });

@@ -6,6 +6,7 @@
 
 #include "apps/commands.h"
 #include "core/output.h"
+#include "core/result_check.h"
 #include "dem/crack_growth.h"
 #include "dem/hdf5_io.h"
 #include "dem/run_options.h"
@@ -66,17 +67,17 @@ void run_scene(const RunArgs& a) {
   std::cerr << plan.describe();
   std::cerr << "stable step " << st.dt_stable_s << " s (" << st.method << "), dt = " << o.dt_s << " s, "
             << o.steps << " steps\n";
-  std::cerr << "estimate: " << dem::describe(dem::estimate_run(w, o)) << "\n";
+  std::cerr << "estimate: setup " << dem::describe(dem::estimate_setup(sc)) << "; run "
+            << dem::describe(dem::estimate_run(w, o)) << "\n";
   if (a.plan_only) return;
   const dem::World initial = w;
   const dem::RunResult r = dem::run(w, o, st);
   if (!a.out.empty()) {
-    dem::H5Attributes attrs;
-    attrs.text = {{"scene", sc.path}, {"granlab_version", GRANLAB_VERSION}};
-    dem::write_run_h5(a.out, initial, w, r, attrs, sc.crack_growth ? &breaks : nullptr);
+    dem::write_run_h5(a.out, initial, w, r, dem::scene_provenance(sc), sc.crack_growth ? &breaks : nullptr);
     std::cerr << "wrote " << a.out << "\n";
   }
   const nlohmann::json j = summary(sc, w, st, o, r);
+  result::check_finite(j, "run");
   if (a.json) std::cout << j.dump(2) << "\n";
   else std::cerr << j.dump(2) << "\n";
 }

@@ -8,6 +8,7 @@
 
 #include "apps/commands.h"
 #include "core/output.h"
+#include "core/result_check.h"
 #include "lab/table1.h"
 
 namespace granlab::app {
@@ -51,6 +52,7 @@ void register_table1(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     nlohmann::json t = lab::run_table1(a->scene, a->out, true);
     t["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result::check_finite(t, "table1");
     if (a->json) std::cout << t.dump(2) << "\n";
     else print_table(t);
     std::cerr << "table1: " << t["wall_s"].get<double>() << " s\n";

@@ -7,6 +7,7 @@
 
 #include "apps/commands.h"
 #include "core/output.h"
+#include "core/result_check.h"
 #include "lab/wave_report.h"
 
 namespace granlab::app {
@@ -40,6 +41,7 @@ void register_wave(CLI::App& app) {
   cmd->callback([a] {
     if (!a->out.empty()) output::check_dir("--out", a->out, {a->scene});
     const lab::WaveReport w = lab::run_wave_report(a->scene, a->sets, a->out);
+    result::check_finite(w.json, "wave");
     if (a->json) std::cout << w.json.dump(2) << "\n";
     else print_summary(w.result);
   });

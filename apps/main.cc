@@ -5,6 +5,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "core/command_line.h"
 #include "core/errors.h"
 #include "core/interrupt.h"
 
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   granlab::app::register_bench(app);
 
   granlab::interrupt::install_handlers();
+  granlab::set_command_line(argc, argv);
   if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
     std::cerr << "granlab: error: " << unknown << "\n";
     return 2;

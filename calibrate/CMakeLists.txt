@@ -1,8 +1,6 @@
 # granlab_calibrate: Ceres fits of the DEM results into constitutive constants, and the law file.
 # The through-the-continuum elastic fit runs the continuum (granlab_continuum, which knows
 # nothing of calibrate) and reads it with the shared estimators (granlab_analysis).
-# SHA-256 for the provenance comes from OpenSSL's libcrypto (libssl-dev; libhdf5-dev depends on it).
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_library(granlab_calibrate
   continuum_fit.cc
@@ -12,9 +10,7 @@ add_library(granlab_calibrate
   griffith.cc
   lattice.cc
   law.cc
-  sha256.cc
   solve.cc)
 target_include_directories(granlab_calibrate PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_calibrate
-  PUBLIC granlab_core Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_continuum granlab_analysis
-  PRIVATE OpenSSL::Crypto)
+  PUBLIC granlab_core Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json granlab_continuum granlab_analysis)

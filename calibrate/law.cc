@@ -3,7 +3,7 @@
 #include <ctime>
 #include <utility>
 
-#include "calibrate/sha256.h"
+#include "core/sha256.h"
 #include "core/errors.h"
 
 #ifndef GRANLAB_VERSION

@@ -1,18 +1,23 @@
 # granlab_core: what every library shares: the error kinds (exit codes), the one TOML input
 # reader and its error format, the elastic relations, number formatting, thread queries, and
-# the law file (the one law type that calibrate writes and the continuum runs).
+# the law file (the one law type that calibrate writes and the continuum runs), and the
+# SHA-256 of inputs for provenance (OpenSSL's libcrypto; libssl-dev, which libhdf5-dev needs).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(granlab_core
+  command_line.cc
   data_dir.cc
   input_file.cc
   interrupt.cc
   law.cc
   output.cc
   result_check.cc
+  sha256.cc
   size_limits.cc
   toml_input.cc)
 set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS GRANLAB_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(granlab_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(granlab_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  PRIVATE OpenSSL::Crypto)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

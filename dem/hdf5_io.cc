@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/command_line.h"
 #include "core/output.h"
+#include "core/sha256.h"
 
 namespace granlab::dem {
 
@@ -28,8 +30,18 @@ void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
 }
 
+void write_attr(hid_t loc, const std::string& name, const std::string& value);
+
+// Every dataset carries its unit and what it is (docs/cli.md, "HDF5 output"): `h5dump -A`
+// tells a stranger what every number is.
+struct Meaning {
+  const char* units;        // SI, per metre of thickness where extensive; "1" for pure numbers
+  const char* description;
+};
+
 template <typename T>
-void write_dataset(hid_t loc, const std::string& name, const T* data, hsize_t rows, hsize_t cols, hid_t type) {
+void write_dataset(hid_t loc, const std::string& name, const T* data, hsize_t rows, hsize_t cols, hid_t type,
+                   const Meaning& meaning) {
   const hsize_t dims[2] = {rows, cols};
   const hid_t space = H5Screate_simple(cols ? 2 : 1, dims, nullptr);
   const hid_t set = H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -38,16 +50,18 @@ void write_dataset(hid_t loc, const std::string& name, const T* data, hsize_t ro
     throw std::runtime_error("HDF5: cannot create dataset " + name);
   }
   const herr_t st = (rows == 0) ? 0 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  write_attr(set, "units", meaning.units);
+  write_attr(set, "description", meaning.description);
   H5Dclose(set);
   H5Sclose(space);
   check(st, "writing " + name);
 }
 
-void write_vec(hid_t loc, const std::string& name, const std::vector<double>& v) {
-  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_DOUBLE);
+void write_vec(hid_t loc, const std::string& name, const std::vector<double>& v, const Meaning& m) {
+  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_DOUBLE, m);
 }
-void write_ivec(hid_t loc, const std::string& name, const std::vector<std::int32_t>& v) {
-  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_INT32);
+void write_ivec(hid_t loc, const std::string& name, const std::vector<std::int32_t>& v, const Meaning& m) {
+  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_INT32, m);
 }
 
 void write_attr(hid_t loc, const std::string& name, const std::string& value) {
@@ -69,28 +83,28 @@ void write_attr(hid_t loc, const std::string& name, double value) {
 }
 
 void write_particles(hid_t loc, const Particles& p) {
-  write_vec(loc, "x", p.x);
-  write_vec(loc, "y", p.y);
-  write_vec(loc, "vx", p.vx);
-  write_vec(loc, "vy", p.vy);
-  write_vec(loc, "phi", p.phi);
-  write_vec(loc, "w", p.w);
-  write_vec(loc, "r", p.r);
-  write_vec(loc, "m", p.m);
-  write_ivec(loc, "group", p.group);
+  write_vec(loc, "x", p.x, {"m", "centre, x"});
+  write_vec(loc, "y", p.y, {"m", "centre, y (up)"});
+  write_vec(loc, "vx", p.vx, {"m/s", "velocity, x"});
+  write_vec(loc, "vy", p.vy, {"m/s", "velocity, y"});
+  write_vec(loc, "phi", p.phi, {"rad", "rotation, counter-clockwise"});
+  write_vec(loc, "w", p.w, {"rad/s", "spin, counter-clockwise"});
+  write_vec(loc, "r", p.r, {"m", "radius"});
+  write_vec(loc, "m", p.m, {"kg/m", "mass per metre of thickness, rho pi r^2"});
+  write_ivec(loc, "group", p.group, {"1", "index of the scene's [[group]] (in its order), -1 for none"});
 }
 
 void write_bonds(hid_t loc, const Bonds& b) {
-  write_ivec(loc, "i", b.i);
-  write_ivec(loc, "j", b.j);
-  write_vec(loc, "d0", b.d0);
-  write_vec(loc, "half_width", b.b);
-  write_vec(loc, "crack_half_width", b.c);
-  write_vec(loc, "kn", b.kn);
-  write_vec(loc, "ks", b.ks);
-  write_vec(loc, "kr", b.kr);
+  write_ivec(loc, "i", b.i, {"1", "first particle (index into particles)"});
+  write_ivec(loc, "j", b.j, {"1", "second particle (index into particles)"});
+  write_vec(loc, "d0", b.d0, {"m", "centre distance at bonding"});
+  write_vec(loc, "half_width", b.b, {"m", "bond half-width b (docs/physics.md section 2)"});
+  write_vec(loc, "crack_half_width", b.c, {"m", "micro-crack half-width c inside the bond"});
+  write_vec(loc, "kn", b.kn, {"Pa", "tension stiffness, N/m per m of thickness"});
+  write_vec(loc, "ks", b.ks, {"Pa", "shearing-torsion stiffness, N/m per m of thickness"});
+  write_vec(loc, "kr", b.kr, {"N", "rolling-torsion stiffness, N m per rad per m of thickness"});
   std::vector<std::int32_t> broken(b.broken.begin(), b.broken.end());
-  write_ivec(loc, "broken", broken);
+  write_ivec(loc, "broken", broken, {"1", "1: broken, 0: intact"});
 }
 
 hid_t make_group(hid_t loc, const char* name) {
@@ -114,39 +128,55 @@ void atomic_h5(const std::string& path, F body) {
 
 }  // namespace
 
+H5Attributes scene_provenance(const Scene& scene) {
+  std::string overrides;
+  for (const auto& s : scene.overrides) overrides += s + "\n";
+  H5Attributes a;
+  a.text = {{"scene", scene.path},
+            {"scene_text", scene.text},
+            {"overrides", overrides},
+            {"scene_sha256", sha256_hex(scene.text + "\n# --set\n" + overrides)},
+            {"granlab_version", GRANLAB_VERSION},
+            {"command_line", command_line()}};
+  return a;
+}
+
 void write_run_h5(const std::string& path, const World& initial, const World& final, const RunResult& r,
                   const H5Attributes& attributes, const CrackLog* breaks) {
   atomic_h5(path, [&](hid_t f) {
     for (const auto& [k, v] : attributes.text) write_attr(f, k, v);
     for (const auto& [k, v] : attributes.numbers) write_attr(f, k, v);
+    write_attr(f, "units", "SI; a 2D model, so extensive quantities are per metre of thickness "
+                           "(kg/m, N/m, J/m); each dataset has its own units and description attribute");
     write_attr(f, "dt_s", r.dt_s);
     write_attr(f, "steps", double(r.steps_done));
     write_attr(f, "plan", r.plan.describe());
     {
       H5Group g{make_group(f, "probes")};
-      write_vec(g.id, "time_s", r.time_s);
+      write_vec(g.id, "time_s", r.time_s, {"s", "time of each sample"});
       std::vector<double> flat;
       for (const auto& reg : r.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
       if (!r.region_velocity.empty())
         write_dataset(g.id, "region_velocity_m_s", flat.data(), r.region_velocity.size(), r.time_s.size(),
-                      H5T_NATIVE_DOUBLE);
+                      H5T_NATIVE_DOUBLE, {"m/s", "mean velocity component of the free particles of each horizontal "
+                                                 "region (rows, bottom first) at each sample (columns)"});
       if (!r.reaction_x_N_m.empty()) {
-        write_vec(g.id, "reaction_x_N_m", r.reaction_x_N_m);
-        write_vec(g.id, "reaction_y_N_m", r.reaction_y_N_m);
+        write_vec(g.id, "reaction_x_N_m", r.reaction_x_N_m, {"N/m", "reaction force on the reaction group, x"});
+        write_vec(g.id, "reaction_y_N_m", r.reaction_y_N_m, {"N/m", "reaction force on the reaction group, y"});
       }
     }
     {
       H5Group g{make_group(f, "energy")};
       const Ledger& l = r.ledger;
-      write_vec(g.id, "kinetic", l.kinetic);
-      write_vec(g.id, "bond", l.bond);
-      write_vec(g.id, "contact", l.contact);
-      write_vec(g.id, "gravity", l.gravity);
-      write_vec(g.id, "drive_work", l.drive_work);
-      write_vec(g.id, "damping", l.damping);
-      write_vec(g.id, "contact_loss", l.contact_loss);
-      write_vec(g.id, "released", l.released);
-      write_vec(g.id, "shadow", l.shadow);
+      write_vec(g.id, "kinetic", l.kinetic, {"J/m", "kinetic energy of the free particles"});
+      write_vec(g.id, "bond", l.bond, {"J/m", "strain energy of the intact bonds"});
+      write_vec(g.id, "contact", l.contact, {"J/m", "strain energy of the contact springs"});
+      write_vec(g.id, "gravity", l.gravity, {"J/m", "potential energy in gravity"});
+      write_vec(g.id, "drive_work", l.drive_work, {"J/m", "work done by the drives so far"});
+      write_vec(g.id, "damping", l.damping, {"J/m", "energy removed by local damping so far"});
+      write_vec(g.id, "contact_loss", l.contact_loss, {"J/m", "energy lost in contact damping and friction so far"});
+      write_vec(g.id, "released", l.released, {"J/m", "strain energy released by crack growth and breaks so far"});
+      write_vec(g.id, "shadow", l.shadow, {"J/m", "shadow (modified) energy of the integrator, for drift checks"});
     }
     if (breaks) {
       H5Group g{make_group(f, "breaks")};
@@ -159,11 +189,11 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
         bond.push_back(std::int32_t(e.bond));
         mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
       }
-      write_vec(g.id, "time_s", t);
-      write_ivec(g.id, "bond", bond);
-      write_vec(g.id, "x_m", x);
-      write_vec(g.id, "y_m", y);
-      write_ivec(g.id, "mode", mode);
+      write_vec(g.id, "time_s", t, {"s", "time of each break"});
+      write_ivec(g.id, "bond", bond, {"1", "the bond that broke (index into bonds)"});
+      write_vec(g.id, "x_m", x, {"m", "bond centre at the break, x"});
+      write_vec(g.id, "y_m", y, {"m", "bond centre at the break, y"});
+      write_ivec(g.id, "mode", mode, {"1", "0: tension, 1: mixed mode"});
       write_attr(g.id, "growth_events", double(breaks->growth_events));
     }
     for (const auto& [name, w] : {std::pair<const char*, const World*>{"initial", &initial}, {"final", &final}}) {
@@ -196,10 +226,10 @@ void write_sample_h5(const std::string& path, const Particles& p, const std::str
   atomic_h5(path, [&](hid_t f) {
     write_attr(f, "key", key);
     write_attr(f, "width_m", width_m);
-    write_vec(f, "x", p.x);
-    write_vec(f, "y", p.y);
-    write_vec(f, "r", p.r);
-    write_vec(f, "m", p.m);
+    write_vec(f, "x", p.x, {"m", "centre, x"});
+    write_vec(f, "y", p.y, {"m", "centre, y (up)"});
+    write_vec(f, "r", p.r, {"m", "radius"});
+    write_vec(f, "m", p.m, {"kg/m", "mass per metre of thickness"});
   });
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dem/crack_growth.h"
+#include "dem/scene_file.h"
 #include "dem/simulation.h"
 #include "dem/world.h"
 
@@ -15,6 +16,11 @@ struct H5Attributes {
   std::vector<std::pair<std::string, std::string>> text;
   std::vector<std::pair<std::string, double>> numbers;
 };
+
+// What an output records of the scene it came from (root attributes): the scene's path and
+// text as read, the --set overrides one per line, the SHA-256 of text and overrides, the
+// version and the command line.
+H5Attributes scene_provenance(const Scene& scene);
 
 // `breaks`, when given, is written as /breaks (time, bond, position, mode: 0 tension, 1 mixed).
 void write_run_h5(const std::string& path, const World& initial, const World& final, const RunResult& result,

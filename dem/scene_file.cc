@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
+#include "core/input_file.h"
 #include "core/toml_input.h"
 #include "dem/size_estimate.h"
 
@@ -195,12 +198,19 @@ void read_initial(TableReader& top, Scene& sc) {
   r.finish();
 }
 
+std::string read_text(const std::string& path) {
+  std::ifstream in = input::open_input(path, "scene", std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 }  // namespace
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& sets) {
   toml::table root = input::read_toml_file(path, "scene", sets);
   Scene sc;
   sc.path = path;
+  sc.text = read_text(path);
+  sc.overrides = sets;
   TableReader top(path, &root, "");
   sc.title = top.string("title", "");
   read_sample(top, sc);

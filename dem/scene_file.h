@@ -17,6 +17,8 @@ namespace granlab::dem {
 
 struct Scene {
   std::string path;
+  std::string text;                    // the file as read, for the provenance of outputs
+  std::vector<std::string> overrides;  // the --set overrides applied to it, in order
   std::string title;
   std::string source = "lattice";  // lattice | deposit
   std::string reorder = "auto";    // auto | hilbert | none (dem/reorder.h)

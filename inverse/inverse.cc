@@ -12,7 +12,7 @@
 
 #include <nlopt.hpp>
 
-#include "calibrate/sha256.h"
+#include "core/sha256.h"
 #include "core/errors.h"
 #include "core/format.h"
 #include "inverse/inverse_log.h"
@@ -68,7 +68,7 @@ bool targets_reached(const Study& s, const Outputs& y) {
 
 std::string study_fingerprint(const Study& s) {
   std::ostringstream f;
-  f << "scene " << std::filesystem::weakly_canonical(s.scene).string() << " sha256 " << calibrate::sha256_file(s.scene)
+  f << "scene " << std::filesystem::weakly_canonical(s.scene).string() << " sha256 " << sha256_file(s.scene)
     << "\npackings " << s.packings << "\nfixed";
   for (const auto& e : s.fixed) f << " " << e;
   f << "\nfree";

@@ -37,9 +37,10 @@ nlohmann::json validation_json(const Study& s, const StudyResult& r) {
 
 nlohmann::json outputs_json(const Outputs& y) {
   nlohmann::json j;
-  for (int i = 0; i < kNumOutputs; ++i) j[output_names()[i]] = y[i];
-  j["E_over_rho_paper_m2_s2"] = y[kEPaper] / y[kRhoBulk];
-  j["E_over_rho_physical_m2_s2"] = y[kEPhysical] / y[kRhoBulk];
+  // An output the study's laboratory does not measure (K_Ic without a Griffith stage) is null.
+  for (int i = 0; i < kNumOutputs; ++i) j[output_names()[i]] = number_or_null(y[i]);
+  j["E_over_rho_paper_m2_s2"] = number_or_null(y[kEPaper] / y[kRhoBulk]);
+  j["E_over_rho_physical_m2_s2"] = number_or_null(y[kEPhysical] / y[kRhoBulk]);
   return j;
 }
 

@@ -12,8 +12,10 @@ namespace granlab::lab {
 
 namespace {
 
+// A quantity that is not determined (or does not apply) is null, never a NaN (core/result_check.h).
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json speeds_json(const analysis::WaveSpeeds& s) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"arrival_m_s", num(s.arrival_m_s)},
           {"arrival_r2", num(s.arrival_r2)},
           {"spectrum_m_s", num(s.spectrum_m_s)},
@@ -25,23 +27,25 @@ nlohmann::json speeds_json(const analysis::WaveSpeeds& s) {
 }
 
 nlohmann::json elastic_json(const dem::ElasticFromSpeeds& e) {
-  return {{"c_l_m_s", e.c_l_m_s}, {"c_s_m_s", e.c_s_m_s}, {"nu", e.nu}, {"E_over_rho_m2_s2", e.E_over_rho_m2_s2}};
+  // nu and E/rho are null when the speeds fit no isotropic solid (c_l / c_s <= 2 / sqrt(3)).
+  return {{"c_l_m_s", num(e.c_l_m_s)}, {"c_s_m_s", num(e.c_s_m_s)}, {"nu", num(e.nu)},
+          {"E_over_rho_m2_s2", num(e.E_over_rho_m2_s2)}};
 }
 
 }  // namespace
 
 nlohmann::json wave_json(const dem::WaveLabResult& r) {
   nlohmann::json j;
-  j["c_l_m_s"] = r.physical.c_l_m_s;
-  j["c_s_m_s"] = r.physical.c_s_m_s;
-  j["nu"] = r.physical.nu;
-  j["E_over_rho_m2_s2"] = r.physical.E_over_rho_m2_s2;
-  j["E_Pa"] = r.E_Pa;
+  j["c_l_m_s"] = num(r.physical.c_l_m_s);
+  j["c_s_m_s"] = num(r.physical.c_s_m_s);
+  j["nu"] = num(r.physical.nu);
+  j["E_over_rho_m2_s2"] = num(r.physical.E_over_rho_m2_s2);
+  j["E_Pa"] = num(r.E_Pa);
   j["rho_bulk_kg_m3"] = r.rho_bulk_kg_m3;
   j["n_particles"] = r.n_particles;
   j["n_bonds"] = r.n_bonds;
   j["porosity"] = r.porosity;
-  j["porosity_bulk"] = r.porosity_bulk;
+  j["porosity_bulk"] = num(r.porosity_bulk);  // null for a lattice: no deposit, no bulk window
   j["porosity_profile"] = {{"slab_m", 4e-3}, {"from", "the floor"}, {"porosity", r.porosity_profile}};
   j["coordination"] = r.coordination;
   j["height_m"] = r.height_m;

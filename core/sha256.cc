@@ -1,4 +1,4 @@
-#include "calibrate/sha256.h"
+#include "core/sha256.h"
 
 #include <fstream>
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include "core/errors.h"
 
-namespace granlab::calibrate {
+namespace granlab {
 namespace {
 
 class Digest {
@@ -58,4 +58,4 @@ std::string sha256_file(const std::string& path) {
   return d.hex();
 }
 
-}  // namespace granlab::calibrate
+}  // namespace granlab

@@ -1,10 +1,11 @@
-#include "calibrate/sha256.h"
+#include "core/sha256.h"
 
 #include <gtest/gtest.h>
 
-#include "temp_file.h"
+#include <filesystem>
+#include <fstream>
 
-namespace granlab::calibrate {
+namespace granlab {
 namespace {
 
 // FIPS 180-2 test vectors.
@@ -17,9 +18,11 @@ TEST(Sha256, KnownVectors) {
 
 TEST(Sha256, FileDigestIsTheDigestOfItsBytes) {
   const std::string text(200000, 'x');  // several read buffers
-  testing::TempFile f(text, ".txt");
-  EXPECT_EQ(sha256_file(f.path()), sha256_hex(text));
+  const std::filesystem::path f = std::filesystem::temp_directory_path() / "granlab_sha256_test.txt";
+  std::ofstream(f, std::ios::binary) << text;
+  EXPECT_EQ(sha256_file(f.string()), sha256_hex(text));
+  std::filesystem::remove(f);
 }
 
 }  // namespace
-}  // namespace granlab::calibrate
+}  // namespace granlab
