@@ -222,6 +222,33 @@ std::vector<double> read_h5_vector(const std::string& path, const std::string& d
   return out;
 }
 
+std::string read_h5_text_attribute(const std::string& path, const std::string& object, const std::string& name) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
+  if (f.id < 0) throw std::runtime_error("cannot open " + path);
+  if (H5Aexists_by_name(f.id, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) return "";
+  const hid_t a = H5Aopen_by_name(f.id, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t type = H5Aget_type(a);
+  std::string value(H5Tget_size(type), '\0');
+  H5Aread(a, type, value.data());
+  H5Tclose(type);
+  H5Aclose(a);
+  return value.c_str();  // up to the terminating NUL
+}
+
+std::vector<std::string> h5_dataset_paths(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
+  if (f.id < 0) throw std::runtime_error("cannot open " + path);
+  std::vector<std::string> out;
+  auto visit = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  check(H5Ovisit2(f.id, H5_INDEX_NAME, H5_ITER_INC, visit, &out, H5O_INFO_BASIC), "listing " + path);
+  return out;
+}
+
 void write_sample_h5(const std::string& path, const Particles& p, const std::string& key, double width_m) {
   atomic_h5(path, [&](hid_t f) {
     write_attr(f, "key", key);

@@ -28,6 +28,10 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
 
 // Reads one 1D double dataset (tests and caches).
 std::vector<double> read_h5_vector(const std::string& path, const std::string& dataset);
+// A string attribute of the object at `object` ("/" for the file), "" when absent.
+std::string read_h5_text_attribute(const std::string& path, const std::string& object, const std::string& name);
+// The paths of every dataset in the file ("probes/time_s", ...).
+std::vector<std::string> h5_dataset_paths(const std::string& path);
 
 // Sample cache: the particles of a generated sample, keyed by the caller's key string.
 void write_sample_h5(const std::string& path, const Particles& p, const std::string& key, double width_m);

@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/errors.h"
+#include "core/sha256.h"
 #include "core/data_dir.h"
 #include "dem/hdf5_io.h"
 #include "dem/build_world.h"
@@ -176,4 +178,31 @@ TEST(Cli, CrackGrowthRunKeepsEveryBreakInTheHdf5Output) {
   EXPECT_FALSE(t.empty());  // the pull is far past the strength: bonds break
   for (std::size_t k = 1; k < t.size(); ++k) EXPECT_GE(t[k], t[k - 1]);
   EXPECT_FALSE(broken.empty());
+}
+
+// h5dump -A tells a stranger what every number is: each dataset its units and description,
+// the file the scene as read, its overrides, their hash, the version and the command line.
+TEST(Cli, RunHdf5IsSelfDescribing) {
+  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "described.h5").string();
+  fs::create_directories(fs::path(out).parent_path());
+  std::remove(out.c_str());
+  const std::string scene = granlab::data_path("scenes/lattice_tension.toml");
+  ASSERT_EQ(exit_code("run " + scene + " --set time.sample_every=50 --out " + out), 0);
+  const std::vector<std::string> sets = h5_dataset_paths(out);
+  EXPECT_GT(sets.size(), 30u);
+  for (const std::string& d : sets) {
+    EXPECT_NE(read_h5_text_attribute(out, d, "units"), "") << d;
+    EXPECT_NE(read_h5_text_attribute(out, d, "description"), "") << d;
+  }
+  EXPECT_EQ(read_h5_text_attribute(out, "final/bonds/kn", "units"), "Pa");
+  EXPECT_EQ(read_h5_text_attribute(out, "energy/kinetic", "units"), "J/m");
+  std::ifstream in(scene, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(read_h5_text_attribute(out, "/", "scene_text"), text);
+  EXPECT_EQ(read_h5_text_attribute(out, "/", "overrides"), "time.sample_every=50\n");
+  EXPECT_EQ(read_h5_text_attribute(out, "/", "scene_sha256"),
+            granlab::sha256_hex(text + "\n# --set\ntime.sample_every=50\n"));
+  EXPECT_EQ(read_h5_text_attribute(out, "/", "granlab_version"), GRANLAB_VERSION);
+  EXPECT_NE(read_h5_text_attribute(out, "/", "command_line").find("run " + scene + " --set time.sample_every=50"),
+            std::string::npos);
 }
