@@ -1,86 +1,27 @@
 #include "dem/hdf5_io.h"
 
-#include <hdf5.h>
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "core/command_line.h"
-#include "core/output.h"
 #include "core/sha256.h"
+#include "dem/h5_util.h"
 
 namespace granlab::dem {
 
 namespace {
 
-struct H5File {
-  hid_t id;
-  ~H5File() {
-    if (id >= 0) H5Fclose(id);
-  }
-};
-struct H5Group {
-  hid_t id;
-  ~H5Group() {
-    if (id >= 0) H5Gclose(id);
-  }
-};
-
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
-}
-
-void write_attr(hid_t loc, const std::string& name, const std::string& value);
-
-// Every dataset carries its unit and what it is (docs/cli.md, "HDF5 output"): `h5dump -A`
-// tells a stranger what every number is.
-struct Meaning {
-  const char* units;        // SI, per metre of thickness where extensive; "1" for pure numbers
-  const char* description;
-};
-
-template <typename T>
-void write_dataset(hid_t loc, const std::string& name, const T* data, hsize_t rows, hsize_t cols, hid_t type,
-                   const Meaning& meaning) {
-  const hsize_t dims[2] = {rows, cols};
-  const hid_t space = H5Screate_simple(cols ? 2 : 1, dims, nullptr);
-  const hid_t set = H5Dcreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) {
-    H5Sclose(space);
-    throw std::runtime_error("HDF5: cannot create dataset " + name);
-  }
-  const herr_t st = (rows == 0) ? 0 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  write_attr(set, "units", meaning.units);
-  write_attr(set, "description", meaning.description);
-  H5Dclose(set);
-  H5Sclose(space);
-  check(st, "writing " + name);
-}
+using h5::Meaning;
 
 void write_vec(hid_t loc, const std::string& name, const std::vector<double>& v, const Meaning& m) {
-  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_DOUBLE, m);
+  h5::write(loc, name, v, m);
 }
 void write_ivec(hid_t loc, const std::string& name, const std::vector<std::int32_t>& v, const Meaning& m) {
-  write_dataset(loc, name, v.data(), v.size(), 0, H5T_NATIVE_INT32, m);
+  h5::write(loc, name, v, m);
 }
-
-void write_attr(hid_t loc, const std::string& name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.size() + 1);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, type, value.c_str());
-  H5Aclose(a);
-  H5Sclose(space);
-  H5Tclose(type);
-}
-void write_attr(hid_t loc, const std::string& name, double value) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t a = H5Acreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
-  H5Aclose(a);
-  H5Sclose(space);
-}
+using h5::write_attr;
 
 void write_particles(hid_t loc, const Particles& p) {
   write_vec(loc, "x", p.x, {"m", "centre, x"});
@@ -107,25 +48,6 @@ void write_bonds(hid_t loc, const Bonds& b) {
   write_ivec(loc, "broken", broken, {"1", "1: broken, 0: intact"});
 }
 
-hid_t make_group(hid_t loc, const char* name) {
-  const hid_t g = H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (g < 0) throw std::runtime_error(std::string("HDF5: cannot create group ") + name);
-  return g;
-}
-
-// Writes through `body` into a temporary file renamed over path when complete (core/output.h).
-template <typename F>
-void atomic_h5(const std::string& path, F body) {
-  output::TempFile tmp(path);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  {
-    H5File f{H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)};
-    if (f.id < 0) throw std::runtime_error("cannot create " + tmp.path());
-    body(f.id);
-  }
-  tmp.commit();
-}
-
 }  // namespace
 
 H5Attributes scene_provenance(const Scene& scene) {
@@ -143,7 +65,7 @@ H5Attributes scene_provenance(const Scene& scene) {
 
 void write_run_h5(const std::string& path, const World& initial, const World& final, const RunResult& r,
                   const H5Attributes& attributes, const CrackLog* breaks) {
-  atomic_h5(path, [&](hid_t f) {
+  h5::write_atomically(path, [&](hid_t f) {
     for (const auto& [k, v] : attributes.text) write_attr(f, k, v);
     for (const auto& [k, v] : attributes.numbers) write_attr(f, k, v);
     write_attr(f, "units", "SI; a 2D model, so extensive quantities are per metre of thickness "
@@ -152,13 +74,12 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
     write_attr(f, "steps", double(r.steps_done));
     write_attr(f, "plan", r.plan.describe());
     {
-      H5Group g{make_group(f, "probes")};
+      h5::Group g{h5::make_group(f, "probes")};
       write_vec(g.id, "time_s", r.time_s, {"s", "time of each sample"});
       std::vector<double> flat;
       for (const auto& reg : r.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
       if (!r.region_velocity.empty())
-        write_dataset(g.id, "region_velocity_m_s", flat.data(), r.region_velocity.size(), r.time_s.size(),
-                      H5T_NATIVE_DOUBLE, {"m/s", "mean velocity component of the free particles of each horizontal "
+        h5::write(g.id, "region_velocity_m_s", flat.data(), r.region_velocity.size(), r.time_s.size(), {"m/s", "mean velocity component of the free particles of each horizontal "
                                                  "region (rows, bottom first) at each sample (columns)"});
       if (!r.reaction_x_N_m.empty()) {
         write_vec(g.id, "reaction_x_N_m", r.reaction_x_N_m, {"N/m", "reaction force on the reaction group, x"});
@@ -166,7 +87,7 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
       }
     }
     {
-      H5Group g{make_group(f, "energy")};
+      h5::Group g{h5::make_group(f, "energy")};
       const Ledger& l = r.ledger;
       write_vec(g.id, "kinetic", l.kinetic, {"J/m", "kinetic energy of the free particles"});
       write_vec(g.id, "bond", l.bond, {"J/m", "strain energy of the intact bonds"});
@@ -179,7 +100,7 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
       write_vec(g.id, "shadow", l.shadow, {"J/m", "shadow (modified) energy of the integrator, for drift checks"});
     }
     if (breaks) {
-      H5Group g{make_group(f, "breaks")};
+      h5::Group g{h5::make_group(f, "breaks")};
       std::vector<double> t, x, y;
       std::vector<std::int32_t> bond, mode;
       for (const BreakEvent& e : breaks->breaks) {
@@ -197,60 +118,42 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
       write_attr(g.id, "growth_events", double(breaks->growth_events));
     }
     for (const auto& [name, w] : {std::pair<const char*, const World*>{"initial", &initial}, {"final", &final}}) {
-      H5Group g{make_group(f, name)};
-      H5Group gp{make_group(g.id, "particles")};
+      h5::Group g{h5::make_group(f, name)};
+      h5::Group gp{h5::make_group(g.id, "particles")};
       write_particles(gp.id, w->p);
-      H5Group gb{make_group(g.id, "bonds")};
+      h5::Group gb{h5::make_group(g.id, "bonds")};
       write_bonds(gb.id, w->bonds);
     }
   });
 }
 
 std::vector<double> read_h5_vector(const std::string& path, const std::string& dataset) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
-  if (f.id < 0) throw std::runtime_error("cannot open " + path);
-  const hid_t set = H5Dopen2(f.id, dataset.c_str(), H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error(path + ": no dataset " + dataset);
-  const hid_t space = H5Dget_space(set);
-  const hssize_t n = H5Sget_simple_extent_npoints(space);
-  std::vector<double> out(std::size_t(n > 0 ? n : 0));
-  herr_t st = n > 0 ? H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
-  H5Sclose(space);
-  H5Dclose(set);
-  check(st, "reading " + dataset);
-  return out;
+  h5::File f{h5::open_read(path)};
+  return h5::read<double>(f.id, dataset);
 }
 
 std::string read_h5_text_attribute(const std::string& path, const std::string& object, const std::string& name) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
-  if (f.id < 0) throw std::runtime_error("cannot open " + path);
-  if (H5Aexists_by_name(f.id, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) return "";
-  const hid_t a = H5Aopen_by_name(f.id, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
-  const hid_t type = H5Aget_type(a);
-  std::string value(H5Tget_size(type), '\0');
-  H5Aread(a, type, value.data());
-  H5Tclose(type);
-  H5Aclose(a);
-  return value.c_str();  // up to the terminating NUL
+  h5::File f{h5::open_read(path)};
+  const hid_t o = H5Oopen(f.id, object.c_str(), H5P_DEFAULT);
+  if (o < 0) return "";
+  const std::string v = h5::read_text_attr(o, name);
+  H5Oclose(o);
+  return v;
 }
 
 std::vector<std::string> h5_dataset_paths(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
-  if (f.id < 0) throw std::runtime_error("cannot open " + path);
+  h5::File f{h5::open_read(path)};
   std::vector<std::string> out;
   auto visit = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
     if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(name);
     return 0;
   };
-  check(H5Ovisit2(f.id, H5_INDEX_NAME, H5_ITER_INC, visit, &out, H5O_INFO_BASIC), "listing " + path);
+  h5::check(H5Ovisit2(f.id, H5_INDEX_NAME, H5_ITER_INC, visit, &out, H5O_INFO_BASIC), "listing " + path);
   return out;
 }
 
 void write_sample_h5(const std::string& path, const Particles& p, const std::string& key, double width_m) {
-  atomic_h5(path, [&](hid_t f) {
+  h5::write_atomically(path, [&](hid_t f) {
     write_attr(f, "key", key);
     write_attr(f, "width_m", width_m);
     write_vec(f, "x", p.x, {"m", "centre, x"});
@@ -262,23 +165,13 @@ void write_sample_h5(const std::string& path, const Particles& p, const std::str
 
 bool read_sample_h5(const std::string& path, const std::string& key, Particles& p, double& width_m) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  std::string stored;
   {
-    H5File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
+    h5::File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
     if (f.id < 0) return false;
-    const hid_t a = H5Aopen(f.id, "key", H5P_DEFAULT);
-    if (a < 0) return false;
-    const hid_t type = H5Aget_type(a);
-    stored.resize(H5Tget_size(type));
-    H5Aread(a, type, stored.data());
-    H5Tclose(type);
-    H5Aclose(a);
-    const hid_t wa = H5Aopen(f.id, "width_m", H5P_DEFAULT);
-    if (wa < 0) return false;
-    H5Aread(wa, H5T_NATIVE_DOUBLE, &width_m);
-    H5Aclose(wa);
+    if (h5::read_text_attr(f.id, "key") != key) return false;
+    width_m = h5::read_number_attr(f.id, "width_m");
+    if (!std::isfinite(width_m)) return false;
   }
-  if (stored.c_str() != key) return false;
   const auto x = read_h5_vector(path, "x"), y = read_h5_vector(path, "y"), r = read_h5_vector(path, "r"),
              m = read_h5_vector(path, "m");
   p = Particles{};
