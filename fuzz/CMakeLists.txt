@@ -4,7 +4,9 @@ set(harnesses
   scene_fuzzer:granlab_dem
   continuum_scene_fuzzer:granlab_continuum
   csv_fuzzer:granlab_calibrate
-  crack_list_fuzzer:granlab_lab)
+  crack_list_fuzzer:granlab_lab
+  law_fuzzer:granlab_core
+  study_fuzzer:granlab_inverse)
 foreach(entry ${harnesses})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

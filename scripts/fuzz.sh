@@ -18,7 +18,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_COMPILER=clang++ -DGRANLAB_FUZZ=ON -DGRANLAB_BUILD_TESTS=OFF -DGRANLAB_BUILD_BENCH=OFF >&2
 fi
-all=(scene_fuzzer continuum_scene_fuzzer csv_fuzzer crack_list_fuzzer)
+all=(scene_fuzzer continuum_scene_fuzzer csv_fuzzer crack_list_fuzzer law_fuzzer study_fuzzer)
 names=("${@:-${all[@]}}")
 cmake --build "$build" -j"$(nproc)" --target "${names[@]}" >&2
 seed() {  # harness -> seed files
@@ -27,6 +27,8 @@ seed() {  # harness -> seed files
     continuum_scene_fuzzer) ls "$here"/data/continuum/*.toml ;;
     csv_fuzzer) ls "$here"/data/calibrate/*.csv ;;
     crack_list_fuzzer) : ;;
+    law_fuzzer) ls "$here"/data/continuum/*.json ;;
+    study_fuzzer) ls "$here"/data/studies/*.toml ;;
   esac
 }
 for n in "${names[@]}"; do
