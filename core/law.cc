@@ -278,6 +278,11 @@ Law read_law(const std::string& path) {
     j = json::parse(in);
   } catch (const json::parse_error& e) {
     throw InputError(path + ": not valid JSON at byte " + std::to_string(e.byte) + " (" + e.what() + ")");
+  } catch (const json::out_of_range& e) {
+    // A number beyond a double (2e655): the JSON parser reports it as out_of_range, not as a
+    // parse_error, and its message names the number.
+    throw InputError(path + ": a number is out of range (" + e.what() +
+                     "); allowed: numbers of magnitude up to 1.7976931348623157e308");
   }
   return law_from_json(j, path);
 }
