@@ -19,9 +19,17 @@ inline void write_file(const std::string& path, const uint8_t* data, size_t size
   }
 }
 
-// A file in /tmp holding the bytes, one per process, rewritten on every input.
+// Where the input files go: /dev/shm (memory) when there is one. Rewriting a file on a disk
+// file system on every input makes the run wait on the disk (truncation frees and discards
+// blocks each time): most of the wall time of a run, at a few hundred executions a second.
+inline const std::string& scratch_dir() {
+  static const std::string dir = ::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  return dir;
+}
+
+// A file holding the bytes, one per process, rewritten on every input.
 inline const std::string& write_input(const uint8_t* data, size_t size, const char* suffix) {
-  static const std::string path = "/tmp/granlab-fuzz-" + std::to_string(::getpid()) + suffix;
+  static const std::string path = scratch_dir() + "/granlab-fuzz-" + std::to_string(::getpid()) + suffix;
   write_file(path, data, size);
   return path;
 }

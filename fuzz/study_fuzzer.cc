@@ -18,7 +18,7 @@ namespace {
 
 const std::string& study_path() {
   static const std::string path = [] {
-    const std::string dir = "/tmp/granlab-fuzz-" + std::to_string(::getpid()) + "-study";
+    const std::string dir = granlab::fuzz::scratch_dir() + "/granlab-fuzz-" + std::to_string(::getpid()) + "-study";
     ::mkdir(dir.c_str(), 0700);
     ::mkdir((dir + "/studies").c_str(), 0700);
     ::unlink((dir + "/scenes").c_str());

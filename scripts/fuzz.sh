@@ -37,7 +37,8 @@ for n in "${names[@]}"; do
   for f in $(seed "$n"); do cp -n "$f" "$corpus/" ; done
   work=$(mktemp -d)
   echo "fuzz: $n, $runs runs" >&2
-  (cd "$work" && "$build/fuzz/$n" -runs="$runs" -max_len=4096 -artifact_prefix="$corpus/crash-" "$work" "$corpus" 2>&1 |
-    grep -E '^#[0-9]+ *(DONE|INITED)|ERROR|SUMMARY|Done' | tail -3)
+  # libFuzzer names an artifact crash-SHA1 (leak-, timeout-, ...) after the prefix itself.
+  (cd "$work" && "$build/fuzz/$n" -runs="$runs" -max_len=4096 -artifact_prefix="$corpus/" "$work" "$corpus" 2>&1 |
+    grep -E '^#[0-9]+[[:space:]]+(DONE|INITED)|ERROR|SUMMARY|Done|what\(\)|Test unit written' | tail -6)
   rm -rf "$work"
 done
