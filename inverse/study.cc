@@ -1,6 +1,7 @@
 #include "inverse/study.h"
 #include "core/format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -94,7 +95,11 @@ FreeParameter read_parameter(TableReader& r, const std::string& file) {
   p.min = required_real(r, "min", lo, 1e300);
   p.max = required_real(r, "max", lo, 1e300);
   if (!(p.max > p.min)) r.fail("max", "value " + exact_number(p.max) + " must exceed min = " + exact_number(p.min));
-  const double mid = p.log ? std::sqrt(p.min * p.max) : 0.5 * (p.min + p.max);
+  // The geometric midpoint as sqrt(min) sqrt(max): sqrt(min * max) over- or underflows for
+  // bounds the ranges above allow (1e-300 and 1e-100 give 0, outside the bounds; 1e10 and
+  // 1e300 give inf). Clamped, since rounding may step past bounds one ulp apart.
+  const double mid = p.log ? std::clamp(std::sqrt(p.min) * std::sqrt(p.max), p.min, p.max)
+                           : 0.5 * (p.min + p.max);
   p.start = r.real("start", mid, p.min, p.max);
   r.finish();
   (void)file;
