@@ -123,6 +123,11 @@ TEST(Law, ValidationNamesTheKey) {
   m = error("{\"E_Pa\": 1e9,\n");
   EXPECT_NE(m.find("JSON"), std::string::npos) << m;
 
+  // A number beyond a double: the JSON parser's out_of_range, not its parse_error.
+  m = error(R"({"K_Ic_Pa_sqrt_m": 2e655, "convention": "plane_strain"})");
+  EXPECT_NE(m.find("2e655"), std::string::npos) << m;
+  EXPECT_NE(m.find("out of range"), std::string::npos) << m;
+
   m = input_error_of([] { read_law("/nonexistent/law.json"); });
   EXPECT_NE(m.find("/nonexistent/law.json"), std::string::npos) << m;
 }

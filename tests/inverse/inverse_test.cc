@@ -65,6 +65,14 @@ TEST(StudyParser, ReadsAValidStudyAndTheShippedOnes) {
     EXPECT_NO_THROW(load_study(std::string(GRANLAB_STUDY_DATA_DIR) + shipped)) << shipped;
 }
 
+TEST(StudyParser, DefaultStartOfALogParameterIsWithinItsBounds) {
+  // sqrt(min * max) underflows to 0 here.
+  TempFile f("scene = \"" + kScene + "\"\n[[parameter]]\nkey = \"bond.beta\"\nmin = 1e-300\nmax = 1e-100\n"
+             "log = true\n[[target]]\nquantity = \"n_bonds\"\nvalue = 397\n", ".toml");
+  const Study s = load_study(f.path());
+  EXPECT_NEAR(s.parameters[0].start / 1e-200, 1.0, 1e-12);
+}
+
 TEST(StudyParser, DefaultAlgorithmIsSbplx) {
   TempFile f(study_text(""), ".toml");
   EXPECT_EQ(load_study(f.path()).algorithm, Algorithm::kSbplx);
