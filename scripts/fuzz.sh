@@ -18,7 +18,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_COMPILER=clang++ -DGRANLAB_FUZZ=ON -DGRANLAB_BUILD_TESTS=OFF -DGRANLAB_BUILD_BENCH=OFF >&2
 fi
-all=(scene_fuzzer continuum_scene_fuzzer csv_fuzzer crack_list_fuzzer)
+all=(scene_fuzzer continuum_scene_fuzzer csv_fuzzer crack_list_fuzzer law_fuzzer study_fuzzer)
 names=("${@:-${all[@]}}")
 cmake --build "$build" -j"$(nproc)" --target "${names[@]}" >&2
 seed() {  # harness -> seed files
@@ -27,6 +27,8 @@ seed() {  # harness -> seed files
     continuum_scene_fuzzer) ls "$here"/data/continuum/*.toml ;;
     csv_fuzzer) ls "$here"/data/calibrate/*.csv ;;
     crack_list_fuzzer) : ;;
+    law_fuzzer) ls "$here"/data/continuum/*.json ;;
+    study_fuzzer) ls "$here"/data/studies/*.toml ;;
   esac
 }
 for n in "${names[@]}"; do
@@ -35,7 +37,8 @@ for n in "${names[@]}"; do
   for f in $(seed "$n"); do cp -n "$f" "$corpus/" ; done
   work=$(mktemp -d)
   echo "fuzz: $n, $runs runs" >&2
-  (cd "$work" && "$build/fuzz/$n" -runs="$runs" -max_len=4096 -artifact_prefix="$corpus/crash-" "$work" "$corpus" 2>&1 |
-    grep -E '^#[0-9]+ *(DONE|INITED)|ERROR|SUMMARY|Done' | tail -3)
+  # libFuzzer names an artifact crash-SHA1 (leak-, timeout-, ...) after the prefix itself.
+  (cd "$work" && "$build/fuzz/$n" -runs="$runs" -max_len=4096 -artifact_prefix="$corpus/" "$work" "$corpus" 2>&1 |
+    grep -E '^#[0-9]+[[:space:]]+(DONE|INITED)|ERROR|SUMMARY|Done|what\(\)|Test unit written' | tail -6)
   rm -rf "$work"
 done
