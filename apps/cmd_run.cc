@@ -1,12 +1,18 @@
 // granlab run SCENE [--set key=value]... [--out FILE.h5] [--json] [--plan]
-// Steps: load the scene, prepare the run (world, stable step, options), plan, run, write.
+//                   [--checkpoint-every N [--checkpoint F.h5]] [--resume F.h5]
+// Steps: load the scene, prepare the run (world, stable step, options; from a checkpoint when
+// resuming), plan, run, write.
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
 #include "core/output.h"
 #include "core/result_check.h"
+#include "core/errors.h"
+#include "dem/checkpoint.h"
 #include "dem/crack_growth.h"
 #include "dem/hdf5_io.h"
 #include "dem/run_options.h"
@@ -24,7 +30,14 @@ struct RunArgs {
   std::string out;
   bool json = false;
   bool plan_only = false;
+  std::size_t checkpoint_every = 0;
+  std::string checkpoint;  // default ./STEM.checkpoint.h5
+  std::string resume;
 };
+
+std::string checkpoint_path(const RunArgs& a) {
+  return a.checkpoint.empty() ? std::filesystem::path(a.scene).stem().string() + ".checkpoint.h5" : a.checkpoint;
+}
 
 nlohmann::json summary(const dem::Scene& sc, const dem::World& w, const dem::StableStep& st,
                        const dem::RunOptions& o, const dem::RunResult& r) {
@@ -54,14 +67,43 @@ nlohmann::json summary(const dem::Scene& sc, const dem::World& w, const dem::Sta
 }
 
 void run_scene(const RunArgs& a) {
-  if (!a.out.empty()) output::check_file("--out", a.out, {a.scene});
+  std::vector<std::string> inputs = {a.scene};
+  if (!a.resume.empty()) inputs.push_back(a.resume);
+  if (!a.out.empty()) output::check_file("--out", a.out, inputs);
+  if (a.checkpoint_every) output::check_file("--checkpoint", checkpoint_path(a), {a.scene});
+  if (!a.checkpoint.empty() && !a.checkpoint_every)
+    throw InputError("--checkpoint '" + a.checkpoint + "': given without --checkpoint-every N");
   const dem::Scene sc = dem::load_scene(a.scene, a.sets);
+  std::optional<dem::Checkpoint> ck;
+  if (!a.resume.empty()) {
+    ck = dem::read_checkpoint(a.resume);
+    dem::check_resumable(*ck, a.resume, sc);
+  }
   dem::PreparedRun prepared = dem::prepare_run(sc);
   dem::World& w = prepared.world;
   const dem::StableStep& st = prepared.stable;
   dem::RunOptions& o = prepared.options;
+  const dem::World initial = w;
   dem::CrackLog breaks;  // kept for the HDF5 output when the scene grows cracks
   if (sc.crack_growth) o.evolution = dem::make_crack_growth(dem::CrackLaw{}, &breaks, false);
+  if (ck) {
+    if (ck->step >= o.steps)
+      throw InputError(a.resume + ": the checkpoint is at step " + std::to_string(ck->step) + " and the scene runs " +
+                       std::to_string(o.steps) + " steps; allowed: more steps (--set time.steps=N)");
+    dem::apply_checkpoint(*ck, w, a.resume);
+    breaks = ck->breaks;
+    o.resume_loop = &ck->loop;
+    o.resume_result = &ck->result;
+    std::cerr << "resuming " << a.resume << " at step " << ck->step << "\n";
+  }
+  if (a.checkpoint_every) {
+    const std::string path = checkpoint_path(a);
+    o.checkpoint_every = a.checkpoint_every;
+    o.checkpoint = [&sc, path, &breaks, crack = sc.crack_growth](const dem::World& world, const dem::LoopState& loop,
+                                                                const dem::RunResult& r) {
+      dem::write_checkpoint(path, sc, world, loop, r, crack ? &breaks : nullptr);
+    };
+  }
   o.progress = !a.json && o.steps >= 100000;
   const dem::RunPlan plan = dem::plan_run(w, o);
   std::cerr << plan.describe();
@@ -70,7 +112,6 @@ void run_scene(const RunArgs& a) {
   std::cerr << "estimate: setup " << dem::describe(dem::estimate_setup(sc)) << "; run "
             << dem::describe(dem::estimate_run(w, o)) << "\n";
   if (a.plan_only) return;
-  const dem::World initial = w;
   const dem::RunResult r = dem::run(w, o, st);
   if (!a.out.empty()) {
     dem::write_run_h5(a.out, initial, w, r, dem::scene_provenance(sc), sc.crack_growth ? &breaks : nullptr);
@@ -92,6 +133,12 @@ void register_run(CLI::App& app) {
   cmd->add_option("--out", args->out, "HDF5 output file");
   cmd->add_flag("--json", args->json, "print one JSON object on stdout");
   cmd->add_flag("--plan", args->plan_only, "print the run plan and stop");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "write a checkpoint every N steps (and on SIGINT/SIGTERM) to --checkpoint")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 40));
+  cmd->add_option("--checkpoint", args->checkpoint, "checkpoint file (default ./STEM.checkpoint.h5)");
+  cmd->add_option("--resume", args->resume,
+                  "continue from this checkpoint of the same scene (the run length may grow by --set time.steps)");
   cmd->callback([args] { run_scene(*args); });
 }
 

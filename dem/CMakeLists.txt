@@ -25,6 +25,7 @@ add_library(granlab_dem
   size_estimate.cc
   porosity.cc
   hdf5_io.cc
+  checkpoint.cc
   h5_util.cc
   # the laboratories
   wave_lab.cc

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/interrupt.h"
 #include "core/threads.h"
@@ -72,7 +73,39 @@ struct Loop {
   std::size_t progress_every = 0;             // 0: no progress lines
   bool big = false;                           // per-particle loops over threads
   bool forces_cleared = false;                // the fused kick-drift already zeroed the force arrays
+  std::size_t first_step = 1;                 // after a resume, the step after the checkpoint's
 };
+
+LoopState snapshot(const Loop& L, std::size_t step) {
+  LoopState s;
+  s.step = step;
+  s.energy = L.energy;
+  s.energy_scale0 = L.energy_scale0;
+  s.kin_fx = L.kin_fx, s.kin_fy = L.kin_fy;
+  s.damp_fx = L.damp_fx, s.damp_fy = L.damp_fy, s.damp_t = L.damp_t;
+  s.contacts = L.contacts;
+  s.broken = L.broken;
+  return s;
+}
+
+void restore(Loop& L, const LoopState& s, const RunResult& r) {
+  auto same = [](const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+    if (a.size() != b.size()) throw std::invalid_argument(std::string("resume: the checkpoint's ") + what + " do not fit the sample");
+  };
+  same(s.kin_fx, L.kin_fx, "kinematic forces");
+  same(s.damp_fx, L.damp_fx, "damping forces");
+  L.energy = s.energy;
+  L.energy_scale0 = s.energy_scale0;
+  L.kin_fx = s.kin_fx, L.kin_fy = s.kin_fy;
+  L.damp_fx = s.damp_fx, L.damp_fy = s.damp_fy, L.damp_t = s.damp_t;
+  L.contacts = s.contacts;
+  L.broken = s.broken;
+  L.first_step = s.step + 1;
+  const RunPlan plan = L.res.plan;
+  L.res = r;
+  L.res.plan = plan;
+  L.res.dt_s = L.o.dt_s;
+}
 
 // ---- force stages ----
 
@@ -308,8 +341,14 @@ void end_of_step(Loop& L, std::size_t step) {
   if (L.progress_every && step % L.progress_every == 0)
     std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
   L.res.steps_done = step;
+  const bool stopping = interrupt::pending();
+  if (L.o.checkpoint && ((L.o.checkpoint_every && step % L.o.checkpoint_every == 0) || stopping)) {
+    L.res.bonds_broken = L.broken;
+    L.res.contact_builds = L.contacts.builds;
+    L.o.checkpoint(L.w, snapshot(L, step), L.res);
+  }
   // SIGINT or SIGTERM: stop here, between steps, so the outputs unwind cleanly (core/interrupt.h).
-  if (interrupt::pending())
+  if (stopping)
     interrupt::raise_pending(("step " + std::to_string(step) + " of " + std::to_string(L.o.steps)).c_str());
 }
 
@@ -319,7 +358,7 @@ void end_of_step(Loop& L, std::size_t step) {
 template <bool Fused, bool Kinematics, bool Damping, bool Evolution>
 void step_loop(Loop& L) {
   const double dt = L.o.dt_s;
-  for (std::size_t step = 1; step <= L.o.steps; ++step) {
+  for (std::size_t step = L.first_step; step <= L.o.steps; ++step) {
     if constexpr (Fused) {
       kick_drift_clear(L);
     } else {
@@ -372,14 +411,22 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   choose_stages(L, res.plan);
   reserve_samples(L);
 
-  set_kinematic_velocity(L, 0.0);
-  forces(L);
-  for (std::size_t a = 0; a < L.kinematic.size(); ++a) {
-    L.kin_fx[a] = w.p.fx[L.kinematic[a]];
-    L.kin_fy[a] = w.p.fy[L.kinematic[a]];
+  if (o.resume_loop && o.resume_result) {
+    // The forces of the checkpoint's last step are in the world already: evaluating them again
+    // would advance the contact springs a second time.
+    restore(L, *o.resume_loop, *o.resume_result);
+    if (res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
+    set_kinematic_velocity(L, double(o.resume_loop->step) * o.dt_s);
+  } else {
+    set_kinematic_velocity(L, 0.0);
+    forces(L);
+    for (std::size_t a = 0; a < L.kinematic.size(); ++a) {
+      L.kin_fx[a] = w.p.fx[L.kinematic[a]];
+      L.kin_fy[a] = w.p.fy[L.kinematic[a]];
+    }
+    sample(L, 0.0);
+    L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
   }
-  sample(L, 0.0);
-  L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
   L.progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
   // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
   L.big = w.p.size() > 50000;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/contact.h"
 #include "dem/energy_ledger.h"
 #include "dem/probes.h"
 #include "dem/stable_step.h"
@@ -25,6 +26,24 @@ struct BondEvolution {
   bool stop_on_break = false;
 };
 
+struct RunResult;
+
+// The step loop's state between two steps beyond the world: what a checkpoint keeps so that
+// a resumed run continues bit for bit (dem/checkpoint.h). The forces of the last step are in
+// the world's particles (F_n, needed by the next first kick); the damping forces of the last
+// evaluation and the kinematic particles' internal forces are needed for the work terms.
+struct LoopState {
+  std::size_t step = 0;  // steps done
+  EnergyTerms energy;
+  double energy_scale0 = 0;
+  std::vector<double> kin_fx, kin_fy, damp_fx, damp_fy, damp_t;
+  ContactState contacts;
+  std::size_t broken = 0;
+};
+
+// Called after every checkpoint_every-th step, and before a run stopped by a signal unwinds.
+using CheckpointWriter = std::function<void(const World&, const LoopState&, const RunResult&)>;
+
 struct RunOptions {
   double dt_s = 0;            // the step, a fraction of the stable step (dem/run_options.h)
   std::size_t steps = 0;
@@ -34,6 +53,12 @@ struct RunOptions {
   BondEvolution evolution;    // empty update: off
   bool progress = false;      // progress lines on stderr
   std::size_t energy_check_every = 64;
+  std::size_t checkpoint_every = 0;  // 0: no checkpoints
+  CheckpointWriter checkpoint;
+  // Continue from a checkpoint: the world passed to run() holds its particles and bonds, and
+  // these its loop state and the samples so far. The step count stays the options' total.
+  const LoopState* resume_loop = nullptr;
+  const RunResult* resume_result = nullptr;
 };
 
 // What a run computes, decided once from the world and the options.

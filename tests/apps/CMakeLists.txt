@@ -11,9 +11,12 @@ add_executable(test_apps
   help_test.cc
   json_output_test.cc
   outputs_test.cc
+  restart_test.cc
   result_checks_test.cc)
-# granlab_core: the data folder (core/data_dir.h) the commands read.
-target_link_libraries(test_apps PRIVATE granlab_test_cli granlab_core nlohmann_json::nlohmann_json GTest::gtest_main)
+# granlab_core: the data folder (core/data_dir.h) the commands read; granlab_dem: the HDF5
+# outputs the restart tests compare.
+target_link_libraries(test_apps PRIVATE granlab_test_cli granlab_core granlab_dem hdf5::hdf5 nlohmann_json::nlohmann_json
+  GTest::gtest_main)
 target_compile_definitions(test_apps PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_apps granlab)
 gtest_discover_tests(test_apps DISCOVERY_TIMEOUT 60)

@@ -1,17 +1,9 @@
 // Outputs, command by command (docs/cli.md): checked before any work (an input is never
 // overwritten; a path that cannot take the output is refused with exit code 2), and a run
 // stopped by SIGINT or SIGTERM leaves no output and no temporary behind.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <chrono>
-#include <thread>
 
 #include "tests/apps/command_test.h"
-
-extern char** environ;
 
 using granlab::cli_test::CommandTest;
 
@@ -56,32 +48,12 @@ TEST_F(Outputs, PlacesThatCannotTakeTheOutputAreRefusedBeforeTheRun) {
   EXPECT_TRUE(bad_input({"griffith", "--plot", file + "/fig6.png"}, {"--plot", "is not a folder"}));
 }
 
-// A long run interrupted: exit 128 + signal, a message on stderr, and no file left.
-int interrupted_run(const std::string& binary, const std::vector<std::string>& args, int sig, double after_s) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(binary.c_str()));
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ) != 0) return -1;
-  posix_spawn_file_actions_destroy(&actions);
-  std::this_thread::sleep_for(std::chrono::duration<double>(after_s));
-  kill(pid, sig);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
-
 TEST_F(Outputs, AnInterruptedRunStopsCleanlyWithItsExitCode) {
   const std::string scene = data("scenes/lattice_ringing.toml");
   for (const auto& [sig, code] : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}}) {
     const std::string out = tmp("run.h5");
     // 1e8 steps of the 8 x 8 lattice: minutes, stopped after one second.
-    EXPECT_EQ(interrupted_run(GRANLAB_BINARY, {"run", scene, "--set", "time.steps=100000000", "--out", out}, sig, 1.0),
+    EXPECT_EQ(granlab::cli_test::interrupted_run(GRANLAB_BINARY, {"run", scene, "--set", "time.steps=100000000", "--out", out}, sig, 1.0),
               code);
     EXPECT_TRUE(nothing_named(dir_, "run.h5"));
   }

@@ -142,7 +142,7 @@ TEST_F(Messages, OverflowingNumbersAreNotFinite) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, text.find(',', at) - at, "\"E_Pa\": 1e999");
   const std::string law = write("law.json", text);
-  EXPECT_TRUE(bad_input({"continuum", law, data("continuum/wave_p.toml"), "--json"}, {"law.json", "1e999", "finite"}));
+  EXPECT_TRUE(bad_input({"continuum", law, data("continuum/wave_p.toml"), "--json"}, {"law.json", "1e999", "out of range"}));
 }
 
 TEST_F(Messages, HexadecimalAndBinaryCsvCellsAreRefused) {

@@ -19,6 +19,10 @@ struct Result {
 Result run(const std::string& binary, const std::vector<std::string>& args, const std::filesystem::path& work_dir,
         double limit_s = 600);
 
+// Runs `binary args...` (output discarded), sends it `sig` after `after_s` seconds, and returns
+// its exit code (minus the signal's number when the signal killed it).
+int interrupted_run(const std::string& binary, const std::vector<std::string>& args, int sig, double after_s);
+
 // The arguments as one line for messages: granlab a b c.
 std::string command_line(const std::vector<std::string>& args);
 

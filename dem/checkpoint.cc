@@ -1,0 +1,287 @@
+#include "dem/checkpoint.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/command_line.h"
+#include "core/errors.h"
+#include "core/sha256.h"
+#include "dem/h5_util.h"
+
+namespace granlab::dem {
+
+namespace {
+
+constexpr const char* kFormat = "granlab DEM checkpoint, format 1";
+
+using h5::Meaning;
+
+// The arrays of a run's state, with their meaning: one list serves writing and reading.
+template <class P, class B>
+void particle_arrays(P& p, const std::function<void(const char*, decltype(p.x)&, Meaning)>& f) {
+  f("x", p.x, {"m", "centre, x"});
+  f("y", p.y, {"m", "centre, y"});
+  f("vx", p.vx, {"m/s", "velocity, x"});
+  f("vy", p.vy, {"m/s", "velocity, y"});
+  f("phi", p.phi, {"rad", "rotation"});
+  f("w", p.w, {"rad/s", "spin"});
+  f("fx", p.fx, {"N/m", "force of the last step, x"});
+  f("fy", p.fy, {"N/m", "force of the last step, y"});
+  f("t", p.t, {"N", "torque of the last step (N m per m)"});
+}
+
+template <class B, class V>
+void bond_arrays(B& b, const std::function<void(const char*, V&, Meaning)>& f) {
+  f("theta", b.theta, {"rad", "current bond-line angle, unwrapped"});
+  f("ux", b.ux, {"1", "bond-line direction at the last force evaluation, x"});
+  f("uy", b.uy, {"1", "bond-line direction at the last force evaluation, y"});
+  f("crack_half_width", b.c, {"m", "micro-crack half-width"});
+  f("kn", b.kn, {"Pa", "tension stiffness"});
+  f("ks", b.ks, {"Pa", "shearing-torsion stiffness"});
+  f("kr", b.kr, {"N", "rolling-torsion stiffness"});
+}
+
+template <class L, class V>
+void loop_arrays(L& s, const std::function<void(const char*, V&, Meaning)>& f) {
+  f("kin_fx", s.kin_fx, {"N/m", "internal force on each kinematic particle, last step, x"});
+  f("kin_fy", s.kin_fy, {"N/m", "internal force on each kinematic particle, last step, y"});
+  f("damp_fx", s.damp_fx, {"N/m", "local damping force of the last evaluation, x"});
+  f("damp_fy", s.damp_fy, {"N/m", "local damping force of the last evaluation, y"});
+  f("damp_t", s.damp_t, {"N", "local damping torque of the last evaluation"});
+}
+
+template <class R, class V>
+void result_arrays(R& r, const std::function<void(const char*, V&, Meaning)>& f) {
+  f("time_s", r.time_s, {"s", "sample times"});
+  f("reaction_x_N_m", r.reaction_x_N_m, {"N/m", "reaction, x"});
+  f("reaction_y_N_m", r.reaction_y_N_m, {"N/m", "reaction, y"});
+  f("kinetic", r.ledger.kinetic, {"J/m", "ledger: kinetic"});
+  f("bond", r.ledger.bond, {"J/m", "ledger: bond"});
+  f("contact", r.ledger.contact, {"J/m", "ledger: contact"});
+  f("gravity", r.ledger.gravity, {"J/m", "ledger: gravity"});
+  f("drive_work", r.ledger.drive_work, {"J/m", "ledger: drive work"});
+  f("damping", r.ledger.damping, {"J/m", "ledger: damping"});
+  f("contact_loss", r.ledger.contact_loss, {"J/m", "ledger: contact loss"});
+  f("released", r.ledger.released, {"J/m", "ledger: released"});
+  f("shadow", r.ledger.shadow, {"J/m", "ledger: shadow energy"});
+}
+
+using DoubleVisitor = std::function<void(const char*, std::vector<double>&, Meaning)>;
+
+DoubleVisitor writer(hid_t g) {
+  return [g](const char* name, std::vector<double>& v, Meaning m) { h5::write(g, name, v, m); };
+}
+DoubleVisitor reader(hid_t g) {
+  return [g](const char* name, std::vector<double>& v, Meaning) { v = h5::read<double>(g, name); };
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& why) {
+  throw InputError(path + ": " + why);
+}
+
+}  // namespace
+
+std::string scene_identity(const Scene& scene) {
+  std::string overrides;
+  for (const auto& s : scene.overrides)
+    if (s.rfind("time.steps=", 0) != 0 && s.rfind("time.duration_s=", 0) != 0) overrides += s + "\n";
+  return sha256_hex(scene.text + "\n# --set, without the run length\n" + overrides);
+}
+
+void write_checkpoint(const std::string& path, const Scene& scene, const World& w, const LoopState& loop,
+                      const RunResult& result, const CrackLog* breaks) {
+  // The visitors take non-const vectors (one list for both directions); writing reads only.
+  World& ww = const_cast<World&>(w);
+  LoopState& ls = const_cast<LoopState&>(loop);
+  RunResult& rr = const_cast<RunResult&>(result);
+  h5::write_atomically(path, [&](hid_t f) {
+    std::string overrides;
+    for (const auto& s : scene.overrides) overrides += s + "\n";
+    h5::write_attr(f, "format", kFormat);
+    h5::write_attr(f, "granlab_version", GRANLAB_VERSION);
+    h5::write_attr(f, "scene", scene.path);
+    h5::write_attr(f, "scene_text", scene.text);
+    h5::write_attr(f, "overrides", overrides);
+    h5::write_attr(f, "scene_identity_sha256", scene_identity(scene));
+    h5::write_attr(f, "command_line", command_line());
+    h5::write_attr(f, "step", double(loop.step));
+    h5::write_attr(f, "time_s", double(loop.step) * result.dt_s);
+    h5::write_attr(f, "dt_s", result.dt_s);
+    {
+      h5::Group g{h5::make_group(f, "particles")};
+      particle_arrays<Particles, Bonds>(ww.p, writer(g.id));
+    }
+    {
+      h5::Group g{h5::make_group(f, "bonds")};
+      h5::write(g.id, "i", w.bonds.i, {"1", "first particle"});
+      h5::write(g.id, "j", w.bonds.j, {"1", "second particle"});
+      h5::write(g.id, "broken", w.bonds.broken, {"1", "1: broken"});
+      bond_arrays<Bonds, std::vector<double>>(ww.bonds, writer(g.id));
+    }
+    {
+      h5::Group g{h5::make_group(f, "loop")};
+      loop_arrays<LoopState, std::vector<double>>(ls, writer(g.id));
+      const EnergyTerms& e = loop.energy;
+      for (const auto& [k, v] : {std::pair<const char*, double>{"bond_J_m", e.bond}, {"gravity_J_m", e.gravity},
+                                 {"drive_work_J_m", e.drive_work}, {"damping_J_m", e.damping},
+                                 {"released_J_m", e.released}, {"energy_scale0_J_m", loop.energy_scale0},
+                                 {"broken", double(loop.broken)}})
+        h5::write_attr(g.id, k, v);
+    }
+    {
+      h5::Group g{h5::make_group(f, "contacts")};
+      const ContactState& c = loop.contacts;
+      h5::write(g.id, "pair", c.pair, {"1", "(i << 32) | j of each contact pair"});
+      h5::write(g.id, "xi", c.xi, {"m", "tangential spring elongation"});
+      h5::write(g.id, "x_ref", c.x_ref, {"m", "positions at the last neighbour build, x"});
+      h5::write(g.id, "y_ref", c.y_ref, {"m", "positions at the last neighbour build, y"});
+      h5::write_attr(g.id, "builds", double(c.builds));
+      h5::write_attr(g.id, "stale", c.stale ? 1.0 : 0.0);
+      h5::write_attr(g.id, "energy_J_m", c.energy);
+      h5::write_attr(g.id, "dissipated_J_m", c.dissipated);
+    }
+    {
+      h5::Group g{h5::make_group(f, "result")};
+      result_arrays<RunResult, std::vector<double>>(rr, writer(g.id));
+      std::vector<double> flat;
+      for (const auto& reg : result.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
+      h5::write(g.id, "region_velocity_m_s", flat.data(), result.region_velocity.size(), result.time_s.size(),
+                {"m/s", "region velocities so far (regions x samples)"});
+      h5::write_attr(g.id, "bonds_broken", double(result.bonds_broken));
+      h5::write_attr(g.id, "contact_builds", double(result.contact_builds));
+    }
+    if (breaks) {
+      h5::Group g{h5::make_group(f, "breaks")};
+      std::vector<double> t, x, y;
+      std::vector<std::uint64_t> bond;
+      std::vector<std::uint8_t> mode;
+      for (const BreakEvent& e : breaks->breaks) {
+        t.push_back(e.time_s), x.push_back(e.x_m), y.push_back(e.y_m);
+        bond.push_back(e.bond);
+        mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
+      }
+      h5::write(g.id, "time_s", t, {"s", "time of each break"});
+      h5::write(g.id, "bond", bond, {"1", "the bond that broke"});
+      h5::write(g.id, "x_m", x, {"m", "bond centre, x"});
+      h5::write(g.id, "y_m", y, {"m", "bond centre, y"});
+      h5::write(g.id, "mode", mode, {"1", "0: tension, 1: mixed"});
+      h5::write_attr(g.id, "growth_events", double(breaks->growth_events));
+    }
+  });
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  Checkpoint ck;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  h5::File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
+  if (f.id < 0) refuse(path, "cannot open it as HDF5; allowed: a checkpoint written by granlab run --checkpoint-every");
+  if (h5::read_text_attr(f.id, "format") != kFormat)
+    refuse(path, "not a granlab checkpoint (attribute 'format' is '" + h5::read_text_attr(f.id, "format") +
+                     "'; allowed: '" + kFormat + "')");
+  ck.granlab_version = h5::read_text_attr(f.id, "granlab_version");
+  if (ck.granlab_version != GRANLAB_VERSION)
+    refuse(path, "a checkpoint of granlab " + ck.granlab_version + "; this is " + GRANLAB_VERSION +
+                     ", and a checkpoint resumes only with the version that wrote it");
+  try {
+    ck.scene_identity = h5::read_text_attr(f.id, "scene_identity_sha256");
+    ck.scene_text = h5::read_text_attr(f.id, "scene_text");
+    ck.overrides = h5::read_text_attr(f.id, "overrides");
+    ck.step = std::size_t(h5::read_number_attr(f.id, "step"));
+    ck.dt_s = h5::read_number_attr(f.id, "dt_s");
+    {
+      h5::Group g{h5::open_group(f.id, "particles")};
+      particle_arrays<Particles, Bonds>(ck.p, reader(g.id));
+    }
+    {
+      h5::Group g{h5::open_group(f.id, "bonds")};
+      ck.bonds.i = h5::read<std::int32_t>(g.id, "i");
+      ck.bonds.j = h5::read<std::int32_t>(g.id, "j");
+      ck.bonds.broken = h5::read<std::uint8_t>(g.id, "broken");
+      bond_arrays<Bonds, std::vector<double>>(ck.bonds, reader(g.id));
+    }
+    {
+      h5::Group g{h5::open_group(f.id, "loop")};
+      loop_arrays<LoopState, std::vector<double>>(ck.loop, reader(g.id));
+      EnergyTerms& e = ck.loop.energy;
+      e.bond = h5::read_number_attr(g.id, "bond_J_m");
+      e.gravity = h5::read_number_attr(g.id, "gravity_J_m");
+      e.drive_work = h5::read_number_attr(g.id, "drive_work_J_m");
+      e.damping = h5::read_number_attr(g.id, "damping_J_m");
+      e.released = h5::read_number_attr(g.id, "released_J_m");
+      ck.loop.energy_scale0 = h5::read_number_attr(g.id, "energy_scale0_J_m");
+      ck.loop.broken = std::size_t(h5::read_number_attr(g.id, "broken"));
+      ck.loop.step = ck.step;
+    }
+    {
+      h5::Group g{h5::open_group(f.id, "contacts")};
+      ContactState& c = ck.loop.contacts;
+      c.pair = h5::read<std::uint64_t>(g.id, "pair");
+      c.xi = h5::read<double>(g.id, "xi");
+      c.x_ref = h5::read<double>(g.id, "x_ref");
+      c.y_ref = h5::read<double>(g.id, "y_ref");
+      c.builds = std::uint64_t(h5::read_number_attr(g.id, "builds"));
+      c.stale = h5::read_number_attr(g.id, "stale") != 0;
+      c.energy = h5::read_number_attr(g.id, "energy_J_m");
+      c.dissipated = h5::read_number_attr(g.id, "dissipated_J_m");
+    }
+    {
+      h5::Group g{h5::open_group(f.id, "result")};
+      result_arrays<RunResult, std::vector<double>>(ck.result, reader(g.id));
+      hsize_t regions = 0;
+      const std::vector<double> flat = h5::read<double>(g.id, "region_velocity_m_s", &regions);
+      const std::size_t n = ck.result.time_s.size();
+      for (std::size_t r = 0; r < regions; ++r)
+        ck.result.region_velocity.emplace_back(flat.begin() + std::ptrdiff_t(r * n), flat.begin() + std::ptrdiff_t((r + 1) * n));
+      ck.result.bonds_broken = std::size_t(h5::read_number_attr(g.id, "bonds_broken"));
+      ck.result.contact_builds = std::size_t(h5::read_number_attr(g.id, "contact_builds"));
+      ck.result.steps_done = ck.step;
+      ck.result.dt_s = ck.dt_s;
+    }
+    if (H5Lexists(f.id, "breaks", H5P_DEFAULT) > 0) {
+      h5::Group g{h5::open_group(f.id, "breaks")};
+      const auto t = h5::read<double>(g.id, "time_s"), x = h5::read<double>(g.id, "x_m"), y = h5::read<double>(g.id, "y_m");
+      const auto bond = h5::read<std::uint64_t>(g.id, "bond");
+      const auto mode = h5::read<std::uint8_t>(g.id, "mode");
+      for (std::size_t k = 0; k < t.size(); ++k)
+        ck.breaks.breaks.push_back({t[k], std::size_t(bond[k]), x[k], y[k], mode[k] ? BreakMode::Mixed : BreakMode::Tension});
+      ck.breaks.growth_events = std::size_t(h5::read_number_attr(g.id, "growth_events"));
+    }
+  } catch (const std::runtime_error& e) {
+    refuse(path, std::string("an incomplete checkpoint (") + e.what() + ")");
+  }
+  return ck;
+}
+
+void check_resumable(const Checkpoint& ck, const std::string& path, const Scene& scene) {
+  if (ck.scene_identity != scene_identity(scene))
+    refuse(path, "a checkpoint of another scene: " + scene.path + " with its overrides (other than time.steps "
+                 "and time.duration_s) is not the scene it was written from; allowed: the same scene text and "
+                 "overrides, the run length changed only by --set time.steps or time.duration_s");
+}
+
+void apply_checkpoint(const Checkpoint& ck, World& w, const std::string& path) {
+  if (ck.p.x.size() != w.p.size() || ck.bonds.i != w.bonds.i || ck.bonds.j != w.bonds.j)
+    refuse(path, "its particles and bonds do not match the sample the scene builds");
+  Particles src = ck.p;
+  particle_arrays<Particles, Bonds>(src, [&](const char* name, std::vector<double>& v, Meaning) {
+    std::vector<double>* dst = nullptr;
+    particle_arrays<Particles, Bonds>(w.p, [&](const char* n2, std::vector<double>& v2, Meaning) {
+      if (std::string(name) == n2) dst = &v2;
+    });
+    if (!dst || dst->size() != v.size()) refuse(path, std::string("particle array ") + name + " does not fit");
+    *dst = v;
+  });
+  Bonds b = ck.bonds;
+  bond_arrays<Bonds, std::vector<double>>(b, [&](const char* name, std::vector<double>& v, Meaning) {
+    std::vector<double>* dst = nullptr;
+    bond_arrays<Bonds, std::vector<double>>(w.bonds, [&](const char* n2, std::vector<double>& v2, Meaning) {
+      if (std::string(name) == n2) dst = &v2;
+    });
+    if (!dst || dst->size() != v.size()) refuse(path, std::string("bond array ") + name + " does not fit");
+    *dst = v;
+  });
+  if (ck.bonds.broken.size() != w.bonds.size()) refuse(path, "bond array broken does not fit");
+  w.bonds.broken = ck.bonds.broken;
+}
+
+}  // namespace granlab::dem
