@@ -4,6 +4,7 @@
 // resuming), plan, run, write.
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "core/errors.h"
 #include "dem/checkpoint.h"
 #include "dem/crack_growth.h"
+#include "dem/frames.h"
 #include "dem/hdf5_io.h"
 #include "dem/run_options.h"
 #include "dem/scene_file.h"
@@ -69,7 +71,11 @@ nlohmann::json summary(const dem::Scene& sc, const dem::World& w, const dem::Sta
 void run_scene(const RunArgs& a) {
   std::vector<std::string> inputs = {a.scene};
   if (!a.resume.empty()) inputs.push_back(a.resume);
-  if (!a.out.empty()) output::check_file("--out", a.out, inputs);
+  if (!a.out.empty()) {
+    output::check_file("--out", a.out, inputs);
+    output::check_file("--out (its ParaView frames)", dem::frames_path(a.out), inputs);
+    output::check_file("--out (its XDMF index)", dem::xdmf_path(a.out), inputs);
+  }
   if (a.checkpoint_every) output::check_file("--checkpoint", checkpoint_path(a), {a.scene});
   if (!a.checkpoint.empty() && !a.checkpoint_every)
     throw InputError("--checkpoint '" + a.checkpoint + "': given without --checkpoint-every N");
@@ -112,7 +118,24 @@ void run_scene(const RunArgs& a) {
   std::cerr << "estimate: setup " << dem::describe(dem::estimate_setup(sc)) << "; run "
             << dem::describe(dem::estimate_run(w, o)) << "\n";
   if (a.plan_only) return;
+  std::unique_ptr<dem::FrameWriter> frames;
+  if (!a.out.empty()) {
+    frames = std::make_unique<dem::FrameWriter>(a.out, w);
+    const std::size_t first = ck ? ck->step : 0;
+    frames->write(w, first, double(first) * o.dt_s, sc.crack_growth ? &breaks : nullptr);
+    if (sc.frame_every) {
+      o.frame_every = sc.frame_every;
+      o.frame = [&](const dem::World& world, std::size_t step) {
+        frames->write(world, step, double(step) * o.dt_s, sc.crack_growth ? &breaks : nullptr);
+      };
+    }
+  }
   const dem::RunResult r = dem::run(w, o, st);
+  if (frames) {
+    if (frames->last_step() != r.steps_done)
+      frames->write(w, r.steps_done, double(r.steps_done) * o.dt_s, sc.crack_growth ? &breaks : nullptr);
+    frames->commit();
+  }
   if (!a.out.empty()) {
     dem::write_run_h5(a.out, initial, w, r, dem::scene_provenance(sc), sc.crack_growth ? &breaks : nullptr);
     std::cerr << "wrote " << a.out << "\n";

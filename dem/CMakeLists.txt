@@ -26,6 +26,7 @@ add_library(granlab_dem
   porosity.cc
   hdf5_io.cc
   checkpoint.cc
+  frames.cc
   h5_util.cc
   # the laboratories
   wave_lab.cc

@@ -79,6 +79,28 @@ DoubleVisitor reader(hid_t g) {
   throw InputError(path + ": " + why);
 }
 
+void read_contacts(hid_t f, ContactState& c) {
+  h5::Group g{h5::open_group(f, "contacts")};
+  c.pair = h5::read<std::uint64_t>(g.id, "pair");
+  c.xi = h5::read<double>(g.id, "xi");
+  c.x_ref = h5::read<double>(g.id, "x_ref");
+  c.y_ref = h5::read<double>(g.id, "y_ref");
+  c.builds = std::uint64_t(h5::read_number_attr(g.id, "builds"));
+  c.stale = h5::read_number_attr(g.id, "stale") != 0;
+  c.energy = h5::read_number_attr(g.id, "energy_J_m");
+  c.dissipated = h5::read_number_attr(g.id, "dissipated_J_m");
+}
+
+void read_breaks(hid_t f, CrackLog& log) {
+  h5::Group g{h5::open_group(f, "breaks")};
+  const auto t = h5::read<double>(g.id, "time_s"), x = h5::read<double>(g.id, "x_m"), y = h5::read<double>(g.id, "y_m");
+  const auto bond = h5::read<std::uint64_t>(g.id, "bond");
+  const auto mode = h5::read<std::uint8_t>(g.id, "mode");
+  for (std::size_t k = 0; k < t.size(); ++k)
+    log.breaks.push_back({t[k], std::size_t(bond[k]), x[k], y[k], mode[k] ? BreakMode::Mixed : BreakMode::Tension});
+  log.growth_events = std::size_t(h5::read_number_attr(g.id, "growth_events"));
+}
+
 }  // namespace
 
 std::string scene_identity(const Scene& scene) {
@@ -212,18 +234,7 @@ Checkpoint read_checkpoint(const std::string& path) {
       ck.loop.broken = std::size_t(h5::read_number_attr(g.id, "broken"));
       ck.loop.step = ck.step;
     }
-    {
-      h5::Group g{h5::open_group(f.id, "contacts")};
-      ContactState& c = ck.loop.contacts;
-      c.pair = h5::read<std::uint64_t>(g.id, "pair");
-      c.xi = h5::read<double>(g.id, "xi");
-      c.x_ref = h5::read<double>(g.id, "x_ref");
-      c.y_ref = h5::read<double>(g.id, "y_ref");
-      c.builds = std::uint64_t(h5::read_number_attr(g.id, "builds"));
-      c.stale = h5::read_number_attr(g.id, "stale") != 0;
-      c.energy = h5::read_number_attr(g.id, "energy_J_m");
-      c.dissipated = h5::read_number_attr(g.id, "dissipated_J_m");
-    }
+    read_contacts(f.id, ck.loop.contacts);
     {
       h5::Group g{h5::open_group(f.id, "result")};
       result_arrays<RunResult, std::vector<double>>(ck.result, reader(g.id));
@@ -237,15 +248,7 @@ Checkpoint read_checkpoint(const std::string& path) {
       ck.result.steps_done = ck.step;
       ck.result.dt_s = ck.dt_s;
     }
-    if (H5Lexists(f.id, "breaks", H5P_DEFAULT) > 0) {
-      h5::Group g{h5::open_group(f.id, "breaks")};
-      const auto t = h5::read<double>(g.id, "time_s"), x = h5::read<double>(g.id, "x_m"), y = h5::read<double>(g.id, "y_m");
-      const auto bond = h5::read<std::uint64_t>(g.id, "bond");
-      const auto mode = h5::read<std::uint8_t>(g.id, "mode");
-      for (std::size_t k = 0; k < t.size(); ++k)
-        ck.breaks.breaks.push_back({t[k], std::size_t(bond[k]), x[k], y[k], mode[k] ? BreakMode::Mixed : BreakMode::Tension});
-      ck.breaks.growth_events = std::size_t(h5::read_number_attr(g.id, "growth_events"));
-    }
+    if (H5Lexists(f.id, "breaks", H5P_DEFAULT) > 0) read_breaks(f.id, ck.breaks);
   } catch (const std::runtime_error& e) {
     refuse(path, std::string("an incomplete checkpoint (") + e.what() + ")");
   }

@@ -221,6 +221,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& sets) 
   read_drives(top, sc);
   read_probes(top, sc);
   read_initial(top, sc);
+  if (const toml::table* ot = top.table("output")) {
+    TableReader r(path, ot, "output");
+    sc.frame_every = std::size_t(r.integer("frame_every", 0, 0, int64_t(1) << 40));
+    r.finish();
+  }
   sc.limits = read_limits(top);
   top.finish();
   check_setup(estimate_setup(sc), sc.limits, path);

@@ -51,6 +51,7 @@ struct Scene {
   double random_velocity_m_s = 0;
   double random_spin_rad_s = 0;
   std::uint64_t initial_seed = 1;
+  std::size_t frame_every = 0;  // [output]: a ParaView frame every N steps (0: first and last only)
   SizeLimits limits;  // [limits]: memory and steps (core/size_limits.h)
 };
 

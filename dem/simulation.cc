@@ -341,6 +341,7 @@ void end_of_step(Loop& L, std::size_t step) {
   if (L.progress_every && step % L.progress_every == 0)
     std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
   L.res.steps_done = step;
+  if (L.o.frame && L.o.frame_every && step % L.o.frame_every == 0) L.o.frame(L.w, step);
   const bool stopping = interrupt::pending();
   if (L.o.checkpoint && ((L.o.checkpoint_every && step % L.o.checkpoint_every == 0) || stopping)) {
     L.res.bonds_broken = L.broken;

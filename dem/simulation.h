@@ -53,6 +53,8 @@ struct RunOptions {
   BondEvolution evolution;    // empty update: off
   bool progress = false;      // progress lines on stderr
   std::size_t energy_check_every = 64;
+  std::size_t frame_every = 0;       // 0: no frames from the loop (dem/frames.h)
+  std::function<void(const World&, std::size_t step)> frame;
   std::size_t checkpoint_every = 0;  // 0: no checkpoints
   CheckpointWriter checkpoint;
   // Continue from a checkpoint: the world passed to run() holds its particles and bonds, and

@@ -2,7 +2,8 @@
 # Installs what is missing (Debian 12, as root), then configures and builds granlab.
 # Idempotent: a second run only rebuilds what changed.
 #   BUILD_DIR (default build), GRANLAB_CMAKE_ARGS (extra configure arguments),
-#   GRANLAB_SKIP_BUILD (set: install the packages and stop).
+#   GRANLAB_SKIP_BUILD (set: install the packages and stop), GRANLAB_NO_PARAVIEW (set: skip
+#   ParaView and its test).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
@@ -10,6 +11,9 @@ build=${BUILD_DIR:-$here/build}
 packages=(build-essential cmake pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev
   libnlopt-dev libgsl-dev libhdf5-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev libssl-dev fonts-dejavu-core python3 hdf5-tools)
+# ParaView (about 600 MB) opens the frames in a test and renders the docs' picture; a user
+# without it sets GRANLAB_NO_PARAVIEW=1, and the ParaView test is then not registered.
+[ -z "${GRANLAB_NO_PARAVIEW:-}" ] && packages+=(paraview python3-paraview xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

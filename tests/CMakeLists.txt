@@ -43,6 +43,8 @@ add_subdirectory(compare)
 # The command line's contract (docs/cli.md) and the stored reference outputs.
 add_subdirectory(apps)
 add_subdirectory(regression)
+# A real reader of the ParaView output: ParaView.
+add_subdirectory(paraview)
 
 # The shape of the tree (scripts/check_layout.py): the link graph equals the include graph and
 # has no cycle, sizes, nothing pointing outside the repository.

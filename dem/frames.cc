@@ -1,0 +1,176 @@
+#include "dem/frames.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "dem/bond_kernel.h"
+#include "dem/h5_util.h"
+
+namespace granlab::dem {
+
+static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is held as int64_t in dem/frames.h");
+
+namespace {
+
+std::string stem(const std::string& out) {
+  const std::string ext = ".h5";
+  return out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0
+             ? out.substr(0, out.size() - ext.size())
+             : out;
+}
+
+std::string frame_name(std::size_t k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frames/%06zu", k);
+  return buf;
+}
+
+// An XDMF data item in the frames file: `dims` like "N 3", `path` inside the file.
+std::string item(const std::string& file, const std::string& path, const std::string& dims, bool integer = false) {
+  std::ostringstream s;
+  s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\""
+    << (integer ? 4 : 8) << "\" Format=\"HDF\">" << file << ":/" << path << "</DataItem>";
+  return s.str();
+}
+
+std::string attribute(const std::string& name, const char* type, const char* centre, const std::string& data) {
+  return std::string("<Attribute Name=\"") + name + "\" AttributeType=\"" + type + "\" Center=\"" + centre + "\">" +
+         data + "</Attribute>\n";
+}
+
+}  // namespace
+
+std::string frames_path(const std::string& out) { return stem(out) + ".frames.h5"; }
+std::string xdmf_path(const std::string& out) { return stem(out) + ".xmf"; }
+
+FrameWriter::FrameWriter(const std::string& out, const World& w)
+    : out_(out), tmp_(std::make_unique<output::TempFile>(frames_path(out))) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  file_ = H5Fcreate(tmp_->path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot create " + tmp_->path());
+  particles_ = w.p.size();
+  bonds_ = w.bonds.size();
+  h5::write_attr(file_, "units", "SI; 2D, per metre of thickness; each dataset has its units");
+  { h5::Group g{h5::make_group(file_, "frames")}; }
+  h5::Group g{h5::make_group(file_, "constant")};
+  h5::write(g.id, "radius", w.p.r, {"m", "particle radius"});
+  h5::write(g.id, "group", w.p.group, {"1", "index of the scene's [[group]], -1 for none"});
+  // Vertex cells for the particles and for the breaks so far (0, 1, ... in both), so that
+  // ParaView draws them as points in every representation.
+  std::vector<std::int32_t> ids(std::max(particles_, 3 * bonds_));
+  for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = std::int32_t(k);
+  h5::write(g.id, "vertex_ids", ids, {"1", "0, 1, 2, ...: the vertex cells of the particles and breaks"});
+  std::vector<std::int32_t> conn(2 * bonds_);
+  for (std::size_t b = 0; b < bonds_; ++b) conn[2 * b] = w.bonds.i[b], conn[2 * b + 1] = w.bonds.j[b];
+  h5::write(g.id, "bond_connectivity", conn.data(), bonds_, 2, {"1", "the two particles of each bond"});
+}
+
+FrameWriter::~FrameWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void FrameWriter::write(const World& w, std::size_t step, double time_s, const CrackLog* breaks) {
+  h5::Group g{h5::make_group(file_, frame_name(steps_.size()))};
+  h5::write_attr(g.id, "time_s", time_s);
+  h5::write_attr(g.id, "step", double(step));
+  const std::size_t n = w.p.size(), m = w.bonds.size();
+  std::vector<double> xyz(3 * n, 0.0), v(3 * n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    xyz[3 * k] = w.p.x[k], xyz[3 * k + 1] = w.p.y[k];
+    v[3 * k] = w.p.vx[k], v[3 * k + 1] = w.p.vy[k];
+  }
+  h5::write(g.id, "xyz", xyz.data(), n, 3, {"m", "particle centres (z = 0)"});
+  h5::write(g.id, "velocity", v.data(), n, 3, {"m/s", "particle velocity (z = 0)"});
+  h5::write(g.id, "spin", w.p.w, {"rad/s", "particle spin"});
+  std::vector<double> strain(m);
+  for (std::size_t b = 0; b < m; ++b) strain[b] = bond_strain(w.p, w.bonds, b).u_n / w.bonds.d0[b];
+  h5::write(g.id, "strain", strain, {"1", "bond normal strain u_n / d0 (tension > 0)"});
+  h5::write(g.id, "crack_half_width", w.bonds.c, {"m", "micro-crack half-width"});
+  h5::write(g.id, "kn", w.bonds.kn, {"Pa", "tension stiffness"});
+  h5::write(g.id, "ks", w.bonds.ks, {"Pa", "shearing-torsion stiffness"});
+  h5::write(g.id, "kr", w.bonds.kr, {"N", "rolling-torsion stiffness"});
+  std::vector<std::int32_t> broken(w.bonds.broken.begin(), w.bonds.broken.end());
+  h5::write(g.id, "broken", broken, {"1", "1: broken, 0: intact"});
+  const std::size_t nb = breaks ? breaks->breaks.size() : 0;
+  std::vector<double> bxyz(3 * nb, 0.0), bt(nb);
+  std::vector<std::int32_t> mode(nb);
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BreakEvent& e = breaks->breaks[k];
+    bxyz[3 * k] = e.x_m, bxyz[3 * k + 1] = e.y_m, bt[k] = e.time_s;
+    mode[k] = e.mode == BreakMode::Tension ? 0 : 1;
+  }
+  h5::write(g.id, "break_xyz", bxyz.data(), nb, 3, {"m", "centres of the bonds broken so far"});
+  h5::write(g.id, "break_time_s", bt, {"s", "time of each break"});
+  h5::write(g.id, "break_mode", mode, {"1", "0: tension, 1: mixed"});
+  steps_.push_back(step);
+  times_.push_back(time_s);
+  breaks_.push_back(nb);
+}
+
+void FrameWriter::commit() {
+  H5Fclose(file_);
+  file_ = -1;
+  tmp_->commit();
+  const std::string h5 = std::filesystem::path(frames_path(out_)).filename().string();
+  const std::string N = std::to_string(particles_), M = std::to_string(bonds_);
+  std::ostringstream x;
+  x.precision(12);  // frame times closer than 6 digits stay distinct
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n<Domain>\n";
+  // The first `count` vertex ids, as a hyperslab of the shared list.
+  auto ids = [&](const std::string& count) {
+    return "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" + count + "\" Type=\"HyperSlab\">"
+           "<DataItem Dimensions=\"3 1\" Format=\"XML\">0 1 " + count + "</DataItem>" +
+           item(h5, "constant/vertex_ids", std::to_string(std::max(particles_, 3 * bonds_)), true) + "</DataItem>";
+  };
+  auto series = [&](const char* name, auto&& grid) {
+    x << "<Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < steps_.size(); ++k) {
+      const std::string f = frame_name(k);
+      x << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n";
+      grid(f, k);
+      x << "</Grid>\n";
+    }
+    x << "</Grid>\n";
+  };
+  series("particles", [&](const std::string& f, std::size_t) {
+    x << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\">"
+      << ids(N) << "</Topology>\n"
+      << "<Geometry GeometryType=\"XYZ\">" << item(h5, f + "/xyz", N + " 3") << "</Geometry>\n"
+      << attribute("velocity", "Vector", "Node", item(h5, f + "/velocity", N + " 3"))
+      << attribute("spin", "Scalar", "Node", item(h5, f + "/spin", N))
+      << attribute("radius", "Scalar", "Node", item(h5, "constant/radius", N))
+      << attribute("group", "Scalar", "Node", item(h5, "constant/group", N, true));
+  });
+  if (bonds_ > 0)
+    series("bonds", [&](const std::string& f, std::size_t) {
+      x << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"" << M << "\" NodesPerElement=\"2\">"
+        << item(h5, "constant/bond_connectivity", M + " 2", true) << "</Topology>\n"
+        << "<Geometry GeometryType=\"XYZ\">" << item(h5, f + "/xyz", N + " 3") << "</Geometry>\n";
+      for (const char* a : {"strain", "crack_half_width", "kn", "ks", "kr"})
+        x << attribute(a, "Scalar", "Cell", item(h5, f + "/" + a, M));
+      x << attribute("broken", "Scalar", "Cell", item(h5, f + "/broken", M, true));
+    });
+  // Breaks: a frame with none has no points; the series starts at the first frame with one.
+  bool any = false;
+  for (std::size_t nb : breaks_) any = any || nb > 0;
+  if (any) {
+    x << "<Grid Name=\"breaks\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < steps_.size(); ++k) {
+      if (breaks_[k] == 0) continue;
+      const std::string f = frame_name(k), K = std::to_string(breaks_[k]);
+      x << "<Grid Name=\"breaks\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n"
+        << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << K << "\" NodesPerElement=\"1\">"
+        << ids(K) << "</Topology>\n"
+        << "<Geometry GeometryType=\"XYZ\">" << item(h5, f + "/break_xyz", K + " 3") << "</Geometry>\n"
+        << attribute("time_s", "Scalar", "Node", item(h5, f + "/break_time_s", K))
+        << attribute("mode", "Scalar", "Node", item(h5, f + "/break_mode", K, true)) << "</Grid>\n";
+    }
+    x << "</Grid>\n";
+  }
+  x << "</Domain>\n</Xdmf>\n";
+  output::write_text(xdmf_path(out_), x.str());
+}
+
+}  // namespace granlab::dem
