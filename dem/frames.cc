@@ -124,51 +124,41 @@ void FrameWriter::commit() {
            "<DataItem Dimensions=\"3 1\" Format=\"XML\">0 1 " + count + "</DataItem>" +
            item(h5, "constant/vertex_ids", std::to_string(std::max(particles_, 3 * bonds_)), true) + "</DataItem>";
   };
-  auto series = [&](const char* name, auto&& grid) {
-    x << "<Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t k = 0; k < steps_.size(); ++k) {
-      const std::string f = frame_name(k);
-      x << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n";
-      grid(f, k);
-      x << "</Grid>\n";
-    }
-    x << "</Grid>\n";
-  };
-  series("particles", [&](const std::string& f, std::size_t) {
-    x << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\">"
-      << ids(N) << "</Topology>\n"
+  // One temporal collection of frames; each frame a spatial collection of the particles, the
+  // bonds (when there are any) and the breaks so far (when there are any), so that ParaView
+  // reads each frame as one multiblock of named blocks.
+  x << "<Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < steps_.size(); ++k) {
+    const std::string f = frame_name(k), K = std::to_string(breaks_[k]);
+    x << "<Grid Name=\"frame\" GridType=\"Collection\" CollectionType=\"Spatial\">\n<Time Value=\"" << times_[k]
+      << "\"/>\n";
+    x << "<Grid Name=\"particles\" GridType=\"Uniform\">\n"
+      << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N << "\" NodesPerElement=\"1\">" << ids(N)
+      << "</Topology>\n"
       << "<Geometry GeometryType=\"XYZ\">" << item(h5, f + "/xyz", N + " 3") << "</Geometry>\n"
       << attribute("velocity", "Vector", "Node", item(h5, f + "/velocity", N + " 3"))
       << attribute("spin", "Scalar", "Node", item(h5, f + "/spin", N))
       << attribute("radius", "Scalar", "Node", item(h5, "constant/radius", N))
-      << attribute("group", "Scalar", "Node", item(h5, "constant/group", N, true));
-  });
-  if (bonds_ > 0)
-    series("bonds", [&](const std::string& f, std::size_t) {
-      x << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"" << M << "\" NodesPerElement=\"2\">"
+      << attribute("group", "Scalar", "Node", item(h5, "constant/group", N, true)) << "</Grid>\n";
+    if (bonds_ > 0) {
+      x << "<Grid Name=\"bonds\" GridType=\"Uniform\">\n"
+        << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"" << M << "\" NodesPerElement=\"2\">"
         << item(h5, "constant/bond_connectivity", M + " 2", true) << "</Topology>\n"
         << "<Geometry GeometryType=\"XYZ\">" << item(h5, f + "/xyz", N + " 3") << "</Geometry>\n";
       for (const char* a : {"strain", "crack_half_width", "kn", "ks", "kr"})
         x << attribute(a, "Scalar", "Cell", item(h5, f + "/" + a, M));
-      x << attribute("broken", "Scalar", "Cell", item(h5, f + "/broken", M, true));
-    });
-  // Breaks: a frame with none has no points; the series starts at the first frame with one.
-  bool any = false;
-  for (std::size_t nb : breaks_) any = any || nb > 0;
-  if (any) {
-    x << "<Grid Name=\"breaks\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t k = 0; k < steps_.size(); ++k) {
-      if (breaks_[k] == 0) continue;
-      const std::string f = frame_name(k), K = std::to_string(breaks_[k]);
-      x << "<Grid Name=\"breaks\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n"
-        << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << K << "\" NodesPerElement=\"1\">"
-        << ids(K) << "</Topology>\n"
+      x << attribute("broken", "Scalar", "Cell", item(h5, f + "/broken", M, true)) << "</Grid>\n";
+    }
+    if (breaks_[k] > 0)
+      x << "<Grid Name=\"breaks\" GridType=\"Uniform\">\n"
+        << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << K << "\" NodesPerElement=\"1\">" << ids(K)
+        << "</Topology>\n"
         << "<Geometry GeometryType=\"XYZ\">" << item(h5, f + "/break_xyz", K + " 3") << "</Geometry>\n"
         << attribute("time_s", "Scalar", "Node", item(h5, f + "/break_time_s", K))
         << attribute("mode", "Scalar", "Node", item(h5, f + "/break_mode", K, true)) << "</Grid>\n";
-    }
     x << "</Grid>\n";
   }
+  x << "</Grid>\n";
   x << "</Domain>\n</Xdmf>\n";
   output::write_text(xdmf_path(out_), x.str());
 }
