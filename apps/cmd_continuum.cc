@@ -7,7 +7,9 @@
 
 #include "apps/commands.h"
 #include "continuum/report.h"
+#include "core/output.h"
 #include "core/result_check.h"
+#include "core/xdmf.h"
 
 namespace granlab::app {
 
@@ -17,10 +19,15 @@ struct ContinuumOptions {
   std::string law_file, scene_file;
   std::vector<std::string> sets;
   bool json = false;
+  std::string frames;  // F.xmf: ParaView frames of a wave run
 };
 
 void run(const ContinuumOptions& o) {
-  nlohmann::json out = continuum::run_files(o.law_file, o.scene_file, o.sets);
+  if (!o.frames.empty()) {
+    output::check_file("--frames", xdmf::index_path(o.frames), {o.law_file, o.scene_file});
+    output::check_file("--frames (its data)", xdmf::frames_path(o.frames), {o.law_file, o.scene_file});
+  }
+  nlohmann::json out = continuum::run_files(o.law_file, o.scene_file, o.sets, o.frames);
   result::check_finite(out, "continuum");
   if (o.json) {
     std::cout << out.dump() << "\n";
@@ -41,6 +48,7 @@ void register_continuum(CLI::App& app) {
   cmd->add_option("SCENE", o->scene_file, "continuum scene (TOML, e.g. data/continuum/wave_p.toml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--set", o->sets, "override a scene key: dotted.key=value (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--json", o->json, "print one JSON object on stdout");
+  cmd->add_option("--frames", o->frames, "ParaView frames of a wave run: F.xmf and F.frames.h5 ([output] frame_every)");
   cmd->callback([o] { run(*o); });
 }
 

@@ -7,6 +7,7 @@ add_library(granlab_continuum
   fracture.cc
   scene.cc
   experiments.cc
+  frames.cc
   report.cc
   modal_wave.cc
   bench.cc)

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "continuum/fracture.h"
+#include "continuum/frames.h"
 #include "core/errors.h"
 
 namespace granlab::continuum {
@@ -122,7 +124,7 @@ void read_crack_tip(StaticRun& r, const Mesh& mesh, const ElasticOperator& elast
 
 }  // namespace
 
-WaveRun run_wave(const Law& law, const Scene& s) {
+WaveRun run_wave(const Law& law, const Scene& s, const std::string& frames_out) {
   // 1. Mesh and material.
   const Mesh mesh = block_under_outline(s.width_m, s.top_outline_m, s.nx, s.ny, s.pattern);
   const PlaneElasticity mat = material(law, s.plane);
@@ -166,7 +168,14 @@ WaveRun run_wave(const Law& law, const Scene& s) {
   opt.sample_every = s.sample_every;
   Vec u = Vec::Zero(mesh.num_dofs()), v = Vec::Zero(mesh.num_dofs());
   CentralDifference cd;
+  std::unique_ptr<FrameWriter> frames;
+  if (!frames_out.empty()) {
+    frames = std::make_unique<FrameWriter>(frames_out, mesh);
+    opt.frame_every = s.frame_every;
+    opt.frame = [&](long step, double t, const Vec& uu, const Vec& vv) { frames->write(step, t, uu, vv, elastic); };
+  }
   const History h = simulate(op, cd, u, v, opt, bands);
+  if (frames) frames->commit();
   w.steps = h.steps;
   w.final_energy = h.energy.back();
   w.max_ledger_error = h.max_ledger_error;

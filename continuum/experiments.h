@@ -31,7 +31,8 @@ struct WaveRun {
   EnergySample final_energy;
   double max_ledger_error = 0.0;
 };
-WaveRun run_wave(const Law& law, const Scene& scene);
+// With `frames` (an F.xmf path), ParaView frames of the run are written there (continuum/frames.h).
+WaveRun run_wave(const Law& law, const Scene& scene, const std::string& frames = "");
 
 struct StaticRun {
   RunInfo info;

@@ -129,6 +129,7 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
     h.energy.push_back(e);
   };
   sample();
+  if (opt.frame) opt.frame(0, t, u, v);
 
   for (long n = 1; n <= opt.steps; ++n) {
     f_int = op.internal_force();
@@ -163,6 +164,7 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
     if (scale > 0)
       h.max_ledger_error = std::max(h.max_ledger_error, std::abs(e.shadow_J - E_ref - e.boundary_work_J + e.damping_J) / scale);
     if (n % opt.sample_every == 0) sample();
+    if (opt.frame && ((opt.frame_every && n % opt.frame_every == 0) || n == opt.steps)) opt.frame(n, t, u, v);
     if (interrupt::pending())  // SIGINT or SIGTERM: stop between steps (core/interrupt.h)
       interrupt::raise_pending(("continuum step " + std::to_string(n) + " of " + std::to_string(opt.steps)).c_str());
   }

@@ -2,6 +2,7 @@
 // written as a time-dependent operator (a = M^-1 f on free dofs; essential velocities imposed
 // on constrained ones) driven by an interchangeable time stepper, MFEM style.
 #pragma once
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -138,6 +139,10 @@ struct RunOptions {
   int sample_every = 1;
   // Unstable when the mechanical energy exceeds this factor times everything put in.
   double blowup_factor = 100.0;
+  // Frames for ParaView (continuum/frames.h): at step 0, every frame_every steps and at the
+  // last step; empty: none.
+  long frame_every = 0;
+  std::function<void(long step, double t_s, const Vec& u, const Vec& v)> frame;
 };
 
 // Runs the stepper, sampling probes and the ledger every sample_every steps (and at step 0).

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/errors.h"
+
 namespace granlab::continuum {
 
 namespace {
@@ -89,14 +91,14 @@ nlohmann::json estimators_json(const analysis::WaveRecord& record) {
 }
 
 nlohmann::json run_files(const std::string& law_path, const std::string& scene_path,
-                         const std::vector<std::string>& overrides) {
+                         const std::vector<std::string>& overrides, const std::string& frames) {
   const Law law = read_law(law_path);
   check_material(law, law_path);
   const Scene scene = read_scene(scene_path, overrides);
   std::cerr << "continuum: " << to_string(scene.experiment) << " on " << scene.nx << " x " << scene.ny << " cells\n";
   nlohmann::json out;
   if (scene.experiment == Experiment::kWaveP || scene.experiment == Experiment::kWaveS) {
-    const WaveRun w = run_wave(law, scene);
+    const WaveRun w = run_wave(law, scene, frames);
     out = to_json(scene, w);
     out["estimators"] = estimators_json(w.record);
     // The speed along the drive: the estimators' arrival, or the solver's own front arrival
@@ -105,6 +107,9 @@ nlohmann::json run_files(const std::string& law_path, const std::string& scene_p
     const double front = out["front_arrival_m_s"].is_number() ? out["front_arrival_m_s"].get<double>() : 0.0;
     out[p ? "c_l_m_s" : "c_s_m_s"] = out["estimators"].value("arrival_m_s", front);
   } else {
+    if (!frames.empty())
+      throw InputError("--frames: " + std::string(to_string(scene.experiment)) + " is a static experiment; frames are written by the "
+                       "wave experiments (wave_p, wave_s)");
     out = to_json(scene, run_static(law, scene));
   }
   out["law"] = to_json(law, law_path);

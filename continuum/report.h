@@ -23,7 +23,8 @@ nlohmann::json estimators_json(const analysis::WaveRecord& record);
 // continuum can run, runs the scene's experiment and returns its JSON: the run, the law under
 // "law" and, for wave tests, the shared estimators under "estimators" and the speed along the
 // drive under "c_l_m_s" (P) or "c_s_m_s" (S). Progress on stderr.
+// `frames`: an F.xmf path for ParaView frames of a wave run ("" for none).
 nlohmann::json run_files(const std::string& law_path, const std::string& scene_path,
-                         const std::vector<std::string>& overrides);
+                         const std::vector<std::string>& overrides, const std::string& frames = "");
 
 }  // namespace granlab::continuum

@@ -128,6 +128,9 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   s.grip = l.choice("kind", "grip", {"grip", "traction"}) == "grip";
   s.stress_Pa = l.real_described("stress_Pa", 1e6, 1e-12, inf, "> 0 Pa");
   l.finish();
+  TableReader o(path, top.table("output"), "output");
+  s.frame_every = o.integer("frame_every", 0, 0, 1000000000);
+  o.finish();
   s.limits = read_limits(top);
   top.finish();
   check_memory(mesh_bytes(s), "a mesh of " + count_text(double(s.nx) * s.ny) + " cells, about " +

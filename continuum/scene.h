@@ -45,6 +45,8 @@ struct Scene {
   // "traction" (uniform stress on top and base, rigid motion held minimally).
   bool grip = true;
   double stress_Pa = 1e6;
+  // [output]: a ParaView frame every N steps (0: the first and last only)
+  long frame_every = 0;
   // [limits]: memory and steps (core/size_limits.h)
   SizeLimits limits;
 };

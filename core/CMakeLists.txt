@@ -6,6 +6,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(granlab_core
   command_line.cc
   data_dir.cc
+  h5_util.cc
   input_file.cc
   interrupt.cc
   law.cc
@@ -18,6 +19,8 @@ set_source_files_properties(data_dir.cc PROPERTIES COMPILE_DEFINITIONS GRANLAB_S
 target_include_directories(granlab_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_core PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
   PRIVATE OpenSSL::Crypto)
+# HDF5: the outputs' shared calls (h5_util), public because its header names hid_t.
+target_link_libraries(granlab_core PUBLIC hdf5::hdf5)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_core PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -27,7 +27,6 @@ add_library(granlab_dem
   hdf5_io.cc
   checkpoint.cc
   frames.cc
-  h5_util.cc
   # the laboratories
   wave_lab.cc
   griffith.cc

@@ -6,7 +6,7 @@
 #include "core/command_line.h"
 #include "core/errors.h"
 #include "core/sha256.h"
-#include "dem/h5_util.h"
+#include "core/h5_util.h"
 
 namespace granlab::dem {
 

@@ -5,8 +5,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/xdmf.h"
 #include "dem/bond_kernel.h"
-#include "dem/h5_util.h"
+#include "core/h5_util.h"
 
 namespace granlab::dem {
 
@@ -14,36 +15,19 @@ static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is held as int64_t i
 
 namespace {
 
-std::string stem(const std::string& out) {
-  const std::string ext = ".h5";
-  return out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0
-             ? out.substr(0, out.size() - ext.size())
-             : out;
-}
-
 std::string frame_name(std::size_t k) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "frames/%06zu", k);
   return buf;
 }
 
-// An XDMF data item in the frames file: `dims` like "N 3", `path` inside the file.
-std::string item(const std::string& file, const std::string& path, const std::string& dims, bool integer = false) {
-  std::ostringstream s;
-  s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\""
-    << (integer ? 4 : 8) << "\" Format=\"HDF\">" << file << ":/" << path << "</DataItem>";
-  return s.str();
-}
-
-std::string attribute(const std::string& name, const char* type, const char* centre, const std::string& data) {
-  return std::string("<Attribute Name=\"") + name + "\" AttributeType=\"" + type + "\" Center=\"" + centre + "\">" +
-         data + "</Attribute>\n";
-}
+using xdmf::attribute;
+using xdmf::item;
 
 }  // namespace
 
-std::string frames_path(const std::string& out) { return stem(out) + ".frames.h5"; }
-std::string xdmf_path(const std::string& out) { return stem(out) + ".xmf"; }
+std::string frames_path(const std::string& out) { return xdmf::frames_path(out); }
+std::string xdmf_path(const std::string& out) { return xdmf::index_path(out); }
 
 FrameWriter::FrameWriter(const std::string& out, const World& w)
     : out_(out), tmp_(std::make_unique<output::TempFile>(frames_path(out))) {

@@ -1,6 +1,7 @@
 # ParaView itself opens granlab's frames (run by pvbatch, headless): a run of the paper's
-# sample and a run whose bonds break, each checked for its point, cell and frame counts and
-# for values that must hold (radii, broken flags against the breaks, finite strains).
+# sample, a run whose bonds break and the continuum's P-wave twin, each checked for its
+# point, cell and frame counts and for values that must hold (radii, broken flags against the
+# breaks, finite strains and stresses), through both of ParaView's XDMF readers.
 #   pvbatch --force-offscreen-rendering open_run.py GRANLAB DATA_DIR WORK_DIR
 import json
 import math
@@ -8,7 +9,7 @@ import os
 import subprocess
 import sys
 
-from paraview.simple import OpenDataFile, servermanager
+from paraview.simple import OpenDataFile, XDMFReader, servermanager
 
 granlab, data, work = sys.argv[1:4]
 os.makedirs(work, exist_ok=True)
@@ -21,8 +22,8 @@ def expect(ok, what):
         failures.append(what)
 
 
-def run(scene, out, sets):
-    args = [granlab, "run", os.path.join(data, "scenes", scene), "--out", out, "--json"]
+def run(scene, out, sets, command=None):
+    args = command or [granlab, "run", os.path.join(data, "scenes", scene), "--out", out, "--json"]
     for s in sets:
         args += ["--set", s]
     p = subprocess.run(args, capture_output=True, text=True)
@@ -45,9 +46,9 @@ def values(grid, name, cells):
     return [a.GetValue(k) for k in range(a.GetNumberOfTuples())] if a else []
 
 
-def open_frames(out):
-    xmf = out[:-3] + ".xmf"
-    r = OpenDataFile(xmf)
+def open_frames(out, legacy=False):
+    xmf = out[:-3] + ".xmf" if out.endswith(".h5") else out
+    r = XDMFReader(FileNames=[xmf]) if legacy else OpenDataFile(xmf)
     r.UpdatePipelineInformation()
     times = list(r.TimestepValues)
     r.UpdatePipeline(times[-1])
@@ -86,5 +87,25 @@ expect(grids[2].GetNumberOfPoints() == broken, "breaks: one point per broken bon
 expect(sum(values(grids[1], "broken", True)) == broken, "broken flags sum to the breaks")
 modes = values(grids[2], "mode", False)
 expect(all(v in (0, 1) for v in modes), "break modes are 0 or 1")
+
+# The same run through the XDMF 2 reader: named blocks, the same counts.
+times, grids = open_frames(out, legacy=True)
+expect(len(times) == 5 and len(grids) == 3, "tension, XDMF 2 reader: 5 frames of 3 blocks")
+expect(grids[1].GetNumberOfCells() == summary["n_bonds"] + broken, "XDMF 2 reader: every bond a line cell")
+
+# The continuum's P-wave test on the DEM sample's block: its mesh and fields.
+out = os.path.join(work, "wave_p.xmf")
+law = os.path.join(data, "continuum", "example_law.json")
+summary = run(None, out, ["output.frame_every=400"],
+              [granlab, "continuum", law, os.path.join(data, "continuum", "wave_p.toml"), "--frames", out, "--json"])
+times, grids = open_frames(out)
+expect(len(times) == summary["steps"] // 400 + 1 + (summary["steps"] % 400 != 0),
+       "continuum: a frame at step 0, every 400 steps and at the last (%d of %d steps)" % (len(times), summary["steps"]))
+mesh = grids[0]
+expect(mesh.GetNumberOfPoints() == summary["nodes"], "continuum: %d nodes" % summary["nodes"])
+expect(mesh.GetNumberOfCells() == summary["elements"], "continuum: %d triangles" % summary["elements"])
+syy = values(mesh, "stress_yy", True)
+expect(len(syy) == summary["elements"] and all(math.isfinite(s) for s in syy), "continuum: stresses finite")
+expect(any(s != 0 for s in syy), "continuum: the wave stresses the block")
 
 sys.exit(1 if failures else 0)

@@ -1,11 +1,11 @@
-#include "dem/h5_util.h"
+#include "core/h5_util.h"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "core/output.h"
 
-namespace granlab::dem::h5 {
+namespace granlab::h5 {
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
@@ -128,4 +128,4 @@ hid_t open_read(const std::string& path) {
   return f;
 }
 
-}  // namespace granlab::dem::h5
+}  // namespace granlab::h5

@@ -1,4 +1,4 @@
-// The HDF5 calls granlab's outputs share (dem/hdf5_io.cc, dem/checkpoint.cc): RAII handles,
+// The HDF5 calls granlab's outputs share (dem/hdf5_io.cc, dem/checkpoint.cc, dem/frames.cc, continuum/frames.cc): RAII handles,
 // typed 1D and 2D datasets with their units and description, string and number attributes,
 // and the write-to-a-temporary-then-rename of every output file (core/output.h).
 #pragma once
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace granlab::dem::h5 {
+namespace granlab::h5 {
 
 struct File {
   hid_t id;
@@ -60,4 +60,4 @@ void write_atomically(const std::string& path, const std::function<void(hid_t)>&
 // Opens an existing file for reading; throws std::runtime_error naming it.
 hid_t open_read(const std::string& path);
 
-}  // namespace granlab::dem::h5
+}  // namespace granlab::h5
