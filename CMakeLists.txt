@@ -14,6 +14,42 @@ option(GRANLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GRANLAB_FUZZ "Build the libFuzzer harnesses (clang; sanitizers on everything)" OFF)
 
+# The Python module (python/) is built when pybind11 and Python's headers are there. The
+# interpreter is Debian's /usr/bin/python3 when it exists: the module is built for one
+# interpreter's ABI, and the one a fresh Debian 12 machine has is that one, whatever other
+# python3 comes first on PATH. Pass -DPython3_EXECUTABLE=... to build for another.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for and tested with")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG QUIET)
+# Off by default under the sanitizers: an instrumented module only loads into a Python that
+# preloads their runtime.
+if(Python3_Development.Module_FOUND AND pybind11_FOUND AND NOT GRANLAB_SANITIZE AND NOT GRANLAB_FUZZ)
+  set(granlab_python_default ON)
+else()
+  set(granlab_python_default OFF)
+endif()
+option(GRANLAB_PYTHON "Build the Python module granlab (python/; needs pybind11-dev and python3-dev)" ${granlab_python_default})
+if(GRANLAB_PYTHON AND NOT (Python3_Development.Module_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "GRANLAB_PYTHON=ON needs pybind11 (pybind11-dev) and Python's headers (python3-dev) "
+                      "for ${Python3_EXECUTABLE}")
+elseif(NOT GRANLAB_PYTHON)
+  message(STATUS "granlab: the Python module is skipped (GRANLAB_PYTHON=OFF: a sanitizer build, or pybind11-dev "
+                 "or python3-dev missing)")
+endif()
+if(GRANLAB_PYTHON)
+  message(STATUS "granlab: the Python module for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION}) goes to "
+                 "${CMAKE_BINARY_DIR}/python")
+  # The module is a shared object that links the static libraries, so their code must be
+  # position independent. No semantic interposition keeps the kernels' calls inlined as in a
+  # plain executable build.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
+endif()
+
 if(GRANLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -59,6 +95,9 @@ add_subdirectory(continuum)
 add_subdirectory(bench)
 add_subdirectory(compare)
 add_subdirectory(apps)
+if(GRANLAB_PYTHON)
+  add_subdirectory(python)  # lands in build/python/: PYTHONPATH=build/python /usr/bin/python3
+endif()
 
 if(GRANLAB_FUZZ)
   add_subdirectory(fuzz)

@@ -13,7 +13,8 @@ import pathlib
 import re
 import sys
 
-LIBRARIES = ["core", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "apps"]
+LIBRARIES = ["core", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "apps",
+             "python"]
 TARGET_OF = {lib: "granlab_" + lib for lib in LIBRARIES}
 TARGET_OF["apps"] = "granlab"
 MAX_FILE_LINES = 500
@@ -29,7 +30,7 @@ def sources(folder):
 def cmake_links(folder):
     """granlab libraries that the folder's own targets link, from its CMakeLists.txt."""
     text = (folder / "CMakeLists.txt").read_text()
-    own = set(re.findall(r"add_(?:library|executable)\(\s*([A-Za-z0-9_]+)", text))
+    own = set(re.findall(r"(?:add_library|add_executable|pybind11_add_module)\(\s*([A-Za-z0-9_]+)", text))
     links = set()
     for target, body in re.findall(r"target_link_libraries\(\s*([A-Za-z0-9_]+)([^)]*)\)", text):
         if target in own:

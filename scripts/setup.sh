@@ -9,7 +9,8 @@ build=${BUILD_DIR:-$here/build}
 
 packages=(build-essential cmake pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev
   libnlopt-dev libgsl-dev libhdf5-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev libssl-dev fonts-dejavu-core python3 hdf5-tools)
+  libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev libssl-dev fonts-dejavu-core python3 hdf5-tools
+  pybind11-dev python3-dev python3-numpy python3-scipy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,219 @@
+#include "python/labs.h"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "calibrate/law.h"
+#include "continuum/report.h"
+#include "core/errors.h"
+#include "core/format.h"
+#include "core/law.h"
+#include "core/output.h"
+#include "core/result_check.h"
+#include "dem/crack_growth.h"
+#include "dem/run_options.h"
+#include "dem/scene_file.h"
+#include "dem/simulation.h"
+#include "dem/wave_lab.h"
+#include "inverse/run.h"
+#include "lab/wave_report.h"
+#include "python/convert.h"
+
+namespace granlab::python {
+
+namespace {
+
+// The C++ work runs without the GIL so that other Python threads go on meanwhile; it touches
+// no Python object, and the GIL is back (also when it throws) before the result is built.
+template <typename F>
+auto without_gil(F&& work) {
+  py::gil_scoped_release release;
+  return work();
+}
+
+dem::Scene resolve_scene(const py::object& scene_or_path, const Sets& overrides) {
+  if (py::isinstance<dem::Scene>(scene_or_path)) {
+    const auto& sc = scene_or_path.cast<const dem::Scene&>();
+    if (overrides.empty()) return sc;
+    Sets sets = sc.overrides;  // the scene's own first, then these: a later one wins
+    sets.insert(sets.end(), overrides.begin(), overrides.end());
+    return dem::load_scene(sc.path, sets);
+  }
+  if (!py::isinstance<py::str>(scene_or_path) && !py::hasattr(scene_or_path, "__fspath__"))
+    throw py::type_error("expected a granlab.Scene or a path to a scene file, got " +
+                         py::repr(scene_or_path).cast<std::string>());
+  const auto path = py::module_::import("os").attr("fspath")(scene_or_path).cast<std::string>();
+  return dem::load_scene(path, overrides);
+}
+
+// What `granlab run --json` prints (apps/cmd_run.cc), the scalars.
+nlohmann::json run_summary(const dem::Scene& sc, const dem::PreparedRun& pr, const dem::RunResult& r) {
+  const dem::World& w = pr.world;
+  const dem::StableStep& st = pr.stable;
+  nlohmann::json j;
+  j["scene"] = sc.path;
+  j["n_particles"] = w.p.size();
+  j["n_bonds"] = w.bonds.count_intact();
+  j["porosity"] = w.porosity;
+  j["height_m"] = w.height_m;
+  j["dt_s"] = pr.options.dt_s;
+  j["dt_fraction"] = sc.dt_fraction;
+  j["stable_step"] = {{"dt_s", st.dt_stable_s}, {"omega_max_rad_s", st.omega_max},
+                      {"omega_gershgorin_rad_s", st.omega_gershgorin}, {"method", st.method}};
+  j["steps"] = r.steps_done;
+  j["wall_s"] = r.wall_s;
+  j["bonds_broken"] = r.bonds_broken;
+  j["contact_builds"] = r.contact_builds;
+  j["stopped_on_break"] = r.stopped_on_break;
+  j["plan"] = r.plan.describe();
+  return j;
+}
+
+py::dict ledger_arrays(const dem::Ledger& l) {
+  std::vector<double> balance(l.kinetic.size());
+  for (std::size_t k = 0; k < balance.size(); ++k) balance[k] = l.balance_error(k);
+  py::dict e;
+  e["kinetic"] = array(l.kinetic);
+  e["bond"] = array(l.bond);
+  e["contact"] = array(l.contact);
+  e["gravity"] = array(l.gravity);
+  e["drive_work"] = array(l.drive_work);
+  e["damping"] = array(l.damping);
+  e["contact_loss"] = array(l.contact_loss);
+  e["released"] = array(l.released);
+  e["shadow"] = array(l.shadow);
+  e["balance_error"] = array(balance);
+  return e;
+}
+
+py::dict history(const dem::WaveTest& t) {
+  py::dict h;
+  h["time_s"] = array(t.run.time_s);
+  h["region_velocity"] = matrix(t.run.region_velocity);
+  h["region_height_m"] = array(t.record.region_height_m);
+  h["drive_end_s"] = t.record.drive_end_s;
+  return h;
+}
+
+py::object law_dict(const Law& law) {
+  const nlohmann::json j = law_to_json(law);
+  result::check_finite(j, "calibrate");
+  return to_python(j);
+}
+
+}  // namespace
+
+py::dict run(const py::object& scene_or_path, const Sets& overrides, bool progress) {
+  const dem::Scene sc = resolve_scene(scene_or_path, overrides);
+  struct Done {
+    dem::PreparedRun prepared;
+    dem::RunResult result;
+  };
+  const Done d = without_gil([&] {
+    dem::PreparedRun pr = dem::prepare_run(sc);
+    dem::CrackLog breaks;  // the run's break log; only an HDF5 output would keep it
+    if (sc.crack_growth) pr.options.evolution = dem::make_crack_growth(dem::CrackLaw{}, &breaks, false);
+    pr.options.progress = progress;
+    dem::RunResult r = dem::run(pr.world, pr.options, pr.stable);
+    pr.options.evolution = {};  // it points at `breaks`, which ends here
+    return Done{std::move(pr), std::move(r)};
+  });
+  const nlohmann::json summary = run_summary(sc, d.prepared, d.result);
+  result::check_finite(summary, "run");
+  py::dict out = to_python(summary);
+  const dem::World& w = d.prepared.world;
+  out["time_s"] = array(d.result.time_s);
+  out["region_velocity"] = matrix(d.result.region_velocity);
+  out["reaction_x_N_m"] = array(d.result.reaction_x_N_m);
+  out["reaction_y_N_m"] = array(d.result.reaction_y_N_m);
+  out["energy_J_m"] = ledger_arrays(d.result.ledger);
+  py::dict particles;
+  particles["x"] = array(w.p.x);
+  particles["y"] = array(w.p.y);
+  particles["vx"] = array(w.p.vx);
+  particles["vy"] = array(w.p.vy);
+  particles["phi"] = array(w.p.phi);
+  particles["w"] = array(w.p.w);
+  particles["r"] = array(w.p.r);
+  out["particles"] = particles;
+  py::dict bonds;
+  bonds["i"] = array(w.bonds.i);
+  bonds["j"] = array(w.bonds.j);
+  bonds["broken"] = bool_array(w.bonds.broken);
+  bonds["crack_half_width_m"] = array(w.bonds.c);
+  out["bonds"] = bonds;
+  return out;
+}
+
+py::dict wave(const py::object& scene_or_path, const Sets& overrides, bool progress) {
+  const dem::Scene sc = resolve_scene(scene_or_path, overrides);
+  const dem::WaveLabResult r = without_gil([&] { return dem::run_wave_lab(sc, progress); });
+  const nlohmann::json j = lab::wave_json(r);
+  result::check_finite(j, "wave");
+  py::dict out = to_python(j);
+  py::dict histories;
+  histories["p"] = history(r.p);
+  histories["s"] = history(r.s);
+  out["histories"] = histories;
+  return out;
+}
+
+py::object griffith(const lab::GriffithSweepOptions& o) {
+  // The command line's option parser holds --large-scale to 1-8; here the library call must.
+  if (o.large_scale < 1 || o.large_scale > 8)
+    throw InputError("--large-scale: value " + std::to_string(o.large_scale) + " is out of range; allowed: 1 to 8");
+  if (!o.out.empty()) output::check_dir("--out", o.out);
+  if (!o.plot.empty()) output::check_file("--plot", o.plot);
+  return to_python(without_gil([&] { return lab::run_griffith_sweep(o); }));
+}
+
+py::object calibrate_elastic(const std::filesystem::path& csv) {
+  return law_dict(without_gil([&] { return calibrate::calibrate_elastic(csv.string()); }).law);
+}
+
+py::object calibrate_lattice(const std::filesystem::path& csv) {
+  return law_dict(without_gil([&] { return calibrate::calibrate_lattice(csv.string()); }).law);
+}
+
+py::object calibrate_griffith(const std::filesystem::path& csv, std::optional<double> width_m,
+                              const std::string& loss, double loss_scale, double regime_tolerance) {
+  // What the command line's option checks refuse (apps/cmd_calibrate.cc), worded for the call.
+  if (width_m && !(*width_m > 0))
+    throw InputError("width_m: value " + short_number(*width_m) + " is out of range; allowed: a number > 0");
+  if (loss != "none" && loss != "huber" && loss != "cauchy")
+    throw InputError("loss '" + loss + "': allowed are none, huber, cauchy");
+  if (!(loss_scale > 0))
+    throw InputError("loss_scale: value " + short_number(loss_scale) + " is out of range; allowed: a number > 0");
+  if (!(regime_tolerance >= 1e-6 && regime_tolerance <= 1.0))
+    throw InputError("regime_tolerance: value " + short_number(regime_tolerance) +
+                     " is out of range; allowed: 1e-06 to 1");
+  calibrate::GriffithOptions options;
+  options.loss = loss == "huber" ? calibrate::RobustLoss::kHuber
+               : loss == "cauchy" ? calibrate::RobustLoss::kCauchy
+                                  : calibrate::RobustLoss::kNone;
+  options.loss_scale = loss_scale;
+  options.regime_tolerance = regime_tolerance;
+  return law_dict(without_gil([&] { return calibrate::calibrate_griffith(csv.string(), width_m, options); }).law);
+}
+
+py::object continuum(const std::filesystem::path& law, const std::filesystem::path& scene, const Sets& overrides) {
+  const nlohmann::json j = without_gil([&] { return continuum::run_files(law.string(), scene.string(), overrides); });
+  result::check_finite(j, "continuum");
+  return to_python(j);
+}
+
+py::object inverse(const std::filesystem::path& study, const std::optional<std::filesystem::path>& log, bool fresh,
+                   bool verify, bool predict_table1) {
+  inverse::RunOptions o;
+  o.study = study.string();
+  o.log = log ? log->string() : "";
+  o.fresh = fresh;
+  o.verify = verify;
+  o.predict_table1 = predict_table1;
+  output::check_file("--log", o.log.empty() ? inverse::default_log_path(o.study) : o.log, {o.study});
+  const nlohmann::json j = without_gil([&] { return inverse::run_inverse(o); });
+  result::check_finite(j, "inverse");
+  return to_python(j);
+}
+
+}  // namespace granlab::python
