@@ -43,6 +43,10 @@ add_subdirectory(compare)
 # The command line's contract (docs/cli.md) and the stored reference outputs.
 add_subdirectory(apps)
 add_subdirectory(regression)
+# The Python module, when it is built (python/).
+if(GRANLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The shape of the tree (scripts/check_layout.py): the link graph equals the include graph and
 # has no cycle, sizes, nothing pointing outside the repository.

@@ -1,0 +1,37 @@
+"""What the Python tests share: the built command line, and running it the way a user would."""
+import json
+import os
+import pathlib
+import subprocess
+
+GRANLAB = os.environ.get("GRANLAB_BIN", "")
+SOURCE = pathlib.Path(os.environ.get("GRANLAB_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+SCENES = SOURCE / "data" / "scenes"
+
+
+def cli(*args):
+    """(exit code, stdout, stderr) of `granlab ARGS`."""
+    if not GRANLAB:
+        raise RuntimeError("GRANLAB_BIN is not set: run these tests through ctest")
+    p = subprocess.run([GRANLAB, *map(str, args)], capture_output=True, text=True)
+    return p.returncode, p.stdout, p.stderr
+
+
+def cli_json(*args):
+    code, out, err = cli(*args, "--json")
+    if code != 0:
+        raise AssertionError(f"granlab {' '.join(map(str, args))} exited {code}:\n{err}")
+    return json.loads(out)
+
+
+def cli_error(*args):
+    """The message the command prints after 'granlab: error: ' (exit code 2)."""
+    code, _, err = cli(*args)
+    prefix = "granlab: error: "
+    if code != 2 or prefix not in err:
+        raise AssertionError(f"expected exit 2 and an error, got {code}:\n{err}")
+    return err[err.index(prefix) + len(prefix):].rstrip("\n")
+
+
+def sets_args(sets):
+    return [a for s in sets for a in ("--set", s)]
