@@ -45,6 +45,10 @@ add_subdirectory(apps)
 add_subdirectory(regression)
 # A real reader of the ParaView output: ParaView.
 add_subdirectory(paraview)
+# The Python module, when it is built (python/).
+if(GRANLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The shape of the tree (scripts/check_layout.py): the link graph equals the include graph and
 # has no cycle, sizes, nothing pointing outside the repository.
