@@ -24,6 +24,7 @@ void register_griffith(CLI::App& app) {
   cmd->add_option("--out", a->out, "directory for fig6.png, crack_sets.png, failure.png");
   cmd->add_option("--plot", a->plot, "write only the log-log strength plot (Fig. 6) to this PNG file");
   cmd->add_flag("--json", *json, "print one JSON object on stdout");
+  cmd->add_flag("--frames", a->frames, "dynamic path: ParaView frames of each run in --out (griffith_SET_N.xmf)");
   cmd->add_flag("--peak", a->peak, "static path: load each sample past its first break to failure and report the peak stress");
   cmd->add_option("--method", a->method, "static (event-driven, default) or dynamic (explicit run)")->capture_default_str();
   cmd->add_option("--law", a->law, "stress_intensity or energy_release")->capture_default_str();

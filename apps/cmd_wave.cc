@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "core/errors.h"
 #include "core/output.h"
 #include "core/result_check.h"
 #include "lab/wave_report.h"
@@ -17,6 +18,7 @@ struct WaveArgs {
   std::string scene, out;
   std::vector<std::string> sets;
   bool json = false;
+  bool frames = false;  // ParaView frames of both tests in --out
 };
 
 void print_summary(const dem::WaveLabResult& r) {
@@ -38,9 +40,11 @@ void register_wave(CLI::App& app) {
   cmd->add_option("--set", a->sets, "override a scene key: dotted.key=value");
   cmd->add_option("--out", a->out, "directory for the figures (PNG)");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
+  cmd->add_flag("--frames", a->frames, "ParaView frames of both tests in --out (wave_p.xmf, wave_s.xmf; [output] frame_every)");
   cmd->callback([a] {
     if (!a->out.empty()) output::check_dir("--out", a->out, {a->scene});
-    const lab::WaveReport w = lab::run_wave_report(a->scene, a->sets, a->out);
+    if (a->frames && a->out.empty()) throw InputError("--frames: needs --out DIR, the folder the frames go to");
+    const lab::WaveReport w = lab::run_wave_report(a->scene, a->sets, a->out, a->frames);
     result::check_finite(w.json, "wave");
     if (a->json) std::cout << w.json.dump(2) << "\n";
     else print_summary(w.result);

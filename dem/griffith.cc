@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "dem/frames.h"
 #include "dem/run_options.h"
 #include "dem/sample.h"
 
@@ -126,7 +128,19 @@ DynamicResult dynamic_strength(const GriffithSpec& s, CrackSet set, int n, const
   o.sample_every = std::max<std::size_t>(1, o.steps / 2000);
   o.reaction_group = 1;
   o.evolution = make_crack_growth(law, &res.log, opt.stop_on_break);
+  std::unique_ptr<FrameWriter> writer;
+  if (!opt.frames.empty()) {
+    writer = std::make_unique<FrameWriter>(opt.frames, pr.world);
+    writer->write(pr.world, 0, 0.0, &res.log);
+    o.frame_every = std::max<std::size_t>(1, o.steps / std::max<std::size_t>(1, opt.frames_count));
+    o.frame = [&](const World& world, std::size_t step) { writer->write(world, step, double(step) * o.dt_s, &res.log); };
+  }
   res.run = run(pr.world, o, pr.stable);
+  if (writer) {
+    if (writer->last_step() != res.run.steps_done)
+      writer->write(pr.world, res.run.steps_done, double(res.run.steps_done) * o.dt_s, &res.log);
+    writer->commit();
+  }
   if (!res.log.breaks.empty() && !res.run.reaction_y_N_m.empty()) {
     if (opt.stop_on_break) {
       res.strength_Pa = res.run.reaction_y_N_m.back() / width_m(s);

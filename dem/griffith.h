@@ -82,6 +82,8 @@ struct DynamicOptions {
   double dt_fraction = kDefaultDtFraction;  // of the stable step
   double duration_s = 0;      // run length
   bool stop_on_break = true;
+  std::string frames;         // ParaView frames of the run (dem/frames.h) to this .xmf; "": none
+  std::size_t frames_count = 100;  // frames over the run, evenly spaced in steps
 };
 struct DynamicResult {
   double strength_Pa = 0;     // reaction at the first new break over the width (0: none)

@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "core/elastic.h"
 #include "core/errors.h"
 #include "core/format.h"
 #include "dem/build_world.h"
+#include "dem/frames.h"
 #include "dem/probes.h"
 #include "dem/run_options.h"
 #include "dem/porosity.h"
@@ -30,7 +32,8 @@ namespace {
 
 // One test on a copy of the prepared sample: its drives turned to `component` (0: S,
 // sideways; 1: P, down), six regions probing that component.
-WaveTest run_one(const PreparedRun& prepared, int component, double base_y, double length, bool progress) {
+WaveTest run_one(const PreparedRun& prepared, int component, double base_y, double length, bool progress,
+                 const std::string& frames, std::size_t frame_every) {
   World w = prepared.world;
   const StableStep& st = prepared.stable;
   const Drive& d0 = w.drives.front();
@@ -43,7 +46,19 @@ WaveTest run_one(const PreparedRun& prepared, int component, double base_y, doub
   o.region_probe = horizontal_regions(w, 6, component);
   o.progress = progress;
   WaveTest t;
+  std::unique_ptr<FrameWriter> writer;
+  if (!frames.empty()) {
+    writer = std::make_unique<FrameWriter>(frames + (component == 1 ? "_p.h5" : "_s.h5"), w);
+    writer->write(w, 0, 0.0, nullptr);
+    o.frame_every = frame_every;
+    o.frame = [&](const World& world, std::size_t step) { writer->write(world, step, double(step) * o.dt_s, nullptr); };
+  }
   t.run = run(w, o, st);
+  if (writer) {
+    if (writer->last_step() != t.run.steps_done)
+      writer->write(w, t.run.steps_done, double(t.run.steps_done) * o.dt_s, nullptr);
+    writer->commit();
+  }
   analysis::WaveRecord& rec = t.record;
   rec.dt_s = o.dt_s * double(o.sample_every);
   rec.length_m = length;
@@ -99,7 +114,7 @@ void require_enough_samples(const RunOptions& o, const Scene& sc) {
 
 }  // namespace
 
-WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
+WaveLabResult run_wave_lab(const Scene& scene_in, bool progress, const std::string& frames) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scene sc = wave_scene(scene_in);
   if (sc.drives.empty())
@@ -116,14 +131,14 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress) {
              " m leaves settled neighbours about that far apart); allowed: a gap above the inflation";
     throw InputError(why);
   }
-  WaveLabResult res = run_wave_tests(std::move(w), sc, progress);
+  WaveLabResult res = run_wave_tests(std::move(w), sc, progress, frames);
   res.porosity_bulk = sc.source == "deposit" ? bulk_porosity(res.world.p, res.world.box_width_m) : std::nan("");
   if (sc.source == "deposit") res.porosity_profile = porosity_profile(res.world.p, res.world.box_width_m, 4e-3);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }
 
-WaveLabResult run_wave_tests(World sample, const Scene& scene, bool progress) {
+WaveLabResult run_wave_tests(World sample, const Scene& scene, bool progress, const std::string& frames) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scene sc = wave_scene(scene);
   sample.contacts = sample.gravity = false;
@@ -157,9 +172,9 @@ WaveLabResult run_wave_tests(World sample, const Scene& scene, bool progress) {
   // horizontal_regions measures heights from the lowest particle centre; shift to base_y.
   const double shift = base_y - ground;
   if (progress) std::fprintf(stderr, "  P test\n");
-  res.p = run_one(prepared, 1, shift, res.length_m, false);
+  res.p = run_one(prepared, 1, shift, res.length_m, false, frames, sc.frame_every);
   if (progress) std::fprintf(stderr, "  S test\n");
-  res.s = run_one(prepared, 0, shift, res.length_m, false);
+  res.s = run_one(prepared, 0, shift, res.length_m, false, frames, sc.frame_every);
   res.dt_s = res.p.run.dt_s;
   res.steps = res.p.run.steps_done;
   res.physical = elastic_from_speeds(res.p.speeds.arrival_m_s, res.s.speeds.arrival_m_s);

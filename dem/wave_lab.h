@@ -52,11 +52,13 @@ struct WaveLabResult {
 // Builds the sample from the scene and runs both tests on it. The scene's drive gives the
 // speed and duration; its direction is set by the test. Contacts, damping, gravity and
 // crack growth are switched off whatever the scene says (a wave test needs none of them).
-WaveLabResult run_wave_lab(const Scene& scene, bool progress = false);
+// With `frames` (a path stem F), each test writes ParaView frames (dem/frames.h) to F_p.xmf
+// and F_s.xmf, a frame every scene.frame_every steps.
+WaveLabResult run_wave_lab(const Scene& scene, bool progress = false, const std::string& frames = "");
 
 // Both tests on a sample already built (its first drive's group is the driven base), with
 // the scene's drive, time and material settings: what run_wave_lab runs after build_world.
-WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress = false);
+WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress = false, const std::string& frames = "");
 
 // The sample turned by -90 degrees, (x, y) -> (y, -x), shifted onto x, y >= 0: the box's
 // right wall becomes the base and the deposition direction horizontal, so the same tests

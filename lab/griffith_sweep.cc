@@ -53,7 +53,8 @@ dem::StrengthResult strength(const GriffithSweepOptions& a, const dem::GriffithS
   dem::StrengthResult st = dem::static_strength(s, set, n, law, opt);
   if (a.method == "static") return st;
   dem::World w = dem::build_tensile_sample(s);
-  const dem::DynamicOptions o = pull_to_load(st.load_m, a.steps_to_break, dem::stable_step(w.p, w.bonds).dt_stable_s);
+  dem::DynamicOptions o = pull_to_load(st.load_m, a.steps_to_break, dem::stable_step(w.p, w.bonds).dt_stable_s);
+  if (a.frames) o.frames = a.out + "/griffith_" + dem::to_string(set) + "_" + std::to_string(n) + ".xmf";
   const dem::DynamicResult d = dem::dynamic_strength(s, set, n, law, o);
   dem::StrengthResult r;
   r.strength_Pa = d.strength_Pa;
@@ -161,7 +162,10 @@ nlohmann::json run_griffith_sweep(const GriffithSweepOptions& a) {
   if (!(a.steps_to_break >= 10 && a.steps_to_break <= 1e9))
     throw InputError("--steps-to-break: value " + short_number(a.steps_to_break) +
                      " is out of range; allowed: 10 to 1e9 (explicit steps to reach the static strength)");
+  if (a.frames && (a.method != "dynamic" || a.out.empty()))
+    throw InputError("--frames: needs --method dynamic and --out DIR (the static path has no time series)");
   const std::vector<int> lengths = parse_crack_list("--cracks", a.cracks, s.columns - 2);
+  if (a.frames) std::filesystem::create_directories(a.out);
   std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
                s.columns, s.gap_m, a.method.c_str());
   const dem::StrengthResult intact = strength(a, s, dem::CrackSet::Flat, 0, law);

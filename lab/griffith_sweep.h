@@ -25,6 +25,7 @@ struct GriffithSweepOptions {
   bool peak = false;               // static path: load past the first break to failure
   std::string out;                 // folder for fig6.png, crack_sets.png, failure.png (empty: none)
   std::string plot;                // the strength plot alone (empty: none)
+  bool frames = false;             // dynamic path: ParaView frames of each run in `out`
 };
 
 // One strength of a sweep.

@@ -111,10 +111,12 @@ void write_wave_figures(const dem::WaveLabResult& r, const std::string& dir, con
   histories(r.s, "fig4_s_histories.png", "horizontal");
 }
 
-WaveReport run_wave_report(const std::string& scene, const std::vector<std::string>& sets, const std::string& out_dir) {
+WaveReport run_wave_report(const std::string& scene, const std::vector<std::string>& sets, const std::string& out_dir,
+                           bool frames) {
   const dem::Scene sc = dem::load_scene(scene, sets);
   std::cerr << "wave test on " << scene << "\n";
-  WaveReport out{dem::run_wave_lab(sc, true), {}};
+  if (frames) std::filesystem::create_directories(out_dir);
+  WaveReport out{dem::run_wave_lab(sc, true, frames ? out_dir + "/wave" : ""), {}};
   std::cerr << out.result.p.run.plan.describe();
   out.json = wave_json(out.result);
   if (!out_dir.empty()) {

@@ -22,6 +22,8 @@ struct WaveReport {
   dem::WaveLabResult result;
   nlohmann::json json;
 };
-WaveReport run_wave_report(const std::string& scene, const std::vector<std::string>& sets, const std::string& out_dir);
+// With `frames`, ParaView frames of both tests go to OUT_DIR/wave_p.xmf and wave_s.xmf.
+WaveReport run_wave_report(const std::string& scene, const std::vector<std::string>& sets, const std::string& out_dir,
+                           bool frames = false);
 
 }  // namespace granlab::lab

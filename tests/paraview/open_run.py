@@ -26,7 +26,7 @@ def run(scene, out, sets, command=None):
     args = command or [granlab, "run", os.path.join(data, "scenes", scene), "--out", out, "--json"]
     for s in sets:
         args += ["--set", s]
-    p = subprocess.run(args, capture_output=True, text=True)
+    p = subprocess.run(args, capture_output=True, text=True, cwd=work)
     if p.returncode != 0:
         sys.exit("granlab failed: " + p.stderr)
     return json.loads(p.stdout)
@@ -77,7 +77,7 @@ expect(sum(values(bonds, "broken", True)) == 0, "no bond broken in a wave test")
 
 # A lattice pulled apart: breaks appear, and the broken flags agree with them.
 out = os.path.join(work, "tension.h5")
-summary = run("lattice_tension.toml", out, ["output.frame_every=1500"])
+tension = summary = run("lattice_tension.toml", out, ["output.frame_every=1500"])
 times, grids = open_frames(out)
 expect(len(times) == 5, "tension: 5 frames (%d)" % len(times))
 expect(len(grids) == 3, "tension: particles, bonds and breaks (%d grids)" % len(grids))
@@ -88,10 +88,26 @@ expect(sum(values(grids[1], "broken", True)) == broken, "broken flags sum to the
 modes = values(grids[2], "mode", False)
 expect(all(v in (0, 1) for v in modes), "break modes are 0 or 1")
 
+# The wave laboratory's two tests, and the Griffith laboratory's explicit pull, with --frames.
+out_dir = os.path.join(work, "wave")
+summary = run(None, None, [], [granlab, "wave", os.path.join(data, "scenes", "lattice_p_wave.toml"), "--out", out_dir,
+                               "--frames", "--json", "--set", "output.frame_every=200"])
+for test in ("p", "s"):
+    times, grids = open_frames(os.path.join(out_dir, "wave_%s.xmf" % test))
+    expect(len(times) >= 3, "wave %s: frames over the run (%d)" % (test, len(times)))
+    expect(grids[0].GetNumberOfPoints() == summary["n_particles"], "wave %s: every particle a point" % test)
+    expect(grids[1].GetNumberOfCells() == summary["n_bonds"], "wave %s: every bond a line cell" % test)
+out_dir = os.path.join(work, "griffith")
+summary = run(None, None, [], [granlab, "griffith", "--set", "flat", "--cracks", "3", "--method", "dynamic",
+                               "--steps-to-break", "2000", "--out", out_dir, "--frames", "--json"])
+times, grids = open_frames(os.path.join(out_dir, "griffith_flat_3.xmf"))
+expect(len(times) >= 50, "griffith: frames of the pull (%d)" % len(times))
+expect(len(grids) == 3 and grids[2].GetNumberOfPoints() >= 1, "griffith: the pull ends at a break, shown as a point")
+
 # The same run through the XDMF 2 reader: named blocks, the same counts.
-times, grids = open_frames(out, legacy=True)
+times, grids = open_frames(os.path.join(work, "tension.h5"), legacy=True)
 expect(len(times) == 5 and len(grids) == 3, "tension, XDMF 2 reader: 5 frames of 3 blocks")
-expect(grids[1].GetNumberOfCells() == summary["n_bonds"] + broken, "XDMF 2 reader: every bond a line cell")
+expect(grids[1].GetNumberOfCells() == tension["n_bonds"] + broken, "XDMF 2 reader: every bond a line cell")
 
 # The continuum's P-wave test on the DEM sample's block: its mesh and fields.
 out = os.path.join(work, "wave_p.xmf")
