@@ -18,6 +18,7 @@
 #include "dem/frames.h"
 #include "dem/hdf5_io.h"
 #include "dem/run_options.h"
+#include "dem/run_summary.h"
 #include "dem/scene_file.h"
 #include "dem/simulation.h"
 #include "dem/size_estimate.h"
@@ -39,33 +40,6 @@ struct RunArgs {
 
 std::string checkpoint_path(const RunArgs& a) {
   return a.checkpoint.empty() ? std::filesystem::path(a.scene).stem().string() + ".checkpoint.h5" : a.checkpoint;
-}
-
-nlohmann::json summary(const dem::Scene& sc, const dem::World& w, const dem::StableStep& st,
-                       const dem::RunOptions& o, const dem::RunResult& r) {
-  nlohmann::json j;
-  j["scene"] = sc.path;
-  j["n_particles"] = w.p.size();
-  j["n_bonds"] = w.bonds.count_intact();
-  j["porosity"] = w.porosity;
-  j["height_m"] = w.height_m;
-  j["dt_s"] = o.dt_s;
-  j["dt_fraction"] = sc.dt_fraction;
-  j["stable_step"] = {{"dt_s", st.dt_stable_s}, {"omega_max_rad_s", st.omega_max},
-                      {"omega_gershgorin_rad_s", st.omega_gershgorin}, {"method", st.method}};
-  j["steps"] = r.steps_done;
-  j["wall_s"] = r.wall_s;
-  j["bonds_broken"] = r.bonds_broken;
-  j["contact_builds"] = r.contact_builds;
-  const dem::Ledger& l = r.ledger;
-  if (!l.kinetic.empty()) {
-    const std::size_t k = l.kinetic.size() - 1;
-    j["energy_J_m"] = {{"kinetic", l.kinetic[k]}, {"bond", l.bond[k]}, {"contact", l.contact[k]},
-                       {"gravity", l.gravity[k]}, {"drive_work", l.drive_work[k]}, {"damping", l.damping[k]},
-                       {"contact_loss", l.contact_loss[k]}, {"released", l.released[k]},
-                       {"balance_error", l.balance_error(k)}};
-  }
-  return j;
 }
 
 void run_scene(const RunArgs& a) {
@@ -140,7 +114,7 @@ void run_scene(const RunArgs& a) {
     dem::write_run_h5(a.out, initial, w, r, dem::scene_provenance(sc), sc.crack_growth ? &breaks : nullptr);
     std::cerr << "wrote " << a.out << "\n";
   }
-  const nlohmann::json j = summary(sc, w, st, o, r);
+  const nlohmann::json j = dem::run_summary(sc, w, st, o, r);
   result::check_finite(j, "run");
   if (a.json) std::cout << j.dump(2) << "\n";
   else std::cerr << j.dump(2) << "\n";

@@ -22,6 +22,7 @@ add_library(granlab_dem
   build_world.cc
   probes.cc
   run_options.cc
+  run_summary.cc
   size_estimate.cc
   porosity.cc
   hdf5_io.cc

@@ -12,6 +12,7 @@
 #include "core/result_check.h"
 #include "dem/crack_growth.h"
 #include "dem/run_options.h"
+#include "dem/run_summary.h"
 #include "dem/scene_file.h"
 #include "dem/simulation.h"
 #include "dem/wave_lab.h"
@@ -46,24 +47,9 @@ dem::Scene resolve_scene(const py::object& scene_or_path, const Sets& overrides)
   return dem::load_scene(path, overrides);
 }
 
-// What `granlab run --json` prints (apps/cmd_run.cc), the scalars.
+// What `granlab run --json` prints (dem/run_summary.h), and what a script also wants to know.
 nlohmann::json run_summary(const dem::Scene& sc, const dem::PreparedRun& pr, const dem::RunResult& r) {
-  const dem::World& w = pr.world;
-  const dem::StableStep& st = pr.stable;
-  nlohmann::json j;
-  j["scene"] = sc.path;
-  j["n_particles"] = w.p.size();
-  j["n_bonds"] = w.bonds.count_intact();
-  j["porosity"] = w.porosity;
-  j["height_m"] = w.height_m;
-  j["dt_s"] = pr.options.dt_s;
-  j["dt_fraction"] = sc.dt_fraction;
-  j["stable_step"] = {{"dt_s", st.dt_stable_s}, {"omega_max_rad_s", st.omega_max},
-                      {"omega_gershgorin_rad_s", st.omega_gershgorin}, {"method", st.method}};
-  j["steps"] = r.steps_done;
-  j["wall_s"] = r.wall_s;
-  j["bonds_broken"] = r.bonds_broken;
-  j["contact_builds"] = r.contact_builds;
+  nlohmann::json j = dem::run_summary(sc, pr.world, pr.stable, pr.options, r);
   j["stopped_on_break"] = r.stopped_on_break;
   j["plan"] = r.plan.describe();
   return j;
