@@ -23,6 +23,7 @@ add_library(granlab_dem
   probes.cc
   run_options.cc
   run_summary.cc
+  run_scene.cc
   size_estimate.cc
   porosity.cc
   hdf5_io.cc
