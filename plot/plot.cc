@@ -15,6 +15,13 @@
 #include <memory>
 #include <stdexcept>
 
+// Under LeakSanitizer: fontconfig (behind cairo's text) keeps its font caches for the life of the
+// process by design, and they are reported as leaks at exit. They are not granlab's: suppressed
+// here, where every program that draws text links them in.
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
+#endif
+
 namespace granlab::plot {
 
 using namespace detail;
