@@ -265,26 +265,19 @@ void check_resumable(const Checkpoint& ck, const std::string& path, const Scene&
 void apply_checkpoint(const Checkpoint& ck, World& w, const std::string& path) {
   if (ck.p.x.size() != w.p.size() || ck.bonds.i != w.bonds.i || ck.bonds.j != w.bonds.j)
     refuse(path, "its particles and bonds do not match the sample the scene builds");
-  Particles src = ck.p;
-  particle_arrays<Particles, Bonds>(src, [&](const char* name, std::vector<double>& v, Meaning) {
-    std::vector<double>* dst = nullptr;
-    particle_arrays<Particles, Bonds>(w.p, [&](const char* n2, std::vector<double>& v2, Meaning) {
-      if (std::string(name) == n2) dst = &v2;
-    });
-    if (!dst || dst->size() != v.size()) refuse(path, std::string("particle array ") + name + " does not fit");
-    *dst = v;
-  });
-  Bonds b = ck.bonds;
-  bond_arrays<Bonds, std::vector<double>>(b, [&](const char* name, std::vector<double>& v, Meaning) {
-    std::vector<double>* dst = nullptr;
-    bond_arrays<Bonds, std::vector<double>>(w.bonds, [&](const char* n2, std::vector<double>& v2, Meaning) {
-      if (std::string(name) == n2) dst = &v2;
-    });
-    if (!dst || dst->size() != v.size()) refuse(path, std::string("bond array ") + name + " does not fit");
-    *dst = v;
-  });
-  if (ck.bonds.broken.size() != w.bonds.size()) refuse(path, "bond array broken does not fit");
-  w.bonds.broken = ck.bonds.broken;
+  // The dynamic arrays (the lists particle_arrays and bond_arrays write), each of the world's size.
+  const std::size_t n = w.p.size(), m = w.bonds.size();
+  for (const auto* v : {&ck.p.y, &ck.p.vx, &ck.p.vy, &ck.p.phi, &ck.p.w, &ck.p.fx, &ck.p.fy, &ck.p.t})
+    if (v->size() != n) refuse(path, "a particle array does not fit the sample");
+  for (const auto* v : {&ck.bonds.theta, &ck.bonds.ux, &ck.bonds.uy, &ck.bonds.c, &ck.bonds.kn, &ck.bonds.ks, &ck.bonds.kr})
+    if (v->size() != m) refuse(path, "a bond array does not fit the sample");
+  if (ck.bonds.broken.size() != m) refuse(path, "bond array broken does not fit");
+  Particles& p = w.p;
+  p.x = ck.p.x, p.y = ck.p.y, p.vx = ck.p.vx, p.vy = ck.p.vy, p.phi = ck.p.phi, p.w = ck.p.w;
+  p.fx = ck.p.fx, p.fy = ck.p.fy, p.t = ck.p.t;
+  Bonds& b = w.bonds;
+  b.theta = ck.bonds.theta, b.ux = ck.bonds.ux, b.uy = ck.bonds.uy, b.c = ck.bonds.c;
+  b.kn = ck.bonds.kn, b.ks = ck.bonds.ks, b.kr = ck.bonds.kr, b.broken = ck.bonds.broken;
 }
 
 }  // namespace granlab::dem
