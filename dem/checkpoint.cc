@@ -17,8 +17,10 @@ constexpr const char* kFormat = "granlab DEM checkpoint, format 1";
 using h5::Meaning;
 
 // The arrays of a run's state, with their meaning: one list serves writing and reading.
-template <class P, class B>
-void particle_arrays(P& p, const std::function<void(const char*, decltype(p.x)&, Meaning)>& f) {
+// F is called as f(name, array, meaning), with the arrays const when P is (writing) and not
+// (reading).
+template <class P, class F>
+void particle_arrays(P& p, F&& f) {
   f("x", p.x, {"m", "centre, x"});
   f("y", p.y, {"m", "centre, y"});
   f("vx", p.vx, {"m/s", "velocity, x"});
@@ -30,8 +32,8 @@ void particle_arrays(P& p, const std::function<void(const char*, decltype(p.x)&,
   f("t", p.t, {"N", "torque of the last step (N m per m)"});
 }
 
-template <class B, class V>
-void bond_arrays(B& b, const std::function<void(const char*, V&, Meaning)>& f) {
+template <class B, class F>
+void bond_arrays(B& b, F&& f) {
   f("theta", b.theta, {"rad", "current bond-line angle, unwrapped"});
   f("ux", b.ux, {"1", "bond-line direction at the last force evaluation, x"});
   f("uy", b.uy, {"1", "bond-line direction at the last force evaluation, y"});
@@ -41,8 +43,8 @@ void bond_arrays(B& b, const std::function<void(const char*, V&, Meaning)>& f) {
   f("kr", b.kr, {"N", "rolling-torsion stiffness"});
 }
 
-template <class L, class V>
-void loop_arrays(L& s, const std::function<void(const char*, V&, Meaning)>& f) {
+template <class L, class F>
+void loop_arrays(L& s, F&& f) {
   f("kin_fx", s.kin_fx, {"N/m", "internal force on each kinematic particle, last step, x"});
   f("kin_fy", s.kin_fy, {"N/m", "internal force on each kinematic particle, last step, y"});
   f("damp_fx", s.damp_fx, {"N/m", "local damping force of the last evaluation, x"});
@@ -50,8 +52,8 @@ void loop_arrays(L& s, const std::function<void(const char*, V&, Meaning)>& f) {
   f("damp_t", s.damp_t, {"N", "local damping torque of the last evaluation"});
 }
 
-template <class R, class V>
-void result_arrays(R& r, const std::function<void(const char*, V&, Meaning)>& f) {
+template <class R, class F>
+void result_arrays(R& r, F&& f) {
   f("time_s", r.time_s, {"s", "sample times"});
   f("reaction_x_N_m", r.reaction_x_N_m, {"N/m", "reaction, x"});
   f("reaction_y_N_m", r.reaction_y_N_m, {"N/m", "reaction, y"});
@@ -66,12 +68,10 @@ void result_arrays(R& r, const std::function<void(const char*, V&, Meaning)>& f)
   f("shadow", r.ledger.shadow, {"J/m", "ledger: shadow energy"});
 }
 
-using DoubleVisitor = std::function<void(const char*, std::vector<double>&, Meaning)>;
-
-DoubleVisitor writer(hid_t g) {
-  return [g](const char* name, std::vector<double>& v, Meaning m) { h5::write(g, name, v, m); };
+auto writer(hid_t g) {
+  return [g](const char* name, const std::vector<double>& v, Meaning m) { h5::write(g, name, v, m); };
 }
-DoubleVisitor reader(hid_t g) {
+auto reader(hid_t g) {
   return [g](const char* name, std::vector<double>& v, Meaning) { v = h5::read<double>(g, name); };
 }
 
@@ -112,10 +112,6 @@ std::string scene_identity(const Scene& scene) {
 
 void write_checkpoint(const std::string& path, const Scene& scene, const World& w, const LoopState& loop,
                       const RunResult& result, const CrackLog* breaks) {
-  // The visitors take non-const vectors (one list for both directions); writing reads only.
-  World& ww = const_cast<World&>(w);
-  LoopState& ls = const_cast<LoopState&>(loop);
-  RunResult& rr = const_cast<RunResult&>(result);
   h5::write_atomically(path, [&](hid_t f) {
     std::string overrides;
     for (const auto& s : scene.overrides) overrides += s + "\n";
@@ -131,18 +127,18 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
     h5::write_attr(f, "dt_s", result.dt_s);
     {
       h5::Group g{h5::make_group(f, "particles")};
-      particle_arrays<Particles, Bonds>(ww.p, writer(g.id));
+      particle_arrays(w.p, writer(g.id));
     }
     {
       h5::Group g{h5::make_group(f, "bonds")};
       h5::write(g.id, "i", w.bonds.i, {"1", "first particle"});
       h5::write(g.id, "j", w.bonds.j, {"1", "second particle"});
       h5::write(g.id, "broken", w.bonds.broken, {"1", "1: broken"});
-      bond_arrays<Bonds, std::vector<double>>(ww.bonds, writer(g.id));
+      bond_arrays(w.bonds, writer(g.id));
     }
     {
       h5::Group g{h5::make_group(f, "loop")};
-      loop_arrays<LoopState, std::vector<double>>(ls, writer(g.id));
+      loop_arrays(loop, writer(g.id));
       const EnergyTerms& e = loop.energy;
       for (const auto& [k, v] : {std::pair<const char*, double>{"bond_J_m", e.bond}, {"gravity_J_m", e.gravity},
                                  {"drive_work_J_m", e.drive_work}, {"damping_J_m", e.damping},
@@ -164,7 +160,7 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
     }
     {
       h5::Group g{h5::make_group(f, "result")};
-      result_arrays<RunResult, std::vector<double>>(rr, writer(g.id));
+      result_arrays(result, writer(g.id));
       std::vector<double> flat;
       for (const auto& reg : result.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
       h5::write(g.id, "region_velocity_m_s", flat.data(), result.region_velocity.size(), result.time_s.size(),
@@ -212,18 +208,18 @@ Checkpoint read_checkpoint(const std::string& path) {
     ck.dt_s = h5::read_number_attr(f.id, "dt_s");
     {
       h5::Group g{h5::open_group(f.id, "particles")};
-      particle_arrays<Particles, Bonds>(ck.p, reader(g.id));
+      particle_arrays(ck.p, reader(g.id));
     }
     {
       h5::Group g{h5::open_group(f.id, "bonds")};
       ck.bonds.i = h5::read<std::int32_t>(g.id, "i");
       ck.bonds.j = h5::read<std::int32_t>(g.id, "j");
       ck.bonds.broken = h5::read<std::uint8_t>(g.id, "broken");
-      bond_arrays<Bonds, std::vector<double>>(ck.bonds, reader(g.id));
+      bond_arrays(ck.bonds, reader(g.id));
     }
     {
       h5::Group g{h5::open_group(f.id, "loop")};
-      loop_arrays<LoopState, std::vector<double>>(ck.loop, reader(g.id));
+      loop_arrays(ck.loop, reader(g.id));
       EnergyTerms& e = ck.loop.energy;
       e.bond = h5::read_number_attr(g.id, "bond_J_m");
       e.gravity = h5::read_number_attr(g.id, "gravity_J_m");
@@ -237,7 +233,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     read_contacts(f.id, ck.loop.contacts);
     {
       h5::Group g{h5::open_group(f.id, "result")};
-      result_arrays<RunResult, std::vector<double>>(ck.result, reader(g.id));
+      result_arrays(ck.result, reader(g.id));
       hsize_t regions = 0;
       const std::vector<double> flat = h5::read<double>(g.id, "region_velocity_m_s", &regions);
       const std::size_t n = ck.result.time_s.size();
