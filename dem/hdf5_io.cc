@@ -15,37 +15,31 @@ namespace {
 
 using h5::Meaning;
 
-void write_vec(hid_t loc, const std::string& name, const std::vector<double>& v, const Meaning& m) {
-  h5::write(loc, name, v, m);
-}
-void write_ivec(hid_t loc, const std::string& name, const std::vector<std::int32_t>& v, const Meaning& m) {
-  h5::write(loc, name, v, m);
-}
 using h5::write_attr;
 
 void write_particles(hid_t loc, const Particles& p) {
-  write_vec(loc, "x", p.x, {"m", "centre, x"});
-  write_vec(loc, "y", p.y, {"m", "centre, y (up)"});
-  write_vec(loc, "vx", p.vx, {"m/s", "velocity, x"});
-  write_vec(loc, "vy", p.vy, {"m/s", "velocity, y"});
-  write_vec(loc, "phi", p.phi, {"rad", "rotation, counter-clockwise"});
-  write_vec(loc, "w", p.w, {"rad/s", "spin, counter-clockwise"});
-  write_vec(loc, "r", p.r, {"m", "radius"});
-  write_vec(loc, "m", p.m, {"kg/m", "mass per metre of thickness, rho pi r^2"});
-  write_ivec(loc, "group", p.group, {"1", "index of the scene's [[group]] (in its order), -1 for none"});
+  h5::write(loc, "x", p.x, {"m", "centre, x"});
+  h5::write(loc, "y", p.y, {"m", "centre, y (up)"});
+  h5::write(loc, "vx", p.vx, {"m/s", "velocity, x"});
+  h5::write(loc, "vy", p.vy, {"m/s", "velocity, y"});
+  h5::write(loc, "phi", p.phi, {"rad", "rotation, counter-clockwise"});
+  h5::write(loc, "w", p.w, {"rad/s", "spin, counter-clockwise"});
+  h5::write(loc, "r", p.r, {"m", "radius"});
+  h5::write(loc, "m", p.m, {"kg/m", "mass per metre of thickness, rho pi r^2"});
+  h5::write(loc, "group", p.group, {"1", "index of the scene's [[group]] (in its order), -1 for none"});
 }
 
 void write_bonds(hid_t loc, const Bonds& b) {
-  write_ivec(loc, "i", b.i, {"1", "first particle (index into particles)"});
-  write_ivec(loc, "j", b.j, {"1", "second particle (index into particles)"});
-  write_vec(loc, "d0", b.d0, {"m", "centre distance at bonding"});
-  write_vec(loc, "half_width", b.b, {"m", "bond half-width b (docs/physics.md section 2)"});
-  write_vec(loc, "crack_half_width", b.c, {"m", "micro-crack half-width c inside the bond"});
-  write_vec(loc, "kn", b.kn, {"Pa", "tension stiffness, N/m per m of thickness"});
-  write_vec(loc, "ks", b.ks, {"Pa", "shearing-torsion stiffness, N/m per m of thickness"});
-  write_vec(loc, "kr", b.kr, {"N", "rolling-torsion stiffness, N m per rad per m of thickness"});
+  h5::write(loc, "i", b.i, {"1", "first particle (index into particles)"});
+  h5::write(loc, "j", b.j, {"1", "second particle (index into particles)"});
+  h5::write(loc, "d0", b.d0, {"m", "centre distance at bonding"});
+  h5::write(loc, "half_width", b.b, {"m", "bond half-width b (docs/physics.md section 2)"});
+  h5::write(loc, "crack_half_width", b.c, {"m", "micro-crack half-width c inside the bond"});
+  h5::write(loc, "kn", b.kn, {"Pa", "tension stiffness, N/m per m of thickness"});
+  h5::write(loc, "ks", b.ks, {"Pa", "shearing-torsion stiffness, N/m per m of thickness"});
+  h5::write(loc, "kr", b.kr, {"N", "rolling-torsion stiffness, N m per rad per m of thickness"});
   std::vector<std::int32_t> broken(b.broken.begin(), b.broken.end());
-  write_ivec(loc, "broken", broken, {"1", "1: broken, 0: intact"});
+  h5::write(loc, "broken", broken, {"1", "1: broken, 0: intact"});
 }
 
 }  // namespace
@@ -75,29 +69,29 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
     write_attr(f, "plan", r.plan.describe());
     {
       h5::Group g{h5::make_group(f, "probes")};
-      write_vec(g.id, "time_s", r.time_s, {"s", "time of each sample"});
+      h5::write(g.id, "time_s", r.time_s, {"s", "time of each sample"});
       std::vector<double> flat;
       for (const auto& reg : r.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
       if (!r.region_velocity.empty())
         h5::write(g.id, "region_velocity_m_s", flat.data(), r.region_velocity.size(), r.time_s.size(), {"m/s", "mean velocity component of the free particles of each horizontal "
                                                  "region (rows, bottom first) at each sample (columns)"});
       if (!r.reaction_x_N_m.empty()) {
-        write_vec(g.id, "reaction_x_N_m", r.reaction_x_N_m, {"N/m", "reaction force on the reaction group, x"});
-        write_vec(g.id, "reaction_y_N_m", r.reaction_y_N_m, {"N/m", "reaction force on the reaction group, y"});
+        h5::write(g.id, "reaction_x_N_m", r.reaction_x_N_m, {"N/m", "reaction force on the reaction group, x"});
+        h5::write(g.id, "reaction_y_N_m", r.reaction_y_N_m, {"N/m", "reaction force on the reaction group, y"});
       }
     }
     {
       h5::Group g{h5::make_group(f, "energy")};
       const Ledger& l = r.ledger;
-      write_vec(g.id, "kinetic", l.kinetic, {"J/m", "kinetic energy of the free particles"});
-      write_vec(g.id, "bond", l.bond, {"J/m", "strain energy of the intact bonds"});
-      write_vec(g.id, "contact", l.contact, {"J/m", "strain energy of the contact springs"});
-      write_vec(g.id, "gravity", l.gravity, {"J/m", "potential energy in gravity"});
-      write_vec(g.id, "drive_work", l.drive_work, {"J/m", "work done by the drives so far"});
-      write_vec(g.id, "damping", l.damping, {"J/m", "energy removed by local damping so far"});
-      write_vec(g.id, "contact_loss", l.contact_loss, {"J/m", "energy lost in contact damping and friction so far"});
-      write_vec(g.id, "released", l.released, {"J/m", "strain energy released by crack growth and breaks so far"});
-      write_vec(g.id, "shadow", l.shadow, {"J/m", "shadow (modified) energy of the integrator, for drift checks"});
+      h5::write(g.id, "kinetic", l.kinetic, {"J/m", "kinetic energy of the free particles"});
+      h5::write(g.id, "bond", l.bond, {"J/m", "strain energy of the intact bonds"});
+      h5::write(g.id, "contact", l.contact, {"J/m", "strain energy of the contact springs"});
+      h5::write(g.id, "gravity", l.gravity, {"J/m", "potential energy in gravity"});
+      h5::write(g.id, "drive_work", l.drive_work, {"J/m", "work done by the drives so far"});
+      h5::write(g.id, "damping", l.damping, {"J/m", "energy removed by local damping so far"});
+      h5::write(g.id, "contact_loss", l.contact_loss, {"J/m", "energy lost in contact damping and friction so far"});
+      h5::write(g.id, "released", l.released, {"J/m", "strain energy released by crack growth and breaks so far"});
+      h5::write(g.id, "shadow", l.shadow, {"J/m", "shadow (modified) energy of the integrator, for drift checks"});
     }
     if (breaks) {
       h5::Group g{h5::make_group(f, "breaks")};
@@ -110,11 +104,11 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
         bond.push_back(std::int32_t(e.bond));
         mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
       }
-      write_vec(g.id, "time_s", t, {"s", "time of each break"});
-      write_ivec(g.id, "bond", bond, {"1", "the bond that broke (index into bonds)"});
-      write_vec(g.id, "x_m", x, {"m", "bond centre at the break, x"});
-      write_vec(g.id, "y_m", y, {"m", "bond centre at the break, y"});
-      write_ivec(g.id, "mode", mode, {"1", "0: tension, 1: mixed mode"});
+      h5::write(g.id, "time_s", t, {"s", "time of each break"});
+      h5::write(g.id, "bond", bond, {"1", "the bond that broke (index into bonds)"});
+      h5::write(g.id, "x_m", x, {"m", "bond centre at the break, x"});
+      h5::write(g.id, "y_m", y, {"m", "bond centre at the break, y"});
+      h5::write(g.id, "mode", mode, {"1", "0: tension, 1: mixed mode"});
       write_attr(g.id, "growth_events", double(breaks->growth_events));
     }
     for (const auto& [name, w] : {std::pair<const char*, const World*>{"initial", &initial}, {"final", &final}}) {
@@ -156,10 +150,10 @@ void write_sample_h5(const std::string& path, const Particles& p, const std::str
   h5::write_atomically(path, [&](hid_t f) {
     write_attr(f, "key", key);
     write_attr(f, "width_m", width_m);
-    write_vec(f, "x", p.x, {"m", "centre, x"});
-    write_vec(f, "y", p.y, {"m", "centre, y (up)"});
-    write_vec(f, "r", p.r, {"m", "radius"});
-    write_vec(f, "m", p.m, {"kg/m", "mass per metre of thickness"});
+    h5::write(f, "x", p.x, {"m", "centre, x"});
+    h5::write(f, "y", p.y, {"m", "centre, y (up)"});
+    h5::write(f, "r", p.r, {"m", "radius"});
+    h5::write(f, "m", p.m, {"kg/m", "mass per metre of thickness"});
   });
 }
 
