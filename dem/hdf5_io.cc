@@ -13,7 +13,6 @@ namespace granlab::dem {
 
 namespace {
 
-using h5::Meaning;
 
 using h5::write_attr;
 
