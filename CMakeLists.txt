@@ -73,6 +73,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# CHOLMOD (SuiteSparse) for the static path's factor. Ceres's package defines the target when
+# Ceres was built with SuiteSparse (Debian's is); otherwise the header and library are found
+# directly, as Debian's libsuitesparse-dev has no CMake package of its own.
+if(NOT TARGET SuiteSparse::CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+  find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+  add_library(SuiteSparse::CHOLMOD INTERFACE IMPORTED)
+  target_include_directories(SuiteSparse::CHOLMOD SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(SuiteSparse::CHOLMOD INTERFACE ${CHOLMOD_LIBRARY})
+endif()
 if(GRANLAB_OPENMP)
   find_package(OpenMP REQUIRED)
 else()

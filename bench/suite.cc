@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bench/kernels.h"
+#include "bench/static_path.h"
 #include "bench/tradeoffs.h"
 #include "core/data_dir.h"
 #include "core/threads.h"
@@ -38,6 +39,10 @@ nlohmann::json run_suite(const SuiteOptions& a) {
     nlohmann::json mesh;
     j["continuum_kernel"] = continuum_bench(a.out, a.quick, mesh);
     j["tradeoffs"]["continuum_mesh"] = mesh;
+  }
+  if (want("static")) {
+    std::cerr << "bench: static path on the large Griffith samples\n";
+    j["static_path"] = a.quick ? static_path_bench({0, 1}, 1) : static_path_bench({1, 2, 4}, 4);
   }
   j["threads_available"] = threads::max_threads();
   return j;

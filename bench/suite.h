@@ -10,7 +10,7 @@ namespace granlab::bench {
 struct SuiteOptions {
   bool quick = false;  // small sizes and single repetitions (a smoke run)
   std::string out;     // folder for the trade-off plots (empty: none)
-  std::string only;    // one part: kernel, plan, tradeoffs or continuum (empty: all)
+  std::string only;    // one part: kernel, plan, tradeoffs, continuum or static (empty: all)
 };
 
 nlohmann::json run_suite(const SuiteOptions& o);

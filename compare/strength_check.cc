@@ -18,6 +18,7 @@
 #include "dem/scene.h"
 #include "dem/uniaxial.h"
 #include "dem/wave_lab.h"
+#include "lab/griffith_sweep.h"
 #include "plot/plot.h"
 
 namespace granlab::compare {
@@ -100,12 +101,15 @@ struct Strength {
 };
 
 std::vector<Strength> dem_flat_sweep(const dem::GriffithSpec& spec, const std::vector<int>& cracks, const char* name) {
+  std::vector<dem::StrengthCase> cases;
+  for (int n : cracks) cases.push_back({dem::CrackSet::Flat, n});
+  const std::vector<dem::StrengthResult> r =
+      dem::static_strengths(spec, cases, dem::CrackLaw{}, {}, [&](std::size_t c, const dem::StrengthResult& st) {
+        std::fprintf(stderr, "  DEM %s flat N = %2d: %.4g Pa\n", name, cracks[c], st.strength_Pa);
+      });
   std::vector<Strength> out;
-  for (int n : cracks) {
-    const dem::StrengthResult r = dem::static_strength(spec, dem::CrackSet::Flat, n, dem::CrackLaw{});
-    out.push_back({n, dem::half_length_m(spec, n), r.strength_Pa});
-    std::fprintf(stderr, "  DEM %s flat N = %2d: %.4g Pa\n", name, n, r.strength_Pa);
-  }
+  for (std::size_t c = 0; c < cracks.size(); ++c)
+    out.push_back({cracks[c], dem::half_length_m(spec, cracks[c]), r[c].strength_Pa});
   return out;
 }
 
@@ -119,14 +123,12 @@ std::vector<Strength> large_sweep(const CompareOptions& opt, const dem::Griffith
     return out;
   }
   const std::vector<Strength> out = dem_flat_sweep(spec, opt.large_cracks, "large");
-  std::string csv = "# DEM flat-crack strengths, large Griffith sample (" + std::to_string(spec.rows) + " x " +
-                    std::to_string(spec.columns) + "), static path\nhalf_length_m,strength_Pa,width_m\n";
-  for (const auto& s : out) {
-    char line[128];
-    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g\n", s.a_m, s.dem_Pa, dem::width_m(spec));
-    csv += line;
-  }
-  output::write_text(csv_path, csv);
+  std::vector<double> a_m, sigma;
+  for (const auto& s : out) a_m.push_back(s.a_m), sigma.push_back(s.dem_Pa);
+  output::write_text(csv_path, lab::strengths_csv("DEM flat-crack strengths, large Griffith sample (" +
+                                                      std::to_string(spec.rows) + " x " +
+                                                      std::to_string(spec.columns) + "), static path",
+                                                  a_m, sigma, dem::width_m(spec)));
   return out;
 }
 

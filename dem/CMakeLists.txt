@@ -8,6 +8,8 @@ add_library(granlab_dem
   # the linearised network, the stable step and the static path
   linear_stiffness.cc
   stable_step.cc
+  cholmod_util.cc
+  static_factor.cc
   static_network.cc
   crack_growth.cc
   # a run: the step loop and its energy ledger
@@ -36,8 +38,8 @@ add_library(granlab_dem
 target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
 # Public: the headers include analysis/ and Eigen, and the functions throw core/'s error
 # kinds (InputError, UnstableError) to their callers. Private: GSL (the strip integrals,
-# the porosity window), HDF5 (outputs and the sample cache) and OpenMP (the kernels' pragmas).
-target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen PRIVATE GSL::gsl hdf5::hdf5)
+# the porosity window), HDF5 (outputs and the sample cache), CHOLMOD (the static path's factor) and OpenMP (the kernels' pragmas).
+target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen PRIVATE GSL::gsl hdf5::hdf5 SuiteSparse::CHOLMOD)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_dem PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <stdexcept>
 
@@ -96,11 +97,12 @@ StaticLoading tensile_loading(const World& w) {
   return l;
 }
 
-StrengthResult static_strength(const GriffithSpec& s, CrackSet set, int n, const CrackLaw& law,
-                               const StaticOptions& opt, World* w_out) {
-  World w = build_tensile_sample(s);
+namespace {
+
+StrengthResult strength_of(World w, const GriffithSpec& s, CrackSet set, int n, const CrackLaw& law,
+                           const StaticOptions& opt, World* w_out, const StaticAnalysis* analysis) {
   sever(w, crack_bonds(w, s, set, n));
-  const StaticResult r = run_static_events(w, tensile_loading(w), law, opt);
+  const StaticResult r = run_static_events(w, tensile_loading(w), law, opt, analysis);
   StrengthResult out;
   const double W = width_m(s);
   out.strength_Pa = r.first_break_reaction_N_m / W;
@@ -114,6 +116,38 @@ StrengthResult static_strength(const GriffithSpec& s, CrackSet set, int n, const
     out.first_y_m = r.log.breaks.front().y_m;
   }
   if (w_out) *w_out = std::move(w);
+  return out;
+}
+
+}  // namespace
+
+StrengthResult static_strength(const GriffithSpec& s, CrackSet set, int n, const CrackLaw& law,
+                               const StaticOptions& opt, World* w_out, const StaticAnalysis* analysis) {
+  return strength_of(build_tensile_sample(s), s, set, n, law, opt, w_out, analysis);
+}
+
+std::vector<StrengthResult> static_strengths(const GriffithSpec& s, const std::vector<StrengthCase>& cases,
+                                             const CrackLaw& law, const StaticOptions& opt,
+                                             const std::function<void(std::size_t, const StrengthResult&)>& done) {
+  // The intact sample is built, analysed and factorised once; each case copies it.
+  const World intact = build_tensile_sample(s);
+  StaticAnalysis analysis(intact.p, intact.bonds, tensile_loading(intact));
+  analysis.factorise_reference(intact.p, intact.bonds);
+  std::vector<StrengthResult> out(cases.size());
+  // An exception may not leave a parallel region: the first one is kept and rethrown.
+  std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    try {
+      out[c] = strength_of(intact, s, cases[c].set, cases[c].n_bonds, law, opt, nullptr, &analysis);
+#pragma omp critical(granlab_static_strengths)
+      if (done) done(c, out[c]);
+    } catch (...) {
+#pragma omp critical(granlab_static_strengths)
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
   return out;
 }
 

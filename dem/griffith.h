@@ -20,6 +20,8 @@
 //  - set 3 (connected): set 2 plus those joining horizontal bonds, a stepped connected crack.
 #pragma once
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -73,8 +75,24 @@ struct StrengthResult {
 
 // The static, event-driven path (default for sweeps). With opt.stop_at_first_break false
 // the loading continues to failure and `w_out`, when given, receives the broken sample.
+// `analysis`, when given, is of the intact sample of s with tensile_loading (a sweep shares
+// one, static_strengths below).
 StrengthResult static_strength(const GriffithSpec& s, CrackSet set, int n_bonds, const CrackLaw& law,
-                               const StaticOptions& opt = {}, World* w_out = nullptr);
+                               const StaticOptions& opt = {}, World* w_out = nullptr,
+                               const StaticAnalysis* analysis = nullptr);
+
+// Several cracks of one geometry on the static path: the intact sample analysed and factorised
+// once, each case a copy of its factor downdated by the case's severed bonds
+// (dem/static_factor.h), the cases on the threads. A case's result does not depend on the
+// thread count; it equals static_strength's to round-off. `done`, when set, is called once per case as it finishes, one call at
+// a time, with the case's index.
+struct StrengthCase {
+  CrackSet set = CrackSet::Flat;
+  int n_bonds = 0;
+};
+std::vector<StrengthResult> static_strengths(const GriffithSpec& s, const std::vector<StrengthCase>& cases,
+                                             const CrackLaw& law, const StaticOptions& opt = {},
+                                             const std::function<void(std::size_t, const StrengthResult&)>& done = {});
 
 struct DynamicOptions {
   double pull_m_s = 1e-5;     // top row velocity

@@ -4,12 +4,11 @@
 #include "dem/bond_kernel.h"
 #include "dem/linear_stiffness.h"
 
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 
 namespace granlab::dem {
 
@@ -49,60 +48,28 @@ BondStrain linear_bond_strain(const Particles& p, const Bonds& b, std::size_t k,
 }
 
 LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoading& load) {
-  const int n = int(p.size()), ndof = 3 * n;
+  const StaticAnalysis analysis(p, b, load);
+  StaticFactor factor(analysis, p, b, load);
   LinearSolution sol;
-  sol.u = Eigen::VectorXd::Zero(ndof);
-  // Dirichlet dofs carry their prescribed value; the others are numbered for the solve.
-  std::vector<char> dirichlet(std::size_t(ndof), 0);
-  for (int k : load.fixed) dirichlet[3 * k] = dirichlet[3 * k + 1] = dirichlet[3 * k + 2] = 1;
-  for (int k : load.driven) {
-    dirichlet[3 * k] = dirichlet[3 * k + 1] = dirichlet[3 * k + 2] = 1;
-    sol.u[3 * k] = load.ux_m;
-    sol.u[3 * k + 1] = load.uy_m;
+  if (!factor.ok()) {
+    sol.u = Eigen::VectorXd::Zero(Eigen::Index(3 * p.size()));
+    return sol;
   }
-  // Particles without an intact bond carry no stiffness: leave them out.
-  std::vector<char> bonded(std::size_t(n), 0);
-  for (std::size_t k = 0; k < b.size(); ++k)
-    if (!b.broken[k]) bonded[b.i[k]] = bonded[b.j[k]] = 1;
-  std::vector<int> index(std::size_t(ndof), -1);
-  int nfree = 0;
-  for (int d = 0; d < ndof; ++d)
-    if (!dirichlet[d] && bonded[d / 3]) index[d] = nfree++;
-
-  std::vector<Eigen::Triplet<double, std::ptrdiff_t>> trip;
-  trip.reserve(b.size() * 3 * 36);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nfree);
-  // Rows of free dofs only; a column of a Dirichlet dof moves to the right-hand side.
-  for_each_stiffness_entry(p, b, [&](int da, int dc, double v) {
-    const int ra = index[da];
-    if (ra < 0 || v == 0.0) return;
-    const int rc = index[dc];
-    if (rc >= 0) trip.emplace_back(ra, rc, v);
-    else rhs[ra] -= v * sol.u[dc];
-  });
-  if (nfree > 0) {
-    // 64-bit indices: besides lifting the size limit, this keeps Eigen's AMD ordering
-    // instance distinct from the 32-bit one inside the static Ceres archive, which is
-    // compiled with another allocation convention under the sanitizers.
-    using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, std::ptrdiff_t>;
-    SpMat K(nfree, nfree);
-    K.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<SpMat> ldlt(K);
-    if (ldlt.info() != Eigen::Success) return sol;
-    // A loose cluster makes K singular: LDL^T then has a (near) zero pivot.
-    const Eigen::VectorXd D = ldlt.vectorD();
-    if (D.minCoeff() <= 1e-12 * D.cwiseAbs().maxCoeff()) return sol;
-    const Eigen::VectorXd uf = ldlt.solve(rhs);
-    for (int d = 0; d < ndof; ++d)
-      if (index[d] >= 0) sol.u[d] = uf[index[d]];
-  }
+  sol.u = factor.solve(p, b);
   add_reaction(p, b, load, sol);
   sol.ok = true;
   return sol;
 }
 
-StaticResult run_static_events(World& w, const StaticLoading& load, const CrackLaw& law, const StaticOptions& opt) {
+StaticResult run_static_events(World& w, const StaticLoading& load, const CrackLaw& law, const StaticOptions& opt,
+                               const StaticAnalysis* analysis) {
   StaticResult res;
+  std::unique_ptr<StaticAnalysis> own;
+  if (!analysis) {
+    own = std::make_unique<StaticAnalysis>(w.p, w.bonds, load);
+    analysis = own.get();
+  }
+  StaticFactor factor(*analysis, w.p, w.bonds, load);
   const double K_Ic = w.material.K_Ic_Pa_sqrt_m;
   double lambda = 0;
   const double inf = std::numeric_limits<double>::infinity();
@@ -110,12 +77,14 @@ StaticResult run_static_events(World& w, const StaticLoading& load, const CrackL
   while (res.events.size() < opt.max_events) {
     if (interrupt::pending())  // SIGINT or SIGTERM: stop between solves (core/interrupt.h)
       interrupt::raise_pending(("static event " + std::to_string(res.events.size())).c_str());
-    const LinearSolution sol = solve_linear(w.p, w.bonds, load);
-    ++res.solves;
-    if (!sol.ok) {
+    if (!factor.ok()) {  // a loose cluster
       res.failed = true;
       break;
     }
+    LinearSolution sol;
+    sol.u = factor.solve(w.p, w.bonds);
+    add_reaction(w.p, w.bonds, load, sol);
+    ++res.solves;
     if (res.solves == 1) res.intact_reaction_per_load = sol.reaction_y_N_m;
     double lam_min = inf;
     for (std::size_t k = 0; k < w.bonds.size(); ++k) {
@@ -147,8 +116,10 @@ StaticResult run_static_events(World& w, const StaticLoading& load, const CrackL
       s.u_s *= scale;
       s.dpsi *= scale;
       double released = 0;
+      const double kn0 = w.bonds.kn[k], ks0 = w.bonds.ks[k], kr0 = w.bonds.kr[k];
       const GrowthOutcome g = evolve_bond(w, k, s, law, lambda, released, &res.log);
       if (g.kind == GrowthKind::None) continue;
+      factor.change_bond(w.p, w.bonds, k, kn0, ks0, kr0);
       res.events.push_back({lambda, reaction, k, g.kind});
       if (g.kind == GrowthKind::Broke && !broke) {
         broke = true;
@@ -160,6 +131,8 @@ StaticResult run_static_events(World& w, const StaticLoading& load, const CrackL
     }
     if (broke && opt.stop_at_first_break) break;
   }
+  res.factorisations = factor.factorisations();
+  res.rank_one_updates = factor.updates();
   return res;
 }
 

@@ -4,7 +4,8 @@
 //     K = sum_bonds K_n g_n g_n^T + K_s g_s g_s^T + K_r g_r g_r^T
 // over the dofs (x, y, phi) of every particle, g the gradients of u_n, u_s, dpsi
 // (dem/stable_step.h). A fixed group has u = 0; a driven group is displaced by lambda (ux, uy)
-// without rotating (Dirichlet); the rest is solved with a sparse LDL^T (Eigen SimplicialLDLT).
+// without rotating (Dirichlet); the rest is solved with CHOLMOD's sparse Cholesky factor, kept
+// current through the events by low-rank updates (dem/static_factor.h).
 // Up to the next crack growth everything is linear in lambda, and every law of
 // dem/crack_growth.h has K_eff homogeneous of degree one in the deformation, so bond k first
 // meets the criterion at the load factor
@@ -19,15 +20,10 @@
 #include <Eigen/Core>
 
 #include "dem/crack_growth.h"
+#include "dem/static_factor.h"
 #include "dem/world.h"
 
 namespace granlab::dem {
-
-struct StaticLoading {
-  std::vector<std::int32_t> fixed;   // held at u = 0, no rotation
-  std::vector<std::int32_t> driven;  // displaced by (ux, uy) per unit load, no rotation
-  double ux_m = 0, uy_m = 1;
-};
 
 struct LinearSolution {
   Eigen::VectorXd u;            // 3 dofs per particle (x, y, phi) for a unit load
@@ -61,10 +57,13 @@ struct StaticResult {
   double peak_reaction_N_m = 0;
   double intact_reaction_per_load = 0;  // the first solve's stiffness (N/m per m)
   std::size_t solves = 0;
+  std::size_t factorisations = 0, rank_one_updates = 0;  // of the factor (dem/static_factor.h)
   bool failed = false;                  // reached the failure fraction or a singular network
 };
 
-// Runs the event loop on w (its bonds grow and break).
-StaticResult run_static_events(World& w, const StaticLoading& load, const CrackLaw& law, const StaticOptions& opt);
+// Runs the event loop on w (its bonds grow and break). `analysis`, when given, must be of w's
+// geometry and this loading (a sweep analyses once and shares it); otherwise one is made.
+StaticResult run_static_events(World& w, const StaticLoading& load, const CrackLaw& law, const StaticOptions& opt,
+                               const StaticAnalysis* analysis = nullptr);
 
 }  // namespace granlab::dem

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "core/errors.h"
 #include "core/format.h"
+#include "core/output.h"
 #include "core/result_check.h"
 #include "dem/stable_step.h"
 #include "lab/crack_list.h"
@@ -40,18 +42,20 @@ dem::CrackLaw make_law(const GriffithSweepOptions& a) {
   return law;
 }
 
-// One strength: the static event loop, or the explicit run at a rate that reaches the static
-// first-break load after about `steps_to_break` steps.
-dem::StrengthResult strength(const GriffithSweepOptions& a, const dem::GriffithSpec& s, dem::CrackSet set, int n,
-                             const dem::CrackLaw& law) {
+dem::StaticOptions static_options(const GriffithSweepOptions& a) {
   dem::StaticOptions opt;
   if (a.peak) {
     // Past the first break to failure (the reaction falling below a fraction of its peak).
     opt.stop_at_first_break = false;
     opt.max_events = 20000;
   }
-  dem::StrengthResult st = dem::static_strength(s, set, n, law, opt);
-  if (a.method == "static") return st;
+  return opt;
+}
+
+// The explicit run at a rate that reaches the static first-break load after about
+// `steps_to_break` steps.
+dem::StrengthResult dynamic_strength(const GriffithSweepOptions& a, const dem::GriffithSpec& s, dem::CrackSet set,
+                                     int n, const dem::CrackLaw& law, const dem::StrengthResult& st) {
   dem::World w = dem::build_tensile_sample(s);
   dem::DynamicOptions o = pull_to_load(st.load_m, a.steps_to_break, dem::stable_step(w.p, w.bonds).dt_stable_s);
   if (a.frames) o.frames = a.out + "/griffith_" + dem::to_string(set) + "_" + std::to_string(n) + ".xmf";
@@ -67,22 +71,51 @@ dem::StrengthResult strength(const GriffithSweepOptions& a, const dem::GriffithS
   return r;
 }
 
+std::string case_name(const dem::StrengthCase& c) {
+  return c.n_bonds == 0 ? std::string("intact sample")
+                        : std::string(dem::to_string(c.set)) + " crack of " + std::to_string(c.n_bonds) + " bonds";
+}
+
+void print_strength(const dem::GriffithSpec& s, const dem::StrengthCase& c, double strength_Pa) {
+  std::fprintf(stderr, "  %-27s a = %7.3f mm  strength %.4g Pa\n", case_name(c).c_str(),
+               1e3 * dem::half_length_m(s, c.n_bonds), strength_Pa);
+}
+
+// Every strength of the sweep, the intact sample first: the static cases together (one
+// analysis of the factor, the cases on the threads), then on the dynamic path the explicit
+// run of each.
+std::vector<dem::StrengthResult> run_cases(const GriffithSweepOptions& a, const dem::GriffithSpec& s,
+                                           const dem::CrackLaw& law, const std::vector<dem::StrengthCase>& cases) {
+  std::vector<dem::StrengthResult> r = dem::static_strengths(
+      s, cases, law, static_options(a), [&](std::size_t c, const dem::StrengthResult& st) {
+        if (a.method == "static") print_strength(s, cases[c], st.strength_Pa);
+      });
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    if (a.method == "dynamic") {
+      r[c] = dynamic_strength(a, s, cases[c].set, cases[c].n_bonds, law, r[c]);
+      print_strength(s, cases[c], r[c].strength_Pa);
+    }
+    result::check_positive(r[c].strength_Pa, "griffith: the strength of the " + case_name(cases[c]), "Pa");
+  }
+  return r;
+}
+
 std::vector<CrackSweep> run_sweeps(const GriffithSweepOptions& a, const dem::GriffithSpec& s,
-                                   const dem::CrackLaw& law, const std::vector<int>& lengths) {
+                                   const dem::CrackLaw& law, const std::vector<int>& lengths,
+                                   dem::StrengthResult& intact) {
   std::vector<dem::CrackSet> sets;
   if (a.set == "all") sets = {dem::CrackSet::Flat, dem::CrackSet::Irregular, dem::CrackSet::Connected};
   else sets = {dem::parse_crack_set(a.set)};
+  std::vector<dem::StrengthCase> cases{{dem::CrackSet::Flat, 0}};
+  for (dem::CrackSet set : sets)
+    for (int n : lengths) cases.push_back({set, n});
+  const std::vector<dem::StrengthResult> r = run_cases(a, s, law, cases);
+  intact = r[0];
   std::vector<CrackSweep> out;
+  std::size_t c = 1;
   for (dem::CrackSet set : sets) {
     CrackSweep sw{set, {}};
-    for (int n : lengths) {
-      sw.points.push_back({n, dem::half_length_m(s, n), strength(a, s, set, n, law)});
-      result::check_positive(sw.points.back().r.strength_Pa,
-                             std::string("griffith: the strength of the ") + dem::to_string(set) + " crack of " +
-                                 std::to_string(n) + " bonds", "Pa");
-      std::fprintf(stderr, "  %-9s N = %3d  a = %.3f mm  strength %.4g Pa\n", dem::to_string(set), n,
-                   sw.points.back().a_m * 1e3, sw.points.back().r.strength_Pa);
-    }
+    for (int n : lengths) sw.points.push_back({n, dem::half_length_m(s, n), r[c++]});
     out.push_back(std::move(sw));
   }
   return out;
@@ -143,6 +176,17 @@ nlohmann::json sweep_json(const GriffithSweepOptions& a, const dem::GriffithSpec
 
 }  // namespace
 
+std::string strengths_csv(const std::string& title, const std::vector<double>& a_m,
+                          const std::vector<double>& strength_Pa, double width_m) {
+  std::string csv = "# " + title + "\nhalf_length_m,strength_Pa,width_m\n";
+  for (std::size_t k = 0; k < a_m.size(); ++k) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g\n", a_m[k], strength_Pa[k], width_m);
+    csv += line;
+  }
+  return csv;
+}
+
 dem::DynamicOptions pull_to_load(double load_m, double steps, double dt_stable_s) {
   dem::DynamicOptions o;
   const double dt = o.dt_fraction * dt_stable_s;
@@ -168,10 +212,8 @@ nlohmann::json run_griffith_sweep(const GriffithSweepOptions& a) {
   if (a.frames) std::filesystem::create_directories(a.out);
   std::fprintf(stderr, "griffith: %s geometry, %d rows x %d columns, gap %.3g m, %s path\n", s.name.c_str(), s.rows,
                s.columns, s.gap_m, a.method.c_str());
-  const dem::StrengthResult intact = strength(a, s, dem::CrackSet::Flat, 0, law);
-  result::check_positive(intact.strength_Pa, "griffith: the intact strength", "Pa");
-  std::fprintf(stderr, "  intact strength %.4g Pa\n", intact.strength_Pa);
-  const std::vector<CrackSweep> sweeps = run_sweeps(a, s, law, lengths);
+  dem::StrengthResult intact;
+  const std::vector<CrackSweep> sweeps = run_sweeps(a, s, law, lengths, intact);
   const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = sweep_json(a, s, intact, sweeps);
   j["sweep_wall_s"] = sweep_s;
@@ -182,7 +224,17 @@ nlohmann::json run_griffith_sweep(const GriffithSweepOptions& a) {
     write_fig6(a.out + "/fig6.png", sweeps, s, intact.strength_Pa);
     write_crack_sets(a.out + "/crack_sets.png", dem::paper_spec(), std::min(12, lengths.back()));
     write_failure(a.out + "/failure.png", s, sweeps.front().set, lengths.back(), law);
-    std::fprintf(stderr, "figures in %s (fig6.png, crack_sets.png, failure.png)\n", a.out.c_str());
+    for (const CrackSweep& sw : sweeps) {
+      std::vector<double> a_m, sigma;
+      for (const auto& p : sw.points) a_m.push_back(p.a_m), sigma.push_back(p.r.strength_Pa);
+      const std::string title = std::string("DEM ") + dem::to_string(sw.set) + "-crack strengths, " + s.name +
+                                " Griffith sample (" + std::to_string(s.rows) + " x " + std::to_string(s.columns) +
+                                "), " + a.method + " path";
+      output::write_text(a.out + "/strengths_" + dem::to_string(sw.set) + ".csv",
+                         strengths_csv(title, a_m, sigma, dem::width_m(s)));
+    }
+    std::fprintf(stderr, "figures and strengths_SET.csv in %s (fig6.png, crack_sets.png, failure.png)\n",
+                 a.out.c_str());
   }
   std::fprintf(stderr, "sweep wall time %.2f s\n", sweep_s);
   if (!a.plot.empty()) {

@@ -23,7 +23,7 @@ struct GriffithSweepOptions {
   double m_II = 0;                 // mode-II weight of the stress-intensity law
   double steps_to_break = 20000;   // dynamic path: steps to reach the static strength
   bool peak = false;               // static path: load past the first break to failure
-  std::string out;                 // folder for fig6.png, crack_sets.png, failure.png (empty: none)
+  std::string out;                 // folder for the figures and strengths_SET.csv (empty: none)
   std::string plot;                // the strength plot alone (empty: none)
   bool frames = false;             // dynamic path: ParaView frames of each run in `out`
 };
@@ -42,6 +42,11 @@ struct CrackSweep {
 // The explicit run that reaches the top displacement load_m after about `steps` steps of
 // dem's own step fraction (dem::DynamicOptions::dt_fraction) and runs 1.5 times as long.
 dem::DynamicOptions pull_to_load(double load_m, double steps, double dt_stable_s);
+
+// Strengths as the CSV `granlab calibrate griffith` reads (half_length_m, strength_Pa and the
+// sample's width_m), with a comment line naming them.
+std::string strengths_csv(const std::string& title, const std::vector<double>& a_m,
+                          const std::vector<double>& strength_Pa, double width_m);
 
 // The sweep, its fits and figures; progress on stderr. Options out of range are InputError
 // naming the command's option (--geometry, --gap, --mII, --method, --cracks).

@@ -9,6 +9,7 @@ add_executable(test_dem
   contact_test.cc
   crack_growth_test.cc
   griffith_test.cc
+  static_factor_test.cc
   uniaxial_test.cc
   reorder_test.cc
   porosity_test.cc)
@@ -20,5 +21,5 @@ gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60)
 # rest (scene parsing, the command line, ordering, reproducibility, extreme inputs) are unit.
 granlab_test_tiers(test_dem
   BondStiffness TwoDisks Conservation Stability StabilitySweep Properties LatticeWaves WaveLab
-  CrackGrowth Griffith Uniaxial Porosity
+  CrackGrowth Griffith StaticFactor Uniaxial Porosity
   Contact.ElasticCollisionBouncesBackInHalfAPeriod Contact.DampedCollisionFollowsTheRestitutionLaw)

@@ -475,11 +475,14 @@ TEST(GriffithTarget, MacroscopicToughnessScalesExactlyWithBondToughness) {
   const GriffithLabResult b = run_griffith_lab(kScene, {"bond.K_Ic_Pa_sqrt_m=2.5e6"}, g);
   const GriffithLabResult c = run_griffith_lab(kScene, {"bond.K_Ic_Pa_sqrt_m=1e6", "bond.E_Pa=5e9"}, g);
   ASSERT_TRUE(std::isfinite(a.K_Ic_Pa_sqrt_m) && a.K_Ic_Pa_sqrt_m > 0);
-  EXPECT_NEAR(b.K_Ic_Pa_sqrt_m / a.K_Ic_Pa_sqrt_m / 2.5, 1, 1e-9);
-  EXPECT_NEAR(b.a0_m / a.a0_m, 1, 1e-6);  // a0 is the less sharply converged parameter (~3e-9 seen)
+  // The strengths carry the exact proportionality (to round-off: 2e-16 measured). The fitted
+  // constants inherit the fit's stopping tolerance as well: a one-ulp change of one strength
+  // moved the fitted K_Ic by 7e-9 and a0 by a few 1e-9, so those are held to 1e-7.
   for (std::size_t i = 0; i < a.strength_Pa.size(); ++i)
     EXPECT_NEAR(b.strength_Pa[i] / a.strength_Pa[i] / 2.5, 1, 1e-9) << "crack " << g.cracks[i];
-  EXPECT_NEAR(c.K_Ic_Pa_sqrt_m / a.K_Ic_Pa_sqrt_m, 1, 1e-9);
+  EXPECT_NEAR(b.K_Ic_Pa_sqrt_m / a.K_Ic_Pa_sqrt_m / 2.5, 1, 1e-7);
+  EXPECT_NEAR(b.a0_m / a.a0_m, 1, 1e-6);  // a0 is the less sharply converged parameter
+  EXPECT_NEAR(c.K_Ic_Pa_sqrt_m / a.K_Ic_Pa_sqrt_m, 1, 1e-7);
   // Strength falls with crack length, as Griffith's law says.
   EXPECT_GT(a.strength_Pa.front(), a.strength_Pa.back());
 }

@@ -1,0 +1,49 @@
+// What the static factor (dem/static_factor.h) needs around CHOLMOD: its workspace with the
+// settings granlab uses, OpenMP and BLAS kept from oversubscribing the cores, and low-rank
+// modifications given as plain columns. Private to dem/: nothing outside includes CHOLMOD.
+#pragma once
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include <cholmod.h>
+
+namespace granlab::dem::cholmod {
+
+using Index = SuiteSparse_long;
+
+// A cholmod_common started and finished with its owner: supernodal factorisations, BLAS on
+// the calling thread (see single_threaded_blas in the .cc).
+struct Common {
+  cholmod_common c;
+  Common();
+  ~Common();
+  Common(const Common&) = delete;
+  Common& operator=(const Common&) = delete;
+  // Throws std::runtime_error naming `what` when a call failed or ran out of memory.
+  void check(bool ok, const char* what) const;
+};
+
+// CHOLMOD's supernodal factorisation opens OpenMP regions of a fixed four threads around its
+// large supernodes; on two cores their spinning took 87 % of a factorisation's time. Inside
+// one of granlab's parallel regions they are nested and run serially anyway; outside, this
+// makes them inactive for its lifetime.
+class SerialRegions {
+ public:
+  SerialRegions();
+  ~SerialRegions();
+  SerialRegions(const SerialRegions&) = delete;
+  SerialRegions& operator=(const SerialRegions&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+// One column of a modification C: (row of the factor's permuted order, value).
+using Column = std::vector<std::pair<Index, double>>;
+
+// L D L^T +- C C^T in place (update when `update`, downdate otherwise); the columns' rows are
+// sorted here. L becomes simplicial LDL^T if it was not.
+void modify(bool update, std::vector<Column>& columns, cholmod_factor* L, Common& cm);
+
+}  // namespace granlab::dem::cholmod
