@@ -1,4 +1,4 @@
-// granlab bench [--json] [--out DIR] [--quick] [--only kernel|plan|tradeoffs|continuum]
+// granlab bench [--json] [--out DIR] [--quick] [--only kernel|setup|plan|tradeoffs|continuum]
 // Speed and run time against error (bench/suite.h). Steps: parse, run the suite, print.
 #include <iostream>
 #include <memory>
@@ -18,8 +18,8 @@ void register_bench(CLI::App& app) {
   cmd->add_flag("--json", *json, "print one JSON object on stdout");
   cmd->add_option("--out", a->out, "directory for the trade-off plots (PNG)");
   cmd->add_flag("--quick", a->quick, "small sizes and single repetitions (a smoke run)");
-  cmd->add_option("--only", a->only, "one part: kernel, plan, tradeoffs or continuum")
-      ->check(CLI::IsMember({"kernel", "plan", "tradeoffs", "continuum"}));
+  cmd->add_option("--only", a->only, "one part: kernel, setup, plan, tradeoffs or continuum")
+      ->check(CLI::IsMember({"kernel", "setup", "plan", "tradeoffs", "continuum"}));
   cmd->callback([a, json] {
     if (!a->out.empty()) output::check_dir("--out", a->out);
     const nlohmann::json j = bench::run_suite(*a);

@@ -3,6 +3,7 @@
 add_library(granlab_bench
   kernels.cc
   lattice.cc
+  setup_bench.cc
   suite.cc
   tradeoffs.cc)
 target_include_directories(granlab_bench PUBLIC ${CMAKE_SOURCE_DIR})

@@ -48,8 +48,9 @@ void set_order(dem::World& w, const std::string& order) {
 
 }  // namespace
 
-// ns per bond update (the coloured kernel) and per particle step (a whole Verlet step),
-// for each size, memory order and thread count.
+// ns per bond update (the coloured kernel: the vector one a run uses, and the scalar loop)
+// and per bond and particle step (a whole Verlet step), for each size, memory order and
+// thread count.
 nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
   nlohmann::json rows = nlohmann::json::array();
   const int max_threads = threads::max_threads();
@@ -61,7 +62,14 @@ nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
       for (int threads : {1, 2}) {
         if (threads > max_threads && threads > 1) continue;
         threads::set_max_threads(threads);
-        const double tb = median_seconds(reps, [&] { dem::add_bond_forces(w.p, w.bonds, sched); });
+        // Small lattices repeat the evaluation, so that each timed sample lasts milliseconds.
+        const int inner = int(std::max<std::size_t>(1, 400000 / std::max<std::size_t>(1, w.bonds.size())));
+        auto per_update = [&](dem::BondKernel kernel) {
+          return median_seconds(reps, [&] {
+                   for (int e = 0; e < inner; ++e) dem::add_bond_forces(w.p, w.bonds, sched, kernel);
+                 }) / inner;
+        };
+        const double tb = per_update(dem::BondKernel::kVector), tb_scalar = per_update(dem::BondKernel::kScalar);
         // A step in steady state: the step loop's own clock, without the run's setup
         // (colouring, the first force evaluation, the first ledger sample). The ledger is
         // checked every 64 steps, as in every run.
@@ -77,12 +85,17 @@ nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
         const double ts = loop[loop.size() / 2] / double(o.steps);
         rows.push_back({{"particles", w.p.size()}, {"bonds", w.bonds.size()}, {"order", order}, {"threads", threads},
                         {"colours", sched.colours()},
+                        {"kernel", dem::bond_kernel_target(dem::BondKernel::kVector)},
                         {"ns_per_bond_update", 1e9 * tb / double(w.bonds.size())},
+                        {"ns_per_bond_update_scalar", 1e9 * tb_scalar / double(w.bonds.size())},
+                        {"ns_per_bond_step", 1e9 * ts / double(w.bonds.size())},
                         {"ns_per_particle_step", 1e9 * ts / double(w.p.size())},
                         {"steps_per_second", 1.0 / ts}});
-        std::fprintf(stderr, "  %8zu particles, %-9s order, %d thread(s): %6.2f ns/bond update, %7.2f ns/particle step, %8.1f steps/s\n",
-                     w.p.size(), order.c_str(), threads, rows.back()["ns_per_bond_update"].get<double>(),
-                     rows.back()["ns_per_particle_step"].get<double>(), rows.back()["steps_per_second"].get<double>());
+        const nlohmann::json& row = rows.back();
+        std::fprintf(stderr, "  %8zu particles, %-9s order, %d thread(s): %6.2f ns/bond update (scalar %6.2f), %6.2f ns/bond step, %8.1f steps/s\n",
+                     w.p.size(), order.c_str(), threads, row["ns_per_bond_update"].get<double>(),
+                     row["ns_per_bond_update_scalar"].get<double>(), row["ns_per_bond_step"].get<double>(),
+                     row["steps_per_second"].get<double>());
       }
     }
   }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bench/kernels.h"
+#include "bench/setup_bench.h"
 #include "bench/tradeoffs.h"
 #include "core/data_dir.h"
 #include "core/threads.h"
@@ -20,6 +21,10 @@ nlohmann::json run_suite(const SuiteOptions& a) {
     std::cerr << "bench: kernels (median of " << reps << ")\n";
     j["kernel"] = kernel_table(a.quick ? std::vector<int>{1000, 10000} : std::vector<int>{1000, 10000, 100000, 1000000}, reps);
     j["memory_bandwidth"] = memory_bandwidth(reps);
+  }
+  if (want("setup")) {
+    std::cerr << "bench: setup to the first step\n";
+    j["setup"] = setup_table(a.quick ? std::vector<int>{10000} : std::vector<int>{10000, 100000, 1000000});
   }
   if (want("plan")) {
     std::cerr << "bench: run plan\n";

@@ -1,5 +1,5 @@
-// The benchmark suite behind `granlab bench` (docs/cli.md): kernel timings, the run plan's
-// saving, the trade-off curves and the continuum kernel, as one JSON object. Progress on stderr.
+// The benchmark suite behind `granlab bench` (docs/cli.md): kernel timings, the setup of a
+// large sample, the run plan's saving, the trade-off curves and the continuum kernel, as one JSON object. Progress on stderr.
 #pragma once
 #include <string>
 
@@ -10,7 +10,7 @@ namespace granlab::bench {
 struct SuiteOptions {
   bool quick = false;  // small sizes and single repetitions (a smoke run)
   std::string out;     // folder for the trade-off plots (empty: none)
-  std::string only;    // one part: kernel, plan, tradeoffs or continuum (empty: all)
+  std::string only;    // one part: kernel, setup, plan, tradeoffs or continuum (empty: all)
 };
 
 nlohmann::json run_suite(const SuiteOptions& o);

@@ -3,6 +3,7 @@ add_library(granlab_dem
   state.cc
   bond_stiffness.cc
   bond_kernel.cc
+  bond_kernel_vector.cc
   contact.cc
   world.cc
   # the linearised network, the stable step and the static path
@@ -37,10 +38,13 @@ target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
 # Public: the headers include analysis/ and Eigen, and the functions throw core/'s error
 # kinds (InputError, UnstableError) to their callers. Private: GSL (the strip integrals,
 # the porosity window), HDF5 (outputs and the sample cache) and OpenMP (the kernels' pragmas).
-target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen PRIVATE GSL::gsl hdf5::hdf5)
+target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen PRIVATE GSL::gsl hdf5::hdf5 hwy::hwy)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_dem PRIVATE OpenMP::OpenMP_CXX)
 endif()
 # The kernels never read errno: without this a square root keeps a library-call fallback
 # whose register saves and restores cost as much as the bond law itself.
 target_compile_options(granlab_dem PRIVATE -fno-math-errno)
+# The vector bond kernel must give the scalar loop's bits: no fused multiply-adds in either
+# (the AVX2 and AVX-512 targets have FMA, and GCC contracts vector intrinsics too).
+set_source_files_properties(bond_kernel.cc bond_kernel_vector.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -52,8 +52,16 @@ struct BondSchedule {
 // Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice).
 BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles);
 
+// Which code computes the coloured bond forces: the scalar loop, or the vector kernel
+// (Google Highway; AVX-512, AVX2 or SSE4 where the processor has them, 128-bit emulation on
+// baseline x86-64), chosen at run time. Both give the same bits (dem/bond_kernel_vector.cc).
+enum class BondKernel { kScalar, kVector };
+
+// The instruction set a kernel runs on here: "scalar", or Highway's target name.
+const char* bond_kernel_target(BondKernel kernel);
+
 // The same forces as add_bond_forces, colour by colour, over OpenMP threads when the
 // scene is large enough to pay for them. Energy is not accumulated (bond_energy gives it).
-void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule);
+void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule, BondKernel kernel = BondKernel::kVector);
 
 }  // namespace granlab::dem

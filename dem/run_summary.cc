@@ -16,6 +16,7 @@ nlohmann::json run_summary(const Scene& sc, const World& w, const StableStep& st
                       {"omega_gershgorin_rad_s", st.omega_gershgorin}, {"method", st.method}};
   j["steps"] = r.steps_done;
   j["wall_s"] = r.wall_s;
+  j["loop_wall_s"] = r.loop_wall_s;  // the step loop alone, without the run's setup
   j["bonds_broken"] = r.bonds_broken;
   j["contact_builds"] = r.contact_builds;
   const Ledger& l = r.ledger;

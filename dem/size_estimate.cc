@@ -4,6 +4,7 @@
 
 #include "dem/scene_file.h"
 #include "dem/simulation.h"
+#include "dem/stable_step.h"
 #include "dem/world.h"
 
 namespace granlab::dem {
@@ -17,9 +18,12 @@ constexpr double kSecondsPerParticleStep = 80e-9;  // measured on one thread (do
 constexpr double kBaseBytes = 20.0 * (1 << 20);    // the program, its libraries, HDF5
 
 // The stable step's linearised stiffness (3 unknowns per particle, a 3 x 3 block per particle
-// and four per bond) as triplets (16 bytes) and compressed (12 bytes), and its eigen-solver.
+// and four per bond) as triplets (16 bytes) and compressed (12 bytes), and its eigen-solver;
+// above kBasisFreeAboveDofs no matrix and no basis: per dof three Lanczos vectors, a scale
+// and a Gershgorin row sum, per particle its 3 x 3 block, per bond 24 bytes of geometry.
 double stable_step_bytes(double particles, double bonds) {
   const double n = 3 * particles, nnz = 9 * particles + 36 * bonds;
+  if (n > double(kBasisFreeAboveDofs)) return 8 * (5 * n + 9 * particles + 3 * bonds);
   const double solver = n <= 1800 ? 3 * n * n * 8 : 151 * n * 8;
   return nnz * (16 + 12) + solver;
 }

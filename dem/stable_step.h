@@ -6,9 +6,11 @@
 // g the gradients of u_n, u_s and dpsi with respect to (x_i, y_i, phi_i, x_j, y_j, phi_j).
 // The eigenvalue is taken from the symmetric A = M^-1/2 K M^-1/2: exactly (dense
 // eigensolver) for small systems, by Lanczos with full reorthogonalisation plus its residual
-// bound theta + |r| (an upper estimate) otherwise; Gershgorin's bound
+// bound theta + |r| (an upper estimate) otherwise, and by Lanczos without a stored basis
+// (the three-term recurrence, same bound) for large ones; Gershgorin's bound
 // max_i sum_j |A_ij| is always reported as the guaranteed upper bound.
 #pragma once
+#include <cstddef>
 #include <string>
 
 #include "dem/contact.h"
@@ -31,6 +33,13 @@ inline constexpr double kDefaultDtFraction = 0.5;
 
 // Contacts, when present, bound the step too: a disk with up to six neighbours has
 // omega^2 <= 12 (k_n + 3 k_t) / m_min (Gershgorin over one disk's contact springs).
-StableStep stable_step(const Particles& p, const Bonds& b, const ContactParams* contacts = nullptr);
+//
+// Above basis_free_above_dofs degrees of freedom (3 per particle) the estimate keeps no
+// Lanczos basis and assembles no matrix (docs/physics.md section 5.4): memory 3 vectors of
+// dofs plus 24 bytes per bond, where the reorthogonalised path keeps 151. Smaller systems take
+// the dense or the reorthogonalised path, so their steps do not change.
+inline constexpr std::size_t kBasisFreeAboveDofs = 60000;
+StableStep stable_step(const Particles& p, const Bonds& b, const ContactParams* contacts = nullptr,
+                       std::size_t basis_free_above_dofs = kBasisFreeAboveDofs);
 
 }  // namespace granlab::dem

@@ -6,13 +6,16 @@ add_executable(test_dem
   scene_test.cc
   wave_lab_test.cc
   stability_test.cc
+  stable_step_test.cc
+  world_test.cc
+  bond_kernel_vector_test.cc
   contact_test.cc
   crack_growth_test.cc
   griffith_test.cc
   uniaxial_test.cc
   reorder_test.cc
   porosity_test.cc)
-target_link_libraries(test_dem PRIVATE granlab_dem GTest::gtest_main)
+target_link_libraries(test_dem PRIVATE granlab_dem hwy::hwy GTest::gtest_main)
 target_compile_definitions(test_dem PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_dem granlab)
 gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60)
@@ -20,5 +23,5 @@ gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60)
 # rest (scene parsing, the command line, ordering, reproducibility, extreme inputs) are unit.
 granlab_test_tiers(test_dem
   BondStiffness TwoDisks Conservation Stability StabilitySweep Properties LatticeWaves WaveLab
-  CrackGrowth Griffith Uniaxial Porosity
+  CrackGrowth Griffith Uniaxial Porosity VectorKernelGroup/VectorKernel
   Contact.ElasticCollisionBouncesBackInHalfAPeriod Contact.DampedCollisionFollowsTheRestitutionLaw)

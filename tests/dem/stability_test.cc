@@ -26,21 +26,6 @@ bool all_finite(const Particles& p) {
   return true;
 }
 
-// A square lattice with random positions (up to 10 % of the gap) and radii (+-10 %) before
-// bonding, so that every bond differs.
-World random_lattice(unsigned seed, int rows = 7, int cols = 9) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  World w;
-  const double R = 1e-3, gap = 0.3e-3, s = 2.2e-3 + gap;
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c)
-      w.p.add(c * s + 0.1 * gap * u(rng), r * s + 0.1 * gap * u(rng), R * (1.0 + 0.1 * u(rng)), 2650.0);
-  bond_pairs_within(w, 0.8e-3);
-  randomise_velocities(w, 1e-3, 1.0, seed + 100);
-  return w;
-}
-
 }  // namespace
 
 TEST(StabilitySweep, StableBelowTheLimitAndStoppedAbove) {

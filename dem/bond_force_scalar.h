@@ -1,0 +1,93 @@
+// The bond force of one bond (docs/physics.md section 3), shared by the scalar loop
+// (dem/bond_kernel.cc) and the vector kernel's remainders and special lanes
+// (dem/bond_kernel_vector.cc), so that both give the same bits. Internal to dem.
+#pragma once
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "dem/state.h"
+
+namespace granlab::dem::detail {
+
+// The angle the bond line turned through since the last evaluation, from the old and new
+// unit directions u and n: sin(dtheta) = u x n. The line turns by far less than 0.05 rad
+// per step, where asin(s) = s + s^3/6 + 3 s^5/40 + 5 s^7/112 + 35 s^9/1152 + 63 s^11/2816
+// is exact to 1e-16 relative and needs no division; larger turns (a free spinning cluster
+// at a big step) take atan2(u x n, u . n).
+inline bool small_turn(double s, double dot) { return dot > 0.0 && std::abs(s) < 0.05; }
+inline double asin_series(double s) {
+  const double s2 = s * s;
+  return s * (1.0 + s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (5.0 / 112 + s2 * (35.0 / 1152 + s2 * (63.0 / 2816))))));
+}
+inline double turn(double ux, double uy, double nx, double ny) {
+  const double s = ux * ny - uy * nx, dot = ux * nx + uy * ny;
+  return small_turn(s, dot) ? asin_series(s) : std::atan2(s, dot);
+}
+
+// Every array the bond forces read or write, as restrict pointers.
+struct BondArrays {
+  const double* __restrict x;
+  const double* __restrict y;
+  const double* __restrict phi;
+  const double* __restrict r;
+  double* __restrict fx;
+  double* __restrict fy;
+  double* __restrict tq;
+  const std::int32_t* __restrict bi;
+  const std::int32_t* __restrict bj;
+  const std::uint8_t* __restrict broken;
+  const double* __restrict d0;
+  const double* __restrict theta0;
+  const double* __restrict kn;
+  const double* __restrict ks;
+  const double* __restrict kr;
+  double* __restrict th;
+  double* __restrict ux;
+  double* __restrict uy;
+};
+
+inline BondArrays bond_arrays(Particles& p, Bonds& b) {
+  return {p.x.data(),  p.y.data(),  p.phi.data(),    p.r.data(),      p.fx.data(), p.fy.data(),
+          p.t.data(),  b.i.data(),  b.j.data(),      b.broken.data(), b.d0.data(), b.theta0.data(),
+          b.kn.data(), b.ks.data(), b.kr.data(),     b.theta.data(),  b.ux.data(), b.uy.data()};
+}
+
+// Bond k's forces and torques added to its particles, its angle and direction advanced.
+// With d = |x_j - x_i|, n = (x_j - x_i)/d, t = n rotated by +90 degrees, r_s = r_i + r_j:
+//     u_n = d - d0,  u_s = r_s (theta - theta0) - (r_i phi_i + r_j phi_j),  dpsi = phi_j - phi_i,
+//     F_j = -k_n u_n n - k_s u_s (r_s / d) t = -F_i,
+//     T_i = k_s u_s r_i + k_r dpsi,  T_j = k_s u_s r_j - k_r dpsi.
+// One reciprocal and one square root per bond.
+inline void bond_force(const BondArrays& a, std::size_t k) {
+  if (a.broken[k]) return;
+  const int i = a.bi[k], j = a.bj[k];
+  const double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i];
+  const double d = std::sqrt(dx * dx + dy * dy), inv_d = 1.0 / d;
+  const double nx = dx * inv_d, ny = dy * inv_d;
+  const double theta = a.th[k] + turn(a.ux[k], a.uy[k], nx, ny);
+  a.th[k] = theta;
+  a.ux[k] = nx;
+  a.uy[k] = ny;
+  const double ri = a.r[i], rj = a.r[j], rs = ri + rj;
+  const double u_n = d - a.d0[k];
+  const double u_s = rs * (theta - a.theta0[k]) - (ri * a.phi[i] + rj * a.phi[j]);
+  const double dpsi = a.phi[j] - a.phi[i];
+  const double fn = -a.kn[k] * u_n;
+  const double ts = a.ks[k] * u_s, ft = -ts * rs * inv_d;
+  const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
+  a.fx[j] += Fx;
+  a.fy[j] += Fy;
+  a.fx[i] -= Fx;
+  a.fy[i] -= Fy;
+  const double tr = a.kr[k] * dpsi;
+  a.tq[i] += ts * ri + tr;
+  a.tq[j] += ts * rj - tr;
+}
+
+// The bonds order[lo..hi), or lo..hi themselves when order is null.
+inline void bond_force_range(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  for (std::ptrdiff_t q = lo; q < hi; ++q) bond_force(a, order ? order[q] : std::size_t(q));
+}
+
+}  // namespace granlab::dem::detail

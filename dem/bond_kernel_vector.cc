@@ -1,0 +1,106 @@
+// The bond law of dem/bond_force_scalar.h on N bonds at once (docs/physics.md sections 3
+// and 5.6), compiled once per instruction set by Highway's foreach_target and chosen at run
+// time. Every lane does the scalar law's operations in the scalar law's order, without
+// fused multiply-adds (this file is compiled with -ffp-contract=off), and square root and
+// division are correctly rounded on every target: the forces are the scalar loop's to the
+// last bit. A vector whose bonds include a broken one, or a turn outside the series' range,
+// is handed to the scalar law whole.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "dem/bond_kernel_vector.cc"
+#include <hwy/foreach_target.h>  // before highway.h
+#include <hwy/highway.h>
+
+#include "dem/bond_kernel_vector.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace granlab::dem::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// asin(s) by the series of small_turn's range, Horner's scheme in the scalar order.
+template <class D, class V>
+V AsinSeries(D d, V s) {
+  const V s2 = hn::Mul(s, s);
+  V p = hn::Add(hn::Set(d, 35.0 / 1152), hn::Mul(s2, hn::Set(d, 63.0 / 2816)));
+  p = hn::Add(hn::Set(d, 5.0 / 112), hn::Mul(s2, p));
+  p = hn::Add(hn::Set(d, 3.0 / 40), hn::Mul(s2, p));
+  p = hn::Add(hn::Set(d, 1.0 / 6), hn::Mul(s2, p));
+  p = hn::Add(hn::Set(d, 1.0), hn::Mul(s2, p));
+  return hn::Mul(s, p);
+}
+
+// Bonds [q, q + N) of the range; Ordered reads their indices from order (gathers from the
+// bond arrays), otherwise they are the bonds q.. q + N themselves (contiguous loads).
+template <bool Ordered>
+void BondVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t q) {
+  const hn::ScalableTag<double> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t n = hn::Lanes(d);
+  HWY_ALIGN std::int64_t kk[HWY_MAX_BYTES / 8], ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
+  bool special = false;
+  for (std::size_t l = 0; l < n; ++l) {
+    const std::size_t k = Ordered ? order[q + std::ptrdiff_t(l)] : std::size_t(q) + l;
+    kk[l] = std::int64_t(k), ii[l] = a.bi[k], jj[l] = a.bj[k];
+    special |= a.broken[k] != 0;
+  }
+  if (special) return bond_force_range(a, order, q, q + std::ptrdiff_t(n));
+  const auto vk = hn::Load(di, kk), vi = hn::Load(di, ii), vj = hn::Load(di, jj);
+  auto bond = [&](const double* v) { return Ordered ? hn::GatherIndex(d, v, vk) : hn::LoadU(d, v + q); };
+  auto put = [&](V v, double* to) { Ordered ? hn::ScatterIndex(v, d, to, vk) : hn::StoreU(v, d, to + q); };
+  const V dx = hn::Sub(hn::GatherIndex(d, a.x, vj), hn::GatherIndex(d, a.x, vi));
+  const V dy = hn::Sub(hn::GatherIndex(d, a.y, vj), hn::GatherIndex(d, a.y, vi));
+  const V dist = hn::Sqrt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)));
+  const V inv_d = hn::Div(hn::Set(d, 1.0), dist);
+  const V nx = hn::Mul(dx, inv_d), ny = hn::Mul(dy, inv_d);
+  const V oux = bond(a.ux), ouy = bond(a.uy);
+  const V s = hn::Sub(hn::Mul(oux, ny), hn::Mul(ouy, nx)), dot = hn::Add(hn::Mul(oux, nx), hn::Mul(ouy, ny));
+  const auto small = hn::And(hn::Gt(dot, hn::Zero(d)), hn::Lt(hn::Abs(s), hn::Set(d, 0.05)));
+  if (!hn::AllTrue(d, small)) return bond_force_range(a, order, q, q + std::ptrdiff_t(n));
+  const V theta = hn::Add(bond(a.th), AsinSeries(d, s));
+  put(theta, a.th), put(nx, a.ux), put(ny, a.uy);
+  const V ri = hn::GatherIndex(d, a.r, vi), rj = hn::GatherIndex(d, a.r, vj), rs = hn::Add(ri, rj);
+  const V phi_i = hn::GatherIndex(d, a.phi, vi), phi_j = hn::GatherIndex(d, a.phi, vj);
+  const V u_n = hn::Sub(dist, bond(a.d0));
+  const V u_s = hn::Sub(hn::Mul(rs, hn::Sub(theta, bond(a.theta0))), hn::Add(hn::Mul(ri, phi_i), hn::Mul(rj, phi_j)));
+  const V dpsi = hn::Sub(phi_j, phi_i);
+  const V fn = hn::Mul(hn::Neg(bond(a.kn)), u_n);
+  const V ts = hn::Mul(bond(a.ks), u_s), ft = hn::Mul(hn::Mul(hn::Neg(ts), rs), inv_d);
+  const V Fx = hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), Fy = hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx));
+  const V tr = hn::Mul(bond(a.kr), dpsi);
+  // One colour: the 2N particles are distinct, so gather, add and scatter cannot collide.
+  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.fx, vj), Fx), d, a.fx, vj);
+  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.fy, vj), Fy), d, a.fy, vj);
+  hn::ScatterIndex(hn::Sub(hn::GatherIndex(d, a.fx, vi), Fx), d, a.fx, vi);
+  hn::ScatterIndex(hn::Sub(hn::GatherIndex(d, a.fy, vi), Fy), d, a.fy, vi);
+  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.tq, vi), hn::Add(hn::Mul(ts, ri), tr)), d, a.tq, vi);
+  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.tq, vj), hn::Sub(hn::Mul(ts, rj), tr)), d, a.tq, vj);
+}
+
+void BondForceRangeVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  const std::ptrdiff_t n = std::ptrdiff_t(hn::Lanes(hn::ScalableTag<double>()));
+  std::ptrdiff_t q = lo;
+  for (; q + n <= hi; q += n) order ? BondVector<true>(a, order, q) : BondVector<false>(a, order, q);
+  bond_force_range(a, order, q, hi);
+}
+
+const char* TargetHere() { return hwy::TargetName(HWY_TARGET); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace granlab::dem::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace granlab::dem::detail {
+
+HWY_EXPORT(BondForceRangeVector);
+HWY_EXPORT(TargetHere);
+
+void bond_force_range_vector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  HWY_DYNAMIC_DISPATCH(BondForceRangeVector)(a, order, lo, hi);
+}
+
+const char* bond_vector_target() { return HWY_DYNAMIC_DISPATCH(TargetHere)(); }
+
+}  // namespace granlab::dem::detail
+#endif

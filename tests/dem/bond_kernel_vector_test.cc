@@ -1,0 +1,102 @@
+// The vector bond kernel on every instruction set Highway compiled it for and this
+// processor runs (hwy::TestWithParamTarget sets each in turn): the scalar kernel's forces to
+// the last bit, energy and momentum conserved over a run, one and two threads identical.
+#include <gtest/gtest.h>
+#include <hwy/tests/hwy_gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/threads.h"
+#include "dem/bond_kernel.h"
+#include "dem/reorder.h"
+#include "test_util.h"
+
+// Before the using-directives below: Highway's macro names ::testing unqualified.
+class VectorKernel : public hwy::TestWithParamTarget {};
+HWY_TARGET_INSTANTIATE_TEST_SUITE_P(VectorKernel);
+
+using namespace granlab::dem;
+using namespace granlab::dem::testing;
+
+namespace {
+
+// A random lattice, moved and turned so that every bond carries all three strains; with
+// `special`, a few bonds broken and a few turned far (the atan2 branch), so that vectors
+// take both of their exits to the scalar law.
+World strained_lattice(unsigned seed, int rows, int cols, bool special) {
+  World w = random_lattice(seed, rows, cols);
+  for (std::size_t k = 0; k < w.p.size(); ++k) {
+    w.p.x[k] += 2e-5 * std::sin(double(k));
+    w.p.y[k] += 2e-5 * std::cos(1.3 * double(k));
+    w.p.phi[k] = 1e-3 * std::sin(0.7 * double(k));
+  }
+  if (!special) return w;
+  for (std::size_t k = 0; k < w.bonds.size(); k += 61) w.bonds.broken[k] = 1;
+  for (std::size_t k = 5; k < w.bonds.size(); k += 97) w.bonds.ux[k] = -w.bonds.ux[k];
+  return w;
+}
+
+void expect_same_bits(const World& a, const World& b) {
+  for (std::size_t k = 0; k < a.p.size(); ++k) {
+    ASSERT_EQ(a.p.fx[k], b.p.fx[k]) << k;
+    ASSERT_EQ(a.p.fy[k], b.p.fy[k]) << k;
+    ASSERT_EQ(a.p.t[k], b.p.t[k]) << k;
+  }
+  for (std::size_t k = 0; k < a.bonds.size(); ++k) {
+    ASSERT_EQ(a.bonds.theta[k], b.bonds.theta[k]) << k;
+    ASSERT_EQ(a.bonds.ux[k], b.bonds.ux[k]) << k;
+    ASSERT_EQ(a.bonds.uy[k], b.bonds.uy[k]) << k;
+  }
+}
+
+}  // namespace
+
+TEST_P(VectorKernel, RunsOnTheTargetItWasGiven) {
+  EXPECT_EQ(std::string(bond_kernel_target(BondKernel::kVector)), hwy::TargetName(GetParam()));
+}
+
+TEST_P(VectorKernel, ForcesAreTheScalarKernelsBitForBit) {
+  for (const int variant : {0, 1, 2, 3}) {
+    const bool hilbert = variant & 1, special = variant & 2;  // contiguous bond arrays; scalar exits
+    World s = strained_lattice(5, 23, 31, special);
+    if (hilbert) reorder_world(s, hilbert_order(s.p));
+    World v = s;
+    const BondSchedule sched = colour_bonds(s.bonds, s.p.size());
+    ASSERT_EQ(sched.contiguous, hilbert);
+    for (int pass = 0; pass < 3; ++pass) {  // later passes turn from the stored directions
+      add_bond_forces(s.p, s.bonds, sched, BondKernel::kScalar);
+      add_bond_forces(v.p, v.bonds, sched, BondKernel::kVector);
+      expect_same_bits(s, v);
+      for (World* w : {&s, &v})
+        for (std::size_t k = 0; k < w->p.size(); ++k) w->p.x[k] += 1e-6 * std::cos(double(k + pass));
+    }
+  }
+}
+
+TEST_P(VectorKernel, OneAndTwoThreadsAreBitIdentical) {
+  World a = strained_lattice(6, 110, 110, true);
+  ASSERT_GT(a.bonds.size(), 20000u);  // the threaded branch
+  World b = a;
+  const BondSchedule sched = colour_bonds(a.bonds, a.p.size());
+  const int saved = granlab::threads::max_threads();
+  granlab::threads::set_max_threads(1);
+  add_bond_forces(a.p, a.bonds, sched);
+  granlab::threads::set_max_threads(2);
+  add_bond_forces(b.p, b.bonds, sched);
+  granlab::threads::set_max_threads(saved);
+  expect_same_bits(a, b);
+}
+
+TEST_P(VectorKernel, RunConservesMomentumAndBalancesTheLedger) {
+  World w = random_lattice(8, 20, 24);  // 480 disks, random velocities and spins
+  double px0 = 0, py0 = 0, scale = 0;
+  for (std::size_t k = 0; k < w.p.size(); ++k) px0 += w.p.m[k] * w.p.vx[k], py0 += w.p.m[k] * w.p.vy[k], scale += w.p.m[k] * 1e-3;
+  const RunResult r = run_at(w, 0.5, 5000, 500);
+  double px = 0, py = 0;
+  for (std::size_t k = 0; k < w.p.size(); ++k) px += w.p.m[k] * w.p.vx[k], py += w.p.m[k] * w.p.vy[k];
+  EXPECT_NEAR(px, px0, 1e-12 * scale);
+  EXPECT_NEAR(py, py0, 1e-12 * scale);
+  const double e0 = r.ledger.kinetic[0] + r.ledger.bond[0];
+  for (std::size_t s = 0; s < r.ledger.kinetic.size(); ++s) EXPECT_LT(std::abs(r.ledger.balance_error(s)), 1e-6 * e0) << s;
+}
