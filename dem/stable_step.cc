@@ -1,5 +1,7 @@
 #include "dem/stable_step.h"
 
+#include "core/threads.h"
+#include "dem/bond_kernel.h"
 #include "dem/linear_stiffness.h"
 
 #include <Eigen/Dense>
@@ -68,59 +70,87 @@ void lanczos_max(const Eigen::SparseMatrix<double>& A, int steps, double& theta,
 // A = S K S applied without assembling it (docs/physics.md section 5.4): per intact bond
 // the three gradients of section 3 at the current configuration, with S = M^-1/2:
 //     y += S (K_n g_n g_n^T + K_s g_s g_s^T + K_r g_r g_r^T) S x.
-// Per bond only the line direction and r_s / d are kept (24 bytes), per dof its scale.
+// Per bond a 72-byte record, colour by colour (dem/bond_kernel.h), so that the product runs
+// over threads without races and gives the same bits for any thread count; per particle
+// the two scales.
+struct BondRecord {
+  std::int32_t i, j;
+  double nx, ny, q;  // unit bond line, (r_i + r_j) / d
+  double kn, ks, kr;
+  double ri, rj;
+};
 struct BondOperator {
-  const Particles& p;
-  const Bonds& b;
-  std::vector<double> nx, ny, q;  // per bond: unit bond line, (r_i + r_j) / d
-  std::vector<double> s;          // per dof: 1/sqrt(m) or 1/sqrt(I), 0 for kinematic ones
+  std::vector<BondRecord> bonds;          // intact bonds, colour by colour
+  std::vector<std::size_t> colour_start;  // colour c is bonds[colour_start[c] .. colour_start[c+1])
+  std::vector<double> s;                  // per dof: 1/sqrt(m) or 1/sqrt(I), 0 for kinematic ones
   std::size_t dofs() const { return s.size(); }
 };
 
 BondOperator bond_operator(const Particles& p, const Bonds& b) {
-  BondOperator op{p, b, {}, {}, {}, {}};
+  BondOperator op;
   op.s.resize(3 * p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
     op.s[3 * k] = op.s[3 * k + 1] = std::sqrt(p.inv_m[k]);
     op.s[3 * k + 2] = std::sqrt(p.inv_I[k]);
   }
-  op.nx.resize(b.size()), op.ny.resize(b.size()), op.q.resize(b.size());
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    const int i = b.i[k], j = b.j[k];
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
-    op.nx[k] = dx / d, op.ny[k] = dy / d, op.q[k] = (p.r[i] + p.r[j]) / d;
+  const BondSchedule sched = colour_bonds(b, p.size());
+  op.bonds.reserve(b.count_intact());
+  op.colour_start.push_back(0);
+  for (std::size_t c = 0; c < sched.colours(); ++c) {
+    for (std::size_t q = sched.colour_start[c]; q < sched.colour_start[c + 1]; ++q) {
+      const std::size_t k = sched.order[q];
+      if (b.broken[k]) continue;
+      const int i = b.i[k], j = b.j[k];
+      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
+      op.bonds.push_back({i, j, dx / d, dy / d, (p.r[i] + p.r[j]) / d, b.kn[k], b.ks[k], b.kr[k], p.r[i], p.r[j]});
+    }
+    op.colour_start.push_back(op.bonds.size());
   }
   return op;
 }
 
 // The gradients of one bond over (x_i, y_i, phi_i, x_j, y_j, phi_j), as bond_gradients
 // (dem/bond_kernel.h) gives them, from the kept geometry.
-void gradients(const BondOperator& op, std::size_t k, double gn[6], double gs[6], double gr[6]) {
-  const double nx = op.nx[k], ny = op.ny[k], q = op.q[k];
-  const double ri = op.p.r[op.b.i[k]], rj = op.p.r[op.b.j[k]];
-  const double g[3][6] = {{-nx, -ny, 0, nx, ny, 0}, {q * ny, -q * nx, -ri, -q * ny, q * nx, -rj}, {0, 0, -1, 0, 0, 1}};
+inline void gradients(const BondRecord& e, double gn[6], double gs[6], double gr[6]) {
+  const double nx = e.nx, ny = e.ny, q = e.q;
+  const double g[3][6] = {{-nx, -ny, 0, nx, ny, 0}, {q * ny, -q * nx, -e.ri, -q * ny, q * nx, -e.rj}, {0, 0, -1, 0, 0, 1}};
   std::copy(g[0], g[0] + 6, gn), std::copy(g[1], g[1] + 6, gs), std::copy(g[2], g[2] + 6, gr);
 }
 
-// y = A x, bond by bond in index order (deterministic whatever the thread count).
-void apply(const BondOperator& op, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  y.setZero();
-  const double* s = op.s.data();
-  const Bonds& b = op.b;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.broken[k]) continue;
-    const int di = 3 * b.i[k], dj = 3 * b.j[k];
-    const int dof[6] = {di, di + 1, di + 2, dj, dj + 1, dj + 2};
-    double gn[6], gs[6], gr[6], xs[6];
-    gradients(op, k, gn, gs, gr);
-    double an = 0, as = 0, ar = 0;
-    for (int a = 0; a < 6; ++a) {
-      xs[a] = s[dof[a]] * x[dof[a]];
-      an += gn[a] * xs[a], as += gs[a] * xs[a], ar += gr[a] * xs[a];
-    }
-    an *= b.kn[k], as *= b.ks[k], ar *= b.kr[k];
-    for (int a = 0; a < 6; ++a) y[dof[a]] += s[dof[a]] * (an * gn[a] + as * gs[a] + ar * gr[a]);
+// Y += K_b X for the bonds [lo, hi) of one colour, X = S x the scaled displacements. A
+// bond's strains are a_n = g_n . X, a_s = g_s . X, a_r = g_r . X, and it adds
+// K_n a_n g_n + K_s a_s g_s + K_r a_r g_r: the gradients written out (section 3).
+void apply_range(const BondOperator& op, const double* __restrict X, double* __restrict Y, std::size_t lo, std::size_t hi) {
+  for (std::size_t k = lo; k < hi; ++k) {
+    const BondRecord& e = op.bonds[k];
+    const std::size_t i = 3 * std::size_t(e.i), j = 3 * std::size_t(e.j);
+    const double ex = X[j] - X[i], ey = X[j + 1] - X[i + 1], Pi = X[i + 2], Pj = X[j + 2];
+    const double fn = e.kn * (e.nx * ex + e.ny * ey);
+    const double fs = e.ks * (e.q * (e.nx * ey - e.ny * ex) - e.ri * Pi - e.rj * Pj);
+    const double fr = e.kr * (Pj - Pi);
+    const double gx = fn * e.nx - fs * e.q * e.ny, gy = fn * e.ny + fs * e.q * e.nx;  // on j; minus on i
+    Y[i] -= gx, Y[i + 1] -= gy, Y[i + 2] -= fs * e.ri + fr;
+    Y[j] += gx, Y[j + 1] += gy, Y[j + 2] += fr - fs * e.rj;
   }
+}
+
+// y = S K S x: x scaled, then the bonds colour by colour, within a colour over threads in
+// static chunks (no two bonds of a colour share a dof, so each entry of y receives its
+// terms in colour order whatever the thread count), then y scaled. X is scratch.
+void apply(const BondOperator& op, const Eigen::VectorXd& x, Eigen::VectorXd& y, Eigen::VectorXd& X) {
+  const Eigen::Map<const Eigen::VectorXd> s(op.s.data(), Eigen::Index(op.s.size()));
+  X = s.cwiseProduct(x);
+  y.setZero();
+  const std::size_t nc = op.colour_start.size() - 1;
+#pragma omp parallel
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::size_t lo = op.colour_start[c], hi = op.colour_start[c + 1];
+    const std::size_t nt = std::size_t(threads::team_size()), id = std::size_t(threads::thread_id());
+    const std::size_t chunk = (hi - lo + nt - 1) / nt, a = std::min(hi, lo + id * chunk);
+    apply_range(op, X.data(), y.data(), a, std::min(hi, a + chunk));
+#pragma omp barrier
+  }
+  y.array() *= s.array();
 }
 
 // Gershgorin's max_r sum_c |A_rc| without the matrix: each particle's own 3 x 3 block is
@@ -130,16 +160,14 @@ double gershgorin(const BondOperator& op) {
   const std::size_t n = op.dofs() / 3;
   std::vector<double> own(9 * n, 0.0), off(op.dofs(), 0.0);
   const double* s = op.s.data();
-  const Bonds& b = op.b;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.broken[k]) continue;
-    const int pa[2] = {b.i[k], b.j[k]};
+  for (const BondRecord& e : op.bonds) {
+    const int pa[2] = {e.i, e.j};
     double gn[6], gs[6], gr[6];
-    gradients(op, k, gn, gs, gr);
+    gradients(e, gn, gs, gr);
     for (int a = 0; a < 6; ++a)
       for (int c = 0; c < 6; ++c) {
         const int ra = 3 * pa[a / 3] + a % 3, rc = 3 * pa[c / 3] + c % 3;
-        const double v = s[ra] * s[rc] * (b.kn[k] * gn[a] * gn[c] + b.ks[k] * gs[a] * gs[c] + b.kr[k] * gr[a] * gr[c]);
+        const double v = s[ra] * s[rc] * (e.kn * gn[a] * gn[c] + e.ks * gs[a] * gs[c] + e.kr * gr[a] * gr[c]);
         if (a / 3 == c / 3) own[9 * std::size_t(pa[a / 3]) + 3 * (a % 3) + c % 3] += v;
         else off[ra] += std::abs(v);
       }
@@ -157,24 +185,31 @@ double gershgorin(const BondOperator& op) {
 // Lanczos by the three-term recurrence alone, keeping three vectors instead of a basis.
 // Without reorthogonalisation the basis loses orthogonality once a Ritz value converges,
 // which only repeats converged values ("ghosts"); Paige's theorem keeps every Ritz value
-// theta within |beta_m s_m| + O(eps |A|) of an eigenvalue, and inside the spectrum.
+// theta within |beta_m s_m| + O(eps |A|) of an eigenvalue, and inside the spectrum. Every
+// 10 steps the residual is checked, and the iteration stops once it is below
+// kEnoughResidual theta: the estimate theta + r then costs at most that in the step.
+constexpr double kEnoughResidual = 1e-3;
 void lanczos_max_basis_free(const BondOperator& op, int steps, double& theta, double& resid) {
   const int n = int(op.dofs());
   steps = std::min(steps, n);
   std::mt19937_64 rng(12345);
   std::normal_distribution<double> nd;
-  Eigen::VectorXd v(n), v_prev = Eigen::VectorXd::Zero(n), w(n);
+  Eigen::VectorXd v(n), v_prev = Eigen::VectorXd::Zero(n), w(n), scratch(n);
   for (int k = 0; k < n; ++k) v[k] = nd(rng);
   v.normalize();
   std::vector<double> alpha, beta;
   double beta_prev = 0;
   for (int m = 0; m < steps; ++m) {
-    apply(op, v, w);
+    apply(op, v, w, scratch);
     alpha.push_back(v.dot(w));
     w -= alpha.back() * v + beta_prev * v_prev;
     beta_prev = w.norm();
     beta.push_back(beta_prev);
     if (beta_prev < 1e-12 * std::abs(alpha.back())) break;
+    if ((m + 1) % 10 == 0) {
+      ritz_max(alpha, beta, theta, resid);
+      if (resid <= kEnoughResidual * theta) return;
+    }
     v_prev.swap(v);
     v = w / beta_prev;
   }
@@ -189,7 +224,7 @@ void bond_eigenvalue(const Particles& p, const Bonds& b, std::size_t basis_free_
   if (3 * p.size() > basis_free_above_dofs) {
     const BondOperator op = bond_operator(p, b);
     lam_g = gershgorin(op);
-    if (b.count_intact() == 0) {
+    if (op.bonds.empty()) {
       out.method = "no bonds";
       return;
     }
@@ -197,7 +232,7 @@ void bond_eigenvalue(const Particles& p, const Bonds& b, std::size_t basis_free_
     lanczos_max_basis_free(op, kLanczosSteps, theta, r);
     lam_low = theta;
     lam = std::min(theta + r, lam_g);
-    out.method = "Lanczos without basis (" + std::to_string(kLanczosSteps) + " steps) + residual bound";
+    out.method = "Lanczos without basis (up to " + std::to_string(kLanczosSteps) + " steps) + residual bound";
     return;
   }
   const Eigen::SparseMatrix<double> A = scaled_bond_stiffness(p, b);
