@@ -10,6 +10,8 @@
 #include <hwy/foreach_target.h>  // before highway.h
 #include <hwy/highway.h>
 
+#include <cstring>
+
 #include "dem/bond_kernel_vector.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -31,21 +33,42 @@ V AsinSeries(D d, V s) {
 
 // Bonds [q, q + N) of the range; Ordered reads their indices from order (gathers from the
 // bond arrays), otherwise they are the bonds q.. q + N themselves (contiguous loads).
+// The bond indices k and particle indices i, j of bonds [q, q + N) as 64-bit lanes, and
+// whether any of them is broken. Ordered reads k from order (staged through the stack);
+// otherwise k = q.. q + N, and i, j are loaded as 32-bit vectors and widened.
+template <bool Ordered, class DI, class VI = hn::Vec<DI>>
+bool BondIndices(DI di, const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t q, VI& vk, VI& vi, VI& vj) {
+  const std::size_t n = hn::Lanes(di);
+  if constexpr (Ordered) {
+    HWY_ALIGN std::int64_t kk[HWY_MAX_BYTES / 8], ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
+    bool broken = false;
+    for (std::size_t l = 0; l < n; ++l) {
+      const std::size_t k = order[q + std::ptrdiff_t(l)];
+      kk[l] = std::int64_t(k), ii[l] = a.bi[k], jj[l] = a.bj[k];
+      broken |= a.broken[k] != 0;
+    }
+    vk = hn::Load(di, kk), vi = hn::Load(di, ii), vj = hn::Load(di, jj);
+    return broken;
+  } else {
+    const hn::Rebind<std::int32_t, DI> d32;
+    vk = hn::Zero(di);  // unused: the bond arrays are loaded contiguously
+    vi = hn::PromoteTo(di, hn::LoadU(d32, a.bi + q)), vj = hn::PromoteTo(di, hn::LoadU(d32, a.bj + q));
+    std::uint64_t flags = 0;  // at most 8 lanes of doubles: the broken flags fit one word
+    std::memcpy(&flags, a.broken + q, n);
+    return flags != 0;
+  }
+}
+
+// Bonds [q, q + N) of the range; Ordered reads their indices from order (gathers from the
+// bond arrays), otherwise they are the bonds q.. q + N themselves (contiguous loads).
 template <bool Ordered>
 void BondVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t q) {
   const hn::ScalableTag<double> d;
   const hn::RebindToSigned<decltype(d)> di;
   using V = hn::Vec<decltype(d)>;
   const std::size_t n = hn::Lanes(d);
-  HWY_ALIGN std::int64_t kk[HWY_MAX_BYTES / 8], ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
-  bool special = false;
-  for (std::size_t l = 0; l < n; ++l) {
-    const std::size_t k = Ordered ? order[q + std::ptrdiff_t(l)] : std::size_t(q) + l;
-    kk[l] = std::int64_t(k), ii[l] = a.bi[k], jj[l] = a.bj[k];
-    special |= a.broken[k] != 0;
-  }
-  if (special) return bond_force_range(a, order, q, q + std::ptrdiff_t(n));
-  const auto vk = hn::Load(di, kk), vi = hn::Load(di, ii), vj = hn::Load(di, jj);
+  hn::Vec<decltype(di)> vk, vi, vj;
+  if (BondIndices<Ordered>(di, a, order, q, vk, vi, vj)) return bond_force_range(a, order, q, q + std::ptrdiff_t(n));
   auto bond = [&](const double* v) { return Ordered ? hn::GatherIndex(d, v, vk) : hn::LoadU(d, v + q); };
   auto put = [&](V v, double* to) { Ordered ? hn::ScatterIndex(v, d, to, vk) : hn::StoreU(v, d, to + q); };
   const V dx = hn::Sub(hn::GatherIndex(d, a.x, vj), hn::GatherIndex(d, a.x, vi));
@@ -68,13 +91,22 @@ void BondVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t 
   const V ts = hn::Mul(bond(a.ks), u_s), ft = hn::Mul(hn::Mul(hn::Neg(ts), rs), inv_d);
   const V Fx = hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), Fy = hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx));
   const V tr = hn::Mul(bond(a.kr), dpsi);
-  // One colour: the 2N particles are distinct, so gather, add and scatter cannot collide.
-  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.fx, vj), Fx), d, a.fx, vj);
-  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.fy, vj), Fy), d, a.fy, vj);
-  hn::ScatterIndex(hn::Sub(hn::GatherIndex(d, a.fx, vi), Fx), d, a.fx, vi);
-  hn::ScatterIndex(hn::Sub(hn::GatherIndex(d, a.fy, vi), Fy), d, a.fy, vi);
-  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.tq, vi), hn::Add(hn::Mul(ts, ri), tr)), d, a.tq, vi);
-  hn::ScatterIndex(hn::Add(hn::GatherIndex(d, a.tq, vj), hn::Sub(hn::Mul(ts, rj), tr)), d, a.tq, vj);
+  // The forces leave the vector through the stack and are added lane by lane in the scalar
+  // law's order: on x86 six scatters and six gathers cost more than twelve scalar accesses.
+  HWY_ALIGN double fx[HWY_MAX_BYTES / 8], fy[HWY_MAX_BYTES / 8], ti[HWY_MAX_BYTES / 8], tj[HWY_MAX_BYTES / 8];
+  HWY_ALIGN std::int64_t ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
+  hn::Store(Fx, d, fx), hn::Store(Fy, d, fy);
+  hn::Store(hn::Add(hn::Mul(ts, ri), tr), d, ti), hn::Store(hn::Sub(hn::Mul(ts, rj), tr), d, tj);
+  hn::Store(vi, di, ii), hn::Store(vj, di, jj);
+  for (std::size_t l = 0; l < n; ++l) {
+    const std::int64_t i = ii[l], j = jj[l];
+    a.fx[j] += fx[l];
+    a.fy[j] += fy[l];
+    a.fx[i] -= fx[l];
+    a.fy[i] -= fy[l];
+    a.tq[i] += ti[l];
+    a.tq[j] += tj[l];
+  }
 }
 
 void BondForceRangeVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
