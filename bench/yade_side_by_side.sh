@@ -27,13 +27,13 @@ cd "$work"
 
 # yade SIDE STEPS THREADS -> "particles bonds seconds"
 run_yade() {
-  yade -j "$3" -n -x "$here/bench/yade_lattice.py" "$1" "$2" 2>/dev/null |
+  yade -j "$3" -n -x "$here/bench/yade_lattice.py" "$1" "$2" 2>"$work/yade.err" |
     sed -n 's/^yade particles=\([0-9]*\) bonds=\([0-9]*\) steps=[0-9]* seconds=\([0-9.e+-]*\)$/\1 \2 \3/p'
 }
 # granlab SIDE STEPS THREADS -> "particles bonds seconds" (the step loop's own clock)
 run_granlab() {
   OMP_NUM_THREADS=$3 "$granlab" run "$here/data/scenes/lattice_ringing.toml" --set sample.lattice.rows="$1" \
-    --set sample.lattice.columns="$1" --set time.steps="$2" --set time.sample_every="$2" --json |
+    --set sample.lattice.columns="$1" --set time.steps="$2" --set time.sample_every="$2" --json 2>"$work/granlab.err" |
     python3 -c 'import json,sys; j=json.load(sys.stdin); print(j["n_particles"], j["n_bonds"], j["loop_wall_s"])'
 }
 
@@ -42,8 +42,8 @@ for side in 30 100; do
   # Steps so that each run lasts seconds: YADE is the slower by far.
   if [ "$side" = 30 ]; then ys=$((2000 / scale)); gs=$((100000 / scale)); else ys=$((200 / scale)); gs=$((10000 / scale)); fi
   for threads in 1 2; do
-    read -r yn yb yt < <(run_yade "$side" "$ys" "$threads")
-    read -r gn gb gt < <(run_granlab "$side" "$gs" "$threads")
+    read -r yn yb yt < <(run_yade "$side" "$ys" "$threads") || { cat "$work/yade.err" >&2; exit 1; }
+    read -r gn gb gt < <(run_granlab "$side" "$gs" "$threads") || { cat "$work/granlab.err" >&2; exit 1; }
     python3 - "$yn" "$yb" "$yt" "$ys" "$gn" "$gb" "$gt" "$gs" "$threads" <<'PY'
 import sys
 yn, yb, yt, ys, gn, gb, gt, gs, th = sys.argv[1:]

@@ -244,7 +244,7 @@ const BadInputCase kFits[] = {
     {"demo_out_below_a_file", {"demo", "--out", "afile/sub"}, {text("afile", "")}, {"--out 'afile/sub'", "is in the way and is not a folder"}, {}},
     {"demo_out_unwritable", {"demo", "--out", "/proc/granlab"}, {}, {"--out '/proc/granlab'", "'/proc' is not writable"}, {}},
     {"demo_unknown_option", {"demo", "--seeds", "3"}, {}, {"--seeds"}, {"out"}},
-    {"bench_unknown_part", {"bench", "--only", "all", "--json"}, {}, {"--only", "all", "kernel,plan,tradeoffs,continuum"}, {}},
+    {"bench_unknown_part", {"bench", "--only", "all", "--json"}, {}, {"--only", "all", "kernel,setup,plan,tradeoffs,continuum"}, {}},
     {"bench_out_is_a_file", {"bench", "--out", "afile", "--json"}, {text("afile", "")}, {"--out 'afile'", "exists and is not a folder"}, {}},
     {"bench_out_unwritable", {"bench", "--out", "/proc/granlab", "--json"}, {}, {"--out '/proc/granlab'", "'/proc' is not writable"}, {}},
     {"bench_data_folder_without_the_scenes", {"bench", "--only", "plan", "--quick", "--json"}, {},

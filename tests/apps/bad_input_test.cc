@@ -152,5 +152,5 @@ TEST_F(DemoCommand, OutThatIsAFileIsBadInputNamingIt) {
 }
 
 TEST_F(BenchCommand, UnknownPartIsNamedWithTheAllowedOnes) {
-  EXPECT_TRUE(bad_input({"bench", "--only", "nosuch", "--json"}, {"--only", "nosuch", "kernel,plan,tradeoffs,continuum"}));
+  EXPECT_TRUE(bad_input({"bench", "--only", "nosuch", "--json"}, {"--only", "nosuch", "kernel,setup,plan,tradeoffs,continuum"}));
 }

@@ -120,7 +120,7 @@ class RunTest(unittest.TestCase):
     def test_summary_equals_the_command_line(self):
         j = cli_json("run", P_WAVE, *sets_args(TINY))
         r = self.r
-        for k, v in without(j, "wall_s", "energy_J_m").items():
+        for k, v in without(j, "wall_s", "loop_wall_s", "energy_J_m").items():
             with self.subTest(key=k):
                 self.assertEqual(r[k], v)
         last = {name: float(a[-1]) for name, a in r["energy_J_m"].items()}
