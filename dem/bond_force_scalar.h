@@ -27,24 +27,12 @@ inline double turn(double ux, double uy, double nx, double ny) {
 
 // Every array the bond forces read or write, as restrict pointers.
 struct BondArrays {
-  const double* __restrict x;
-  const double* __restrict y;
-  const double* __restrict phi;
-  const double* __restrict r;
-  double* __restrict fx;
-  double* __restrict fy;
-  double* __restrict tq;
-  const std::int32_t* __restrict bi;
-  const std::int32_t* __restrict bj;
+  const double *__restrict x, *__restrict y, *__restrict phi, *__restrict r;          // particles, read
+  double *__restrict fx, *__restrict fy, *__restrict tq;                               // particles, added to
+  const std::int32_t *__restrict bi, *__restrict bj;                                   // bonds, read
   const std::uint8_t* __restrict broken;
-  const double* __restrict d0;
-  const double* __restrict theta0;
-  const double* __restrict kn;
-  const double* __restrict ks;
-  const double* __restrict kr;
-  double* __restrict th;
-  double* __restrict ux;
-  double* __restrict uy;
+  const double *__restrict d0, *__restrict theta0, *__restrict kn, *__restrict ks, *__restrict kr;
+  double *__restrict th, *__restrict ux, *__restrict uy;                               // bonds, advanced
 };
 
 inline BondArrays bond_arrays(Particles& p, Bonds& b) {

@@ -31,8 +31,6 @@ V AsinSeries(D d, V s) {
   return hn::Mul(s, p);
 }
 
-// Bonds [q, q + N) of the range; Ordered reads their indices from order (gathers from the
-// bond arrays), otherwise they are the bonds q.. q + N themselves (contiguous loads).
 // The bond indices k and particle indices i, j of bonds [q, q + N) as 64-bit lanes, and
 // whether any of them is broken. Ordered reads k from order (staged through the stack);
 // otherwise k = q.. q + N, and i, j are loaded as 32-bit vectors and widened.
@@ -91,8 +89,9 @@ void BondVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t 
   const V ts = hn::Mul(bond(a.ks), u_s), ft = hn::Mul(hn::Mul(hn::Neg(ts), rs), inv_d);
   const V Fx = hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), Fy = hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx));
   const V tr = hn::Mul(bond(a.kr), dpsi);
-  // The forces leave the vector through the stack and are added lane by lane in the scalar
-  // law's order: on x86 six scatters and six gathers cost more than twelve scalar accesses.
+  // The forces leave the vector through the stack and are added lane by lane, in bond order
+  // as the scalar loop adds them: on x86 six gathers and six scatters of the force arrays
+  // cost more than these twelve scalar accesses.
   HWY_ALIGN double fx[HWY_MAX_BYTES / 8], fy[HWY_MAX_BYTES / 8], ti[HWY_MAX_BYTES / 8], tj[HWY_MAX_BYTES / 8];
   HWY_ALIGN std::int64_t ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
   hn::Store(Fx, d, fx), hn::Store(Fy, d, fy);

@@ -9,9 +9,9 @@
 
 namespace granlab::dem::detail {
 
-// The same bits as bond_force_range over order[lo..hi) (or lo..hi), for bonds of one
-// colour only: no two of them may share a particle, since each vector of bonds reads,
-// adds to and writes back its particles' forces at once.
+// The same bits as bond_force_range over order[lo..hi) (or lo..hi): N bonds' law at once,
+// their forces added bond by bond in order. Callers pass one colour's bonds (or a thread's
+// chunk of them), as add_bond_forces does.
 void bond_force_range_vector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi);
 
 // The instruction set bond_force_range_vector runs on ("AVX3", "AVX2", "SSE4", "EMU128").
