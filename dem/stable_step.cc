@@ -205,7 +205,7 @@ void lanczos_max_basis_free(const BondOperator& op, int steps, double& theta, do
     w -= alpha.back() * v + beta_prev * v_prev;
     beta_prev = w.norm();
     beta.push_back(beta_prev);
-    if (beta_prev < 1e-12 * std::abs(alpha.back())) break;
+    if (beta_prev <= 1e-12 * std::abs(alpha.back())) break;  // an invariant subspace, or A v = 0
     if ((m + 1) % 10 == 0) {
       ritz_max(alpha, beta, theta, resid);
       if (resid <= kEnoughResidual * theta) return;

@@ -4,6 +4,7 @@
 // value must not exceed it, and Gershgorin's bound must be the assembled matrix's.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -85,4 +86,16 @@ TEST(Stability, SystemsUpToTheThresholdKeepTheStoredBasisPath) {
   EXPECT_EQ(at.omega_max, dflt.omega_max);
   EXPECT_NE(stable_step(w.p, w.bonds, nullptr, dofs - 1).method.find("without basis"), std::string::npos);
   EXPECT_GT(kBasisFreeAboveDofs, 3u * 9000u);  // the largest shipped scene, 30 x 300 disks
+}
+
+TEST(Stability, BasisFreeOnAWhollyKinematicSampleGivesNoFiniteStep) {
+  // Every disk driven: the bonds exist but no dof is free, A = 0, and the step is unbounded
+  // as on the assembled path (no division by a zero beta).
+  World w = square_lattice(6, 7);
+  for (std::size_t k = 0; k < w.p.size(); ++k) w.p.inv_m[k] = w.p.inv_I[k] = 0.0;
+  const StableStep bf = stable_step(w.p, w.bonds, nullptr, 0);
+  const StableStep assembled = stable_step(w.p, w.bonds);
+  EXPECT_EQ(bf.omega_max, 0.0);
+  EXPECT_EQ(bf.dt_stable_s, assembled.dt_stable_s);
+  EXPECT_FALSE(std::isnan(bf.omega_lower));
 }
