@@ -3,6 +3,7 @@
 add_library(granlab_bench
   kernels.cc
   lattice.cc
+  setup_bench.cc
   static_path.cc
   suite.cc
   tradeoffs.cc)
