@@ -1,12 +1,38 @@
 #include "continuum/fracture.h"
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "core/cholmod_util.h"
 #include "core/errors.h"
 
 namespace granlab::continuum {
+
+namespace {
+
+// K_FF's upper triangle as a CHOLMOD matrix over `arrays` (which own its storage).
+struct UpperCsc {
+  std::vector<cholmod::Index> p, i;
+  std::vector<double> x;
+  cholmod_sparse view() {
+    cholmod_sparse A{};
+    A.nrow = A.ncol = p.size() - 1;
+    A.nzmax = x.size();
+    A.p = p.data();
+    A.i = i.data();
+    A.x = x.data();
+    A.stype = 1;
+    A.itype = CHOLMOD_LONG;
+    A.xtype = CHOLMOD_REAL;
+    A.dtype = CHOLMOD_DOUBLE;
+    A.sorted = 1;
+    A.packed = 1;
+    return A;
+  }
+};
+
+}  // namespace
 
 Vec solve_static(const ElasticOperator& elastic, const std::vector<std::pair<int, double>>& prescribed,
                  const Vec& f_ext) {
@@ -21,25 +47,52 @@ Vec solve_static(const ElasticOperator& elastic, const std::vector<std::pair<int
   for (int d = 0; d < n; ++d)
     if (free_index[d] == 0) free_index[d] = nf++;
     else free_index[d] = -1;
-  const Eigen::SparseMatrix<double> K = elastic.stiffness();
+  const Eigen::SparseMatrix<double> K = elastic.stiffness();  // column-major, rows sorted
   Vec rhs = Vec::Zero(nf);
   for (int d = 0; d < n; ++d)
     if (free_index[d] >= 0) rhs[free_index[d]] = f_ext[d];
-  std::vector<Eigen::Triplet<double>> trip;
-  for (int col = 0; col < K.outerSize(); ++col)
+  // Free columns in order, so the free rows of each come out sorted.
+  UpperCsc A;
+  A.p.reserve(std::size_t(nf) + 1);
+  for (int col = 0; col < K.outerSize(); ++col) {
+    const int j = free_index[col];
+    if (j >= 0) A.p.push_back(cholmod::Index(A.x.size()));
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
-      const int i = free_index[it.row()], j = free_index[it.col()];
-      if (i >= 0 && j >= 0) trip.emplace_back(i, j, it.value());
-      else if (i >= 0) rhs[i] -= it.value() * u[it.col()];
+      const int i = free_index[it.row()];
+      if (i >= 0 && j >= 0 && i <= j) A.i.push_back(i), A.x.push_back(it.value());
+      else if (i >= 0 && j < 0) rhs[i] -= it.value() * u[col];
     }
-  Eigen::SparseMatrix<double> Kff(nf, nf);
-  Kff.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kff);
-  if (ldlt.info() != Eigen::Success || (ldlt.vectorD().array().abs() < 1e-12 * ldlt.vectorD().cwiseAbs().maxCoeff()).any())
+  }
+  A.p.push_back(cholmod::Index(A.x.size()));
+  if (nf == 0) return u;
+  cholmod::Common cm;
+  cholmod_sparse As = A.view();
+  cholmod_factor* L = cholmod_l_analyze(&As, &cm.c);
+  cm.check(L != nullptr, "analysis");
+  {
+    const cholmod::SerialRegions serial;
+    cholmod_l_factorize(&As, L, &cm.c);
+  }
+  // As on the DEM's static path: singular when the pivots' ratio is at round-off.
+  const bool singular = L->minor < L->n || cholmod_l_rcond(L, &cm.c) <= 1e-12;
+  if (singular) {
+    cholmod_l_free_factor(&L, &cm.c);
     throw InputError("static solve: stiffness singular; the boundary conditions do not restrain rigid motion");
-  const Vec uf = ldlt.solve(rhs);
+  }
+  cholmod_dense B{};
+  B.nrow = B.d = std::size_t(nf);
+  B.ncol = 1;
+  B.nzmax = std::size_t(nf);
+  B.x = rhs.data();
+  B.xtype = CHOLMOD_REAL;
+  B.dtype = CHOLMOD_DOUBLE;
+  cholmod_dense* X = cholmod_l_solve(CHOLMOD_A, L, &B, &cm.c);
+  cholmod_l_free_factor(&L, &cm.c);
+  cm.check(X != nullptr, "solve");
+  const double* x = static_cast<const double*>(X->x);
   for (int d = 0; d < n; ++d)
-    if (free_index[d] >= 0) u[d] = uf[free_index[d]];
+    if (free_index[d] >= 0) u[d] = x[free_index[d]];
+  cholmod_l_free_dense(&X, &cm.c);
   return u;
 }
 

@@ -10,8 +10,8 @@ namespace granlab::continuum {
 
 // K u = f_ext with u_d = value on the prescribed dofs. Solved on the free partition,
 //   K_FF u_F = f_F - K_FP u_P,
-// with a sparse LDL^T (Eigen SimplicialLDLT). InputError if K_FF is singular (rigid motion
-// not restrained).
+// with CHOLMOD's supernodal Cholesky (core/cholmod_util.h). InputError if K_FF is singular
+// (rigid motion not restrained: the pivots' ratio at round-off).
 Vec solve_static(const ElasticOperator& elastic, const std::vector<std::pair<int, double>>& prescribed,
                  const Vec& f_ext);
 

@@ -9,7 +9,6 @@ add_library(granlab_dem
   # the linearised network, the stable step and the static path
   linear_stiffness.cc
   stable_step.cc
-  cholmod_util.cc
   static_factor.cc
   static_network.cc
   crack_growth.cc

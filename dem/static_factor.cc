@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dem/bond_kernel.h"
-#include "dem/cholmod_util.h"
+#include "core/cholmod_util.h"
 #include "dem/linear_stiffness.h"
 
 namespace granlab::dem {

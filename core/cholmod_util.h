@@ -1,6 +1,7 @@
-// What the static factor (dem/static_factor.h) needs around CHOLMOD: its workspace with the
-// settings granlab uses, OpenMP and BLAS kept from oversubscribing the cores, and low-rank
-// modifications given as plain columns. Private to dem/: nothing outside includes CHOLMOD.
+// What granlab's sparse Cholesky factorisations (the DEM's static path, dem/static_factor.h,
+// and the continuum's static solves, continuum/fracture.h) need around CHOLMOD: its
+// workspace with the settings granlab uses, OpenMP and BLAS kept from oversubscribing the
+// cores, and low-rank modifications given as plain columns.
 #pragma once
 #include <cstddef>
 #include <utility>
@@ -8,7 +9,7 @@
 
 #include <cholmod.h>
 
-namespace granlab::dem::cholmod {
+namespace granlab::cholmod {
 
 using Index = SuiteSparse_long;
 
@@ -46,4 +47,4 @@ using Column = std::vector<std::pair<Index, double>>;
 // sorted here. L becomes simplicial LDL^T if it was not.
 void modify(bool update, std::vector<Column>& columns, cholmod_factor* L, Common& cm);
 
-}  // namespace granlab::dem::cholmod
+}  // namespace granlab::cholmod

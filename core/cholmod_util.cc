@@ -1,4 +1,4 @@
-#include "dem/cholmod_util.h"
+#include "core/cholmod_util.h"
 
 #include <algorithm>
 #include <mutex>
@@ -10,7 +10,7 @@
 #include <omp.h>
 #endif
 
-namespace granlab::dem::cholmod {
+namespace granlab::cholmod {
 
 namespace {
 
@@ -84,4 +84,4 @@ void modify(bool update, std::vector<Column>& columns, cholmod_factor* L, Common
   cm.check(done != 0 || cm.c.status == CHOLMOD_NOT_POSDEF, "update");
 }
 
-}  // namespace granlab::dem::cholmod
+}  // namespace granlab::cholmod
