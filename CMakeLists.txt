@@ -14,6 +14,15 @@ option(GRANLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GRANLAB_FUZZ "Build the libFuzzer harnesses (clang; sanitizers on everything)" OFF)
 
+# MPI ensembles (ensemble/, docs/scaling.md): on when an MPI (Debian's Open MPI,
+# libopenmpi-dev) is found. The binary still runs without mpirun, as one rank.
+find_package(MPI COMPONENTS CXX QUIET)
+option(GRANLAB_MPI "Spread ensembles of runs (studies, sweeps) over MPI ranks" ${MPI_CXX_FOUND})
+if(GRANLAB_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "GRANLAB_MPI=ON needs an MPI with C++ bindings (Debian: libopenmpi-dev)")
+endif()
+message(STATUS "granlab: MPI ensembles ${GRANLAB_MPI}")
+
 # The Python module (python/) is built when pybind11 and Python's headers are there. The
 # interpreter is Debian's /usr/bin/python3 when it exists: the module is built for one
 # interpreter's ABI, and the one a fresh Debian 12 machine has is that one, whatever other
@@ -85,12 +94,14 @@ endif()
 add_compile_definitions(GRANLAB_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(core)
+add_subdirectory(ensemble)
 add_subdirectory(dem)
 add_subdirectory(analysis)
 add_subdirectory(plot)
 add_subdirectory(lab)
 add_subdirectory(calibrate)
 add_subdirectory(inverse)
+add_subdirectory(sweep)
 add_subdirectory(continuum)
 add_subdirectory(bench)
 add_subdirectory(compare)

@@ -14,6 +14,7 @@
 #include "apps/commands.h"
 #include "core/output.h"
 #include "core/result_check.h"
+#include "ensemble/ensemble.h"
 #include "inverse/run.h"
 #include "inverse/stages.h"
 
@@ -143,6 +144,7 @@ void register_inverse(CLI::App& app) {
     output::check_file("--log", o->log.empty() ? inverse::default_log_path(o->study) : o->log, {o->study});
     const nlohmann::json j = inverse::run_inverse(*o);
     result::check_finite(j, "inverse");
+    if (!ensemble::is_root()) return;  // every rank has the same answer; rank 0 reports it
     if (*json) std::cout << j.dump(2) << "\n";
     print_result(j);
   });

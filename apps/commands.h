@@ -14,5 +14,6 @@ void register_continuum(CLI::App& app);
 void register_compare(CLI::App& app);
 void register_demo(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_sweep(CLI::App& app);
 
 }  // namespace granlab::app

@@ -8,6 +8,7 @@
 #include "core/command_line.h"
 #include "core/errors.h"
 #include "core/interrupt.h"
+#include "ensemble/ensemble.h"
 
 namespace {
 
@@ -30,9 +31,7 @@ std::string unknown_command(CLI::App& app, int argc, char** argv) {
   return "";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_command(int argc, char** argv) {
   CLI::App app{"granlab: a numerical laboratory for cemented granular solids"};
   app.require_subcommand(1, 1);
   app.set_version_flag("--version", GRANLAB_VERSION);
@@ -52,6 +51,7 @@ int main(int argc, char** argv) {
   granlab::app::register_compare(app);
   granlab::app::register_demo(app);
   granlab::app::register_bench(app);
+  granlab::app::register_sweep(app);
 
   granlab::interrupt::install_handlers();
   granlab::set_command_line(argc, argv);
@@ -84,4 +84,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+// Under mpirun every rank runs the command (ensemble/ensemble.h); a rank that fails ends them
+// all with its exit code, since the others may be waiting for its results.
+int main(int argc, char** argv) {
+  granlab::ensemble::init(argc, argv);
+  const int code = run_command(argc, argv);
+  if (code != 0) granlab::ensemble::abort_all(code);
+  granlab::ensemble::finalize();
+  return code;
 }

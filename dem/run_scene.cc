@@ -77,12 +77,14 @@ nlohmann::json run_scene(const SceneRunRequest& a) {
     };
   }
   o.progress = a.progress && o.steps >= 100000;
-  const RunPlan plan = plan_run(w, o);
-  std::cerr << plan.describe();
-  std::cerr << "stable step " << st.dt_stable_s << " s (" << st.method << "), dt = " << o.dt_s << " s, "
-            << o.steps << " steps\n";
-  std::cerr << "estimate: setup " << describe(estimate_setup(sc)) << "; run "
-            << describe(estimate_run(w, o)) << "\n";
+  if (a.describe || a.plan_only) {
+    const RunPlan plan = plan_run(w, o);
+    std::cerr << plan.describe();
+    std::cerr << "stable step " << st.dt_stable_s << " s (" << st.method << "), dt = " << o.dt_s << " s, "
+              << o.steps << " steps\n";
+    std::cerr << "estimate: setup " << describe(estimate_setup(sc)) << "; run "
+              << describe(estimate_run(w, o)) << "\n";
+  }
   if (a.plan_only) return nullptr;
   std::unique_ptr<FrameWriter> frames;
   if (!a.out.empty()) {

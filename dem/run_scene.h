@@ -17,6 +17,7 @@ struct SceneRunRequest {
   std::string out;                   // F.h5, with F.frames.h5 and F.xmf beside it; "": none
   bool plan_only = false;            // print the plan and estimates, and stop
   bool progress = true;              // progress lines on stderr for long runs
+  bool describe = true;              // the plan, stable step and estimates on stderr
   std::size_t checkpoint_every = 0;  // 0: no checkpoints
   std::string checkpoint;            // "": ./STEM.checkpoint.h5
   std::string resume;                // a checkpoint to continue from; "": none

@@ -6,6 +6,7 @@ add_library(granlab_inverse
   inverse.cc
   inverse_log.cc
   laboratories.cc
+  packings.cc
   report.cc
   run.cc
   stages.cc
@@ -13,4 +14,4 @@ add_library(granlab_inverse
 target_include_directories(granlab_inverse PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_inverse
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE granlab_core granlab_dem granlab_calibrate granlab_lab NLopt::nlopt hdf5::hdf5)
+  PRIVATE granlab_core granlab_ensemble granlab_dem granlab_calibrate granlab_lab NLopt::nlopt hdf5::hdf5)

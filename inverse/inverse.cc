@@ -15,7 +15,9 @@
 #include "core/sha256.h"
 #include "core/errors.h"
 #include "core/format.h"
+#include "ensemble/ensemble.h"
 #include "inverse/inverse_log.h"
+#include "inverse/packings.h"
 #include "inverse/wall_clock.h"
 
 namespace granlab::inverse {
@@ -53,7 +55,7 @@ double objective_of(const Study& s, const Outputs& y) {
     const double e = relative_error(t, y);
     f += t.weight * e * e;
   }
-  return std::isfinite(f) ? f : 1e30;
+  return std::isfinite(f) ? f : kFailedObjective;
 }
 
 bool targets_reached(const Study& s, const Outputs& y) {
@@ -82,17 +84,23 @@ std::string study_fingerprint(const Study& s) {
 }
 
 Objective::Objective(const Study& study, Model model, std::string log_path, bool fresh, bool progress)
-    : study_(study), model_(std::move(model)), log_path_(std::move(log_path)), progress_(progress) {
+    : study_(study), model_(std::move(model)), log_path_(std::move(log_path)),
+      progress_(progress && ensemble::is_root()) {
   if (log_path_.empty()) return;
   fingerprint_ = study_fingerprint(study_);
   if (!fresh && std::filesystem::exists(log_path_)) resume();
 }
 
 Objective::Objective(const Study& study, PackingModel model, std::string log_path, bool fresh, bool progress)
-    : study_(study), packing_model_(std::move(model)), log_path_(std::move(log_path)), progress_(progress) {
+    : study_(study), packing_model_(std::move(model)), log_path_(std::move(log_path)),
+      progress_(progress && ensemble::is_root()) {
   if (log_path_.empty()) return;
   fingerprint_ = study_fingerprint(study_);
   if (!fresh && std::filesystem::exists(log_path_)) resume();
+  // Every rank replays the same cache, or the replicated optimisers would part ways.
+  ensemble::require_same(std::to_string(resumed_) + " evaluations of " + fingerprint_,
+                         log_path_ + ": the ranks read different logs; allowed: a --log on a file system every rank "
+                                     "sees");
 }
 
 void Objective::resume() {
@@ -127,30 +135,7 @@ std::size_t Objective::evaluate(const std::vector<double>& x, Stage stage, bool&
   e.seeds = block;
   e.se.fill(std::nan(""));
   if (packing_model_) {
-    // The mean in seed order (as evaluate_study forms it); an output every packing gives alike
-    // (the derived K_Ic fields) is that value exactly, with standard error 0.
-    std::vector<Outputs> per;
-    for (int i = 0; i < block.count; ++i) per.push_back(packing_model_(x, block.first + i));
-    const double n = double(block.count);
-    for (int j = 0; j < kNumOutputs; ++j) {
-      bool alike = true;
-      double mean = 0;
-      for (const auto& y : per) {
-        mean += y[j] / n;
-        alike = alike && y[j] == per.front()[j];
-      }
-      if (alike) {
-        e.y[j] = per.front()[j];
-        e.se[j] = std::isfinite(e.y[j]) ? 0.0 : std::nan("");
-        continue;
-      }
-      e.y[j] = mean;
-      if (block.count > 1) {
-        double ss = 0;
-        for (const auto& y : per) ss += (y[j] - mean) * (y[j] - mean);
-        e.se[j] = std::sqrt(ss / (n - 1) / n);
-      }
-    }
+    average_packings(packing_model_, x, block, e);
   } else {
     if (stage == Stage::kValidation) throw std::logic_error("inverse: validation needs a per-packing model");
     e.y = model_(x);
@@ -160,7 +145,7 @@ std::size_t Objective::evaluate(const std::vector<double>& x, Stage stage, bool&
   const std::size_t index = evals_.size();
   cache_.emplace(key_of(stage, block, x), index);
   evals_.push_back(std::move(e));
-  if (!log_path_.empty()) {
+  if (!log_path_.empty() && ensemble::is_root()) {
     std::vector<std::string> keys;
     for (const auto& p : study_.parameters) keys.push_back(p.key);
     write_inverse_log(log_path_, {fingerprint_, study_.path, keys, evals_});
@@ -180,8 +165,9 @@ void Objective::print(const char* what, const Evaluation& e, bool cached) const 
     const double se = standard_error_for(t, e.se);
     if (std::isfinite(se) && se > 0) std::fprintf(stderr, "+-%.2g", se);
   }
-  if (cached) std::fprintf(stderr, " | f=%.3e\n", e.objective);
-  else std::fprintf(stderr, " | f=%.3e (%.2f s)\n", e.objective, e.wall_s);
+  if (cached) std::fprintf(stderr, " | f=%.3e", e.objective);
+  else std::fprintf(stderr, " | f=%.3e (%.2f s)", e.objective, e.wall_s);
+  std::fprintf(stderr, e.failed ? " FAILED: %s\n" : "%s\n", e.failed ? e.failure.c_str() : "");
 }
 
 double Objective::operator()(const std::vector<double>& x) {
@@ -339,6 +325,7 @@ void copy_counts(const Objective& objective, StudyResult& out) {
   out.validation_calls = objective.validation_calls();
   out.validation_runs = objective.validation_runs();
   out.validation_cache_hits = objective.validation_cache_hits();
+  for (const auto& e : objective.evaluations()) out.failed += e.failed ? 1 : 0;
 }
 
 void print_summary(const StudyResult& out, bool validating) {
@@ -347,6 +334,7 @@ void print_summary(const StudyResult& out, bool validating) {
   if (validating)
     std::cerr << ", " << out.validation_calls << " validations (" << out.validation_runs << " run); targets "
               << (out.reached ? "reached" : "NOT reached") << " on the validation seeds";
+  if (out.failed) std::cerr << ", " << out.failed << " evaluations FAILED (objective " << kFailedObjective << ")";
   std::cerr << ", " << out.wall_s << " s\n";
 }
 

@@ -30,6 +30,17 @@
 // of the chosen candidate is itself the minimum of K draws (a smaller curse than the training
 // one); an independent verification on a third block (verify_seeds) measures what is left.
 //
+// Failed evaluations: a packing that fails (an unstable run, exit code 3 on its own; a result
+// that is not finite; any error) fails its evaluation, which gets the objective
+// kFailedObjective (1e30, what a non-finite objective already gave): the optimiser treats the
+// point as far worse than any that ran and moves away from it, validation never chooses it
+// over a candidate that ran, and the study goes on. The failure is cached and logged with its
+// reason (a resumed study replays it without rerunning), and the report counts and lists them.
+//
+// Under MPI (ensemble/ensemble.h) each evaluation's packings are spread over the ranks and
+// every rank runs this same optimiser on the gathered results; only rank 0 writes the log and
+// prints, and the numbers are the serial run's bit for bit.
+//
 // The model is a std::function (laboratories.h), so tests (and cheap surrogates) can stand in
 // for the DEM behind the same objective, cache and log.
 #pragma once
@@ -76,6 +87,10 @@ struct Evaluation {
   double wall_s = 0;
   Stage stage = Stage::kTraining;
   SeedBlock seeds;
+  // A packing failed (inverse/packings.h): y is NaN, the objective kFailedObjective, and
+  // `failure` says which seed and why.
+  bool failed = false;
+  std::string failure;
 };
 
 // The objective with its cache and its log. The cache is keyed by the exact parameter
@@ -174,6 +189,7 @@ struct StudyResult {
   std::string stop_reason;
   int calls = 0, runs = 0, cache_hits = 0, resumed = 0;
   int validation_calls = 0, validation_runs = 0, validation_cache_hits = 0;
+  int failed = 0;                // evaluations (either stage, resumed ones too) that failed
   double wall_s = 0;
 };
 

@@ -95,8 +95,14 @@ void write_inverse_log(const std::string& path, const InverseLog& log) {
   if (file < 0) throw InputError(path + ": cannot create the inverse-study log");
   try {
     const hsize_t n = log.evaluations.size(), p = log.keys.size();
-    std::vector<double> x, y, se, f, wall, stage, seeds;
+    std::vector<double> x, y, se, f, wall, stage, seeds, failed;
+    std::vector<std::string> failures;
     for (const auto& e : log.evaluations) {
+      failed.push_back(e.failed ? 1 : 0);
+      std::string why = e.failure;  // one line per row
+      for (char& c : why)
+        if (c == '\n') c = ' ';
+      failures.push_back(why);
       x.insert(x.end(), e.x.begin(), e.x.end());
       y.insert(y.end(), e.y.begin(), e.y.end());
       se.insert(se.end(), e.se.begin(), e.se.end());
@@ -113,6 +119,7 @@ void write_inverse_log(const std::string& path, const InverseLog& log) {
     write_matrix(file, "wall_s", wall, n, 0);
     write_matrix(file, "stage", stage, n, 0);
     write_matrix(file, "seeds", seeds, n, 2);
+    write_matrix(file, "failed", failed, n, 0);
     write_attr(file, "fingerprint", log.fingerprint);
     write_attr(file, "study", log.study);
     const hid_t px = H5Dopen2(file, "parameters", H5P_DEFAULT);
@@ -131,6 +138,10 @@ void write_inverse_log(const std::string& path, const InverseLog& log) {
     const hid_t psd = H5Dopen2(file, "seeds", H5P_DEFAULT);
     write_attr(psd, "columns", "first seed\nnumber of packings");
     H5Dclose(psd);
+    const hid_t pf = H5Dopen2(file, "failed", H5P_DEFAULT);
+    write_attr(pf, "values", "0 ran\n1 a packing failed: outputs NaN, objective the penalty (inverse/packings.h)");
+    write_attr(pf, "reasons", join(failures));
+    H5Dclose(pf);
   } catch (...) {
     H5Fclose(file);
     throw;
@@ -175,8 +186,20 @@ InverseLog read_inverse_log(const std::string& path) {
       seeds = read_matrix(file, "seeds", r, c);
       if (r != n || c != 2) throw std::runtime_error("inconsistent /seeds shape");
     }
+    // Logs written before failures were recorded: every row ran.
+    std::vector<double> failed(n, 0.0);
+    std::vector<std::string> reasons(n);
+    if (H5Lexists(file, "failed", H5P_DEFAULT) > 0) {
+      hsize_t r = 0, c = 0;
+      failed = read_matrix(file, "failed", r, c);
+      if (r != n) throw std::runtime_error("inconsistent /failed shape");
+      std::istringstream in(read_attr(file, "failed", "reasons"));
+      for (hsize_t i = 0; i < n && std::getline(in, reasons[i]);) ++i;
+    }
     for (hsize_t i = 0; i < n; ++i) {
       Evaluation e;
+      e.failed = failed[i] != 0;
+      e.failure = reasons[i];
       e.x.assign(x.begin() + i * p, x.begin() + (i + 1) * p);
       e.y.fill(std::nan(""));
       for (hsize_t j = 0; j < mc; ++j) e.y[j] = y[i * mc + j];

@@ -5,6 +5,7 @@
 //   /objective  [n], /wall_s [n]
 //   /stage      [n]      0 training, 1 validation (inverse.h)
 //   /seeds      [n x 2]  first seed, number of packings averaged
+//   /failed     [n]      1 when a packing failed; attribute "reasons" (a line per row, "" if ran)
 //   (logs without /stage are read as training rows of unknown seeds and standard errors)
 //   root attributes "fingerprint" (study_fingerprint) and "study" (the study file).
 // Written to FILE.tmp.PID and renamed over FILE, so an interruption leaves the previous

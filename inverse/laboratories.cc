@@ -7,6 +7,7 @@
 #include "calibrate/griffith.h"
 #include "core/format.h"
 #include "dem/griffith.h"
+#include "ensemble/ensemble.h"
 #include "dem/scene.h"
 #include "dem/wave_lab.h"
 #include "inverse/wall_clock.h"
@@ -42,14 +43,19 @@ Outputs outputs_of(const dem::WaveLabResult& r) {
   return y;
 }
 
+// The mean in seed order of the wave laboratory on each seed, the seeds spread over the ranks.
 Outputs wave_mean(const std::string& scene, const std::vector<std::string>& sets, const std::vector<int>& seeds,
                   bool set_seed) {
-  Outputs mean{};
-  for (int seed : seeds) {
+  const auto runs = ensemble::run_all(seeds.size(), [&](std::size_t i) {
     std::vector<std::string> s = sets;
-    if (set_seed) s.push_back("sample.deposit.seed=" + std::to_string(seed));
+    if (set_seed) s.push_back("sample.deposit.seed=" + std::to_string(seeds[i]));
     const Outputs y = outputs_of(dem::run_wave_lab(dem::load_scene(scene, s)));
-    for (int j = 0; j < kNumOutputs; ++j) mean[j] += y[j] / double(seeds.size());
+    return std::vector<double>(y.begin(), y.end());
+  });
+  Outputs mean{};
+  for (const auto& r : runs) {
+    ensemble::rethrow(r);
+    for (int j = 0; j < kNumOutputs; ++j) mean[j] += r.values[j] / double(seeds.size());
   }
   return mean;
 }

@@ -92,6 +92,7 @@ nlohmann::json result_json(const Study& s, const StudyResult& r, const std::stri
                       {"from_cache", r.cache_hits}, {"resumed_from_log", r.resumed},
                       {"log", log},           {"wall_s", r.wall_s}};
   if (r.validated) j["validation"] = validation_json(s, r);
+  j["failed_evaluations"] = r.failed;
   return j;
 }
 

@@ -7,7 +7,10 @@
 #include <map>
 #include <string>
 
+#include "core/errors.h"
+#include "ensemble/ensemble.h"
 #include "inverse/laboratories.h"
+#include "inverse/packings.h"
 #include "inverse/report.h"
 #include "lab/table1.h"
 
@@ -59,13 +62,23 @@ nlohmann::json verify(const Study& s, const Evaluation& best, std::vector<int> s
     std::snprintf(buf, sizeof buf, "bond.K_Ic_Pa_sqrt_m=%.17g", best.y[kBondKIc]);
     wave_only.fixed.push_back(buf);
   }
+  // The seeds spread over the ranks (inverse/packings.h); a seed that fails is reported with
+  // its reason and left out of the mean, which is over the seeds that ran.
+  if (ensemble::is_root()) std::cerr << "inverse: verifying on " << seeds.size() << " seeds\n";
+  const PerSeed runs = run_seeds(
+      [&wave_only](const std::vector<double>& x, int seed) { return evaluate_study(wave_only, x, {seed}, false); },
+      best.x, seeds);
   std::vector<Outputs> per_seed;
-  nlohmann::json seeds_out = nlohmann::json::array();
-  for (int seed : seeds) {
-    std::cerr << "inverse: verifying on seed " << seed << "\n";
-    per_seed.push_back(evaluate_study(wave_only, best.x, {seed}, false));
-    seeds_out.push_back({{"seed", seed}, {"outputs", outputs_json(per_seed.back())}});
+  nlohmann::json seeds_out = nlohmann::json::array(), failed = nlohmann::json::array();
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if (!runs.failure[i].empty()) {
+      failed.push_back({{"seed", seeds[i]}, {"reason", runs.failure[i]}});
+      continue;
+    }
+    per_seed.push_back(runs.y[i]);
+    seeds_out.push_back({{"seed", seeds[i]}, {"outputs", outputs_json(per_seed.back())}});
   }
+  if (per_seed.empty()) throw ResultError("inverse: the verification failed on every seed: " + runs.failure[0]);
   // The mean, and the sample variance (with n - 1, and n = 1 read as 1) over the seeds.
   Outputs mean{}, var{};
   for (const auto& y : per_seed)
@@ -73,7 +86,7 @@ nlohmann::json verify(const Study& s, const Evaluation& best, std::vector<int> s
   for (const auto& y : per_seed)
     for (int i = 0; i < kNumOutputs; ++i)
       var[i] += (y[i] - mean[i]) * (y[i] - mean[i]) / std::max<double>(1, double(per_seed.size()) - 1);
-  nlohmann::json out = {{"seeds", seeds_out}};
+  nlohmann::json out = {{"seeds", seeds_out}, {"failed_seeds", failed}};
   if (find_target(s, Quantity::kKIc)) out["griffith"] = verify_griffith(s, wave_only, best, mean, var);
   out["targets"] = verified_targets(s, mean, var, per_seed.size());
   out["mean_outputs"] = outputs_json(mean);
@@ -125,7 +138,7 @@ nlohmann::json predict_table1(const Study& s, const Evaluation& best) {
     }
     Outputs y = best.y;
     if (!changes.empty()) {
-      std::cerr << "inverse: predicting Table 1 test " << pc["test"].get<int>() << " ("
+      if (ensemble::is_root()) std::cerr << "inverse: predicting Table 1 test " << pc["test"].get<int>() << " ("
                 << pc["description"].get<std::string>() << ")\n";
       std::vector<std::string> sets = overrides_for(s, best.x);
       sets.insert(sets.end(), changes.begin(), changes.end());

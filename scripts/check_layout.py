@@ -13,8 +13,8 @@ import pathlib
 import re
 import sys
 
-LIBRARIES = ["core", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "apps",
-             "python"]
+LIBRARIES = ["core", "ensemble", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "sweep",
+             "apps", "python"]
 TARGET_OF = {lib: "granlab_" + lib for lib in LIBRARIES}
 TARGET_OF["apps"] = "granlab"
 MAX_FILE_LINES = 500

@@ -1,0 +1,35 @@
+// `granlab sweep` as a library call (docs/cli.md): every job of a table (sweep/table.h) run in
+// job order, serially or spread over MPI ranks (ensemble/ensemble.h), one round of one job per
+// rank at a time. After each round rank 0 rewrites, each through a temporary and a rename,
+//   OUT/sweep.h5   the log and the result: one row per job done (docs/cli.md lists the datasets)
+//   OUT/sweep.csv  the same rows as text (numbers that read back to the same doubles)
+// so a killed sweep leaves the rounds it finished, and rerunning it resumes after them. The
+// files depend neither on the number of ranks nor on where a sweep was killed (wall times,
+// in /wall_s only, aside).
+//
+// A job that fails (an unstable run, a result that is not finite, any error) is recorded with
+// status 1, its kind and message, and NaN values; the sweep goes on, and a resumed sweep keeps
+// the failure (--fresh reruns everything).
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sweep/table.h"
+
+namespace granlab::sweep {
+
+struct SweepRequest {
+  std::string table;
+  SweepTableOptions table_options;
+  std::string out = "sweep";  // the folder of sweep.h5 and sweep.csv
+  bool fresh = false;         // ignore and overwrite an existing log
+};
+
+std::string log_path(const std::string& out);  // OUT/sweep.h5
+std::string csv_path(const std::string& out);  // OUT/sweep.csv
+
+// Checks the outputs and the table, runs what the log does not hold, returns the summary.
+nlohmann::json run_sweep(const SweepRequest& request);
+
+}  // namespace granlab::sweep
