@@ -140,7 +140,9 @@ void write_inverse_log(const std::string& path, const InverseLog& log) {
     H5Dclose(psd);
     const hid_t pf = H5Dopen2(file, "failed", H5P_DEFAULT);
     write_attr(pf, "values", "0 ran\n1 a packing failed: outputs NaN, objective the penalty (inverse/packings.h)");
-    write_attr(pf, "reasons", join(failures));
+    std::string reasons;  // a line per row, empty lines kept (join drops leading empty ones)
+    for (std::size_t i = 0; i < failures.size(); ++i) reasons += (i ? "\n" : "") + failures[i];
+    write_attr(pf, "reasons", reasons);
     H5Dclose(pf);
   } catch (...) {
     H5Fclose(file);

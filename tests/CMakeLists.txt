@@ -33,6 +33,8 @@ endfunction()
 
 # One test program per library; each folder lists its own sources.
 add_subdirectory(core)
+add_subdirectory(ensemble)
+add_subdirectory(sweep)
 add_subdirectory(dem)
 add_subdirectory(analysis)
 add_subdirectory(plot)
@@ -43,6 +45,10 @@ add_subdirectory(compare)
 # The command line's contract (docs/cli.md) and the stored reference outputs.
 add_subdirectory(apps)
 add_subdirectory(regression)
+# Studies and sweeps on MPI ranks, when built with MPI.
+if(GRANLAB_MPI)
+  add_subdirectory(mpi)
+endif()
 # A real reader of the ParaView output: ParaView.
 add_subdirectory(paraview)
 # The Python module, when it is built (python/).

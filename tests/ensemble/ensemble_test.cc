@@ -1,0 +1,67 @@
+// The ensemble's contract on one rank (the MPI cases are tests/mpi/ensemble_test.py): results
+// in index order, a failing task recorded by kind while the rest run, nested calls.
+#include "ensemble/ensemble.h"
+
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/interrupt.h"
+
+namespace granlab::ensemble {
+namespace {
+
+TEST(Ensemble, EveryTaskRunsAndComesBackInIndexOrder) {
+  const auto r = run_all(5, [](std::size_t i) { return std::vector<double>{double(i), 10.0 * double(i)}; });
+  ASSERT_EQ(r.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_TRUE(r[i].ok);
+    EXPECT_EQ(r[i].values, (std::vector<double>{double(i), 10.0 * double(i)}));
+  }
+}
+
+TEST(Ensemble, AFailingTaskIsRecordedByKindAndTheOthersRun) {
+  int ran = 0;
+  const auto r = run_all(5, [&](std::size_t i) -> std::vector<double> {
+    ++ran;
+    if (i == 1) throw UnstableError("ran away");
+    if (i == 2) throw InputError("bad key");
+    if (i == 3) throw std::runtime_error("disk full");
+    return {1.0};
+  });
+  EXPECT_EQ(ran, 5);
+  EXPECT_TRUE(r[0].ok);
+  EXPECT_EQ(r[1].kind, "unstable");
+  EXPECT_EQ(r[1].message, "ran away");
+  EXPECT_EQ(r[2].kind, "input");
+  EXPECT_EQ(r[3].kind, "failed");
+  EXPECT_TRUE(r[4].ok);
+  EXPECT_THROW(rethrow(r[1]), UnstableError);
+  EXPECT_THROW(rethrow(r[2]), InputError);
+  EXPECT_NO_THROW(rethrow(r[0]));
+}
+
+TEST(Ensemble, AnInterruptionIsNotATaskFailure) {
+  EXPECT_THROW(run_all(2, [](std::size_t) -> std::vector<double> { throw interrupt::Interrupted(15, "step 3"); }),
+               interrupt::Interrupted);
+}
+
+TEST(Ensemble, NestedCallsRunInTheTasksProcess) {
+  const auto r = run_all(3, [](std::size_t i) {
+    const auto inner = run_all(4, [i](std::size_t k) { return std::vector<double>{double(i * 4 + k)}; });
+    double sum = 0;
+    for (const auto& x : inner) sum += x.values[0];
+    return std::vector<double>{sum};
+  });
+  EXPECT_EQ(r[2].values[0], 8 + 9 + 10 + 11);
+}
+
+TEST(Ensemble, OneRankWithoutALauncher) {
+  EXPECT_EQ(size(), 1);
+  EXPECT_TRUE(is_root());
+  EXPECT_NO_THROW(require_same("anything", "never differs on one rank"));
+}
+
+}  // namespace
+}  // namespace granlab::ensemble

@@ -1,0 +1,93 @@
+// Sweep tables (sweep/table.h) and the sweep's log (sweep/sweep.h): parsing, the jobs, bad
+// input named before any run, a log that belongs to another table refused.
+#include "sweep/table.h"
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sweep/sweep.h"
+#include "tests/calibrate/temp_file.h"
+
+namespace granlab::sweep {
+namespace {
+
+using calibrate::testing::input_error_of;
+using calibrate::testing::TempFile;
+
+const std::string kData = GRANLAB_SWEEP_DATA_DIR;
+const std::string kScene = kData + "/scenes/lattice_ringing.toml";
+
+std::string toml_table(const std::string& extra = "") {
+  return "scene = \"" + kScene + "\"\nlaboratory = \"run\"\nfixed = [\"time.steps=50\"]\n" + extra +
+         "[[row]]\nname = \"a\"\nset = [\"bond.E_Pa=1e10\"]\n[[row]]\nset = [\"bond.E_Pa=2e10\"]\n";
+}
+
+TEST(SweepTable, TomlRowsTimesSeedsInRowMajorOrder) {
+  TempFile f(toml_table(), ".toml");
+  SweepTable t = load_sweep_table(f.path());
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[1].name, "row1");
+  EXPECT_EQ(t.laboratory, Laboratory::kRun);
+  t.seeds = {4, 9};
+  const auto jobs = jobs_of(t);
+  ASSERT_EQ(jobs.size(), 4u);
+  EXPECT_EQ(jobs[1].row, 0u);
+  EXPECT_EQ(jobs[1].seed, 9);
+  EXPECT_EQ(jobs[2].row, 1u);
+  EXPECT_EQ(overrides_of(t, jobs[3]),
+            (std::vector<std::string>{"time.steps=50", "bond.E_Pa=2e10", "sample.deposit.seed=9"}));
+}
+
+TEST(SweepTable, CsvHeaderOfSceneKeysWithTheSceneFromTheCommandLine) {
+  TempFile f("name,bond.E_Pa,time.steps\nsoft,1e10,40\nstiff,3e10,40\n", ".csv");
+  SweepTableOptions o;
+  o.scene = kScene;
+  o.laboratory = "run";
+  const SweepTable t = load_sweep_table(f.path(), o);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[1].name, "stiff");
+  EXPECT_EQ(t.rows[1].sets, (std::vector<std::string>{"bond.E_Pa=3e10", "time.steps=40"}));
+}
+
+TEST(SweepTable, RejectsBadInputNamingTheRowAndKey) {
+  TempFile bad_key(toml_table().replace(toml_table().find("bond.E_Pa=1e10"), 14, "bond.E_Px=1e10"), ".toml");
+  const std::string m = input_error_of([&] { load_sweep_table(bad_key.path()); });
+  EXPECT_NE(m.find("row 'a'"), std::string::npos) << m;
+  EXPECT_NE(m.find("E_Px"), std::string::npos) << m;
+  TempFile bad_value(toml_table().replace(toml_table().find("bond.E_Pa=1e10"), 14, "bond.E_Pa=-1e1"), ".toml");
+  EXPECT_NE(input_error_of([&] { load_sweep_table(bad_value.path()); }).find("row 'a'"), std::string::npos);
+  TempFile bad_lab(toml_table("laboratory = \"x\"\n").replace(toml_table().find("laboratory = \"run\"\n"), 19, ""),
+                   ".toml");
+  EXPECT_NE(input_error_of([&] { load_sweep_table(bad_lab.path()); }).find("laboratory"), std::string::npos);
+  TempFile csv("bond.E_Pa,time.steps\n1e10\n", ".csv");
+  SweepTableOptions o;
+  o.scene = kScene;
+  EXPECT_NE(input_error_of([&] { load_sweep_table(csv.path(), o); }).find(":2: 1 fields"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { load_sweep_table(csv.path()); }).find("--scene"), std::string::npos);
+  TempFile toml(toml_table(), ".toml");
+  EXPECT_NE(input_error_of([&] { load_sweep_table(toml.path(), o); }).find("for a CSV table"), std::string::npos);
+  TempFile other("x", ".txt");
+  EXPECT_NE(input_error_of([&] { load_sweep_table(other.path()); }).find(".toml or .csv"), std::string::npos);
+}
+
+TEST(SweepLog, ALogOfAnotherTableIsRefusedAndFreshOverwritesIt) {
+  const auto out = std::filesystem::temp_directory_path() / "granlab_sweep_log_test";
+  std::filesystem::remove_all(out);
+  TempFile a(toml_table(), ".toml"), b(toml_table().replace(toml_table().find("2e10"), 4, "3e10"), ".toml");
+  SweepRequest req;
+  req.table = a.path();
+  req.out = out.string();
+  EXPECT_EQ(run_sweep(req)["ran"], 2);
+  EXPECT_EQ(run_sweep(req)["resumed_from_log"], 2);
+  req.table = b.path();
+  EXPECT_NE(input_error_of([&] { run_sweep(req); }).find("belongs to another table"), std::string::npos);
+  req.fresh = true;
+  EXPECT_EQ(run_sweep(req)["ran"], 2);
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
+}  // namespace granlab::sweep
