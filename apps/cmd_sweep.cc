@@ -18,7 +18,7 @@ void register_sweep(CLI::App& app) {
   auto o = std::make_shared<sweep::SweepRequest>();
   auto json = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("sweep", "A table of scene overrides times seeds, logged, resumed, spread over MPI ranks");
-  cmd->add_option("TABLE", o->table, "sweep table: TOML (data/sweeps/*.toml) or CSV (a header of scene keys)")
+  cmd->add_option("TABLE", o->table, "sweep table: TOML (e.g. data/sweeps/paper_moduli.toml) or CSV (a header of scene keys)")
       ->required();
   cmd->add_option("--out", o->out, "folder of sweep.h5 (log and result) and sweep.csv; resumed when it holds a log")
       ->capture_default_str();
