@@ -16,6 +16,7 @@ constexpr std::size_t kPathBytes = 4096;
 std::atomic<int> g_signal{0};
 char g_paths[kMaxRegistered][kPathBytes];
 std::atomic<bool> g_used[kMaxRegistered];
+std::atomic<bool> g_claimed[kMaxRegistered];  // a slot taken by a thread, before its path is in
 
 extern "C" void on_signal(int sig) {
   int expected = 0;
@@ -49,8 +50,9 @@ void raise_pending(const char* where) { throw Interrupted(pending(), where); }
 
 void register_temporary(const std::string& path) {
   if (path.size() + 1 > kPathBytes) return;
+  // A slot is claimed atomically: threads running side by side register theirs at once.
   for (int k = 0; k < kMaxRegistered; ++k) {
-    if (g_used[k].load()) continue;
+    if (g_claimed[k].exchange(true)) continue;
     std::memcpy(g_paths[k], path.c_str(), path.size() + 1);
     g_used[k].store(true);
     return;
@@ -61,6 +63,7 @@ void unregister_temporary(const std::string& path) {
   for (int k = 0; k < kMaxRegistered; ++k)
     if (g_used[k].load() && path == g_paths[k]) {
       g_used[k].store(false);
+      g_claimed[k].store(false);
       return;
     }
 }

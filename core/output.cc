@@ -1,5 +1,7 @@
 #include "core/output.h"
 
+#include <atomic>
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -71,7 +73,11 @@ void check_dir(const std::string& option, const std::string& path, const std::ve
 }
 
 TempFile::TempFile(std::string target) : target_(std::move(target)) {
-  tmp_ = target_ + ".tmp." + std::to_string(::getpid());
+  // PID, and a thread's own serial number after the first, so that two runs side by side in one
+  // process (ensemble/ensemble.h) writing the same target (a cached sample) never share one.
+  static std::atomic<unsigned> serial{0};
+  const unsigned k = serial.fetch_add(1);
+  tmp_ = target_ + ".tmp." + std::to_string(::getpid()) + (k ? "." + std::to_string(k) : "");
   interrupt::register_temporary(tmp_);
 }
 

@@ -19,7 +19,8 @@ void check_dir(const std::string& option, const std::string& path, const std::ve
 // True when a and b name the same existing file (or the same normalised absolute path).
 bool same_file(const std::string& a, const std::string& b);
 
-// A temporary sibling of `target` (target.tmp.PID). Registered so that an interrupting
+// A temporary sibling of `target` (target.tmp.PID, then target.tmp.PID.N for the N-th after
+// the first: unique within the process, whichever thread makes it). Registered so that an interrupting
 // signal removes it; removed by the destructor unless commit() renamed it over the target.
 class TempFile {
  public:

@@ -149,7 +149,7 @@ void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule) {
   // Threads pay off above a few tens of thousands of bonds (a barrier per colour); below,
   // no parallel region is entered at all. Either way each colour runs in index order
   // within a thread's static chunk, so the sums per particle do not depend on threads.
-  if (b.size() <= 20000) {
+  if (b.size() <= kThreadedBonds) {
     for (std::size_t c = 0; c < nc; ++c)
       bond_force_range(p, b, order, std::ptrdiff_t(schedule.colour_start[c]), std::ptrdiff_t(schedule.colour_start[c + 1]));
     return;

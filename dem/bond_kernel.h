@@ -18,6 +18,15 @@
 
 namespace granlab::dem {
 
+// The kernels thread a run only above these sizes: below them a barrier per bond colour and a
+// parallel region per pass cost more than the work, so a run is one thread's work, and
+// independent runs of such a sample go side by side on the threads instead
+// (ensemble/ensemble.h; granlab run --plan says which a scene is).
+constexpr std::size_t kThreadedBonds = 20000, kThreadedParticles = 50000;
+inline bool runs_on_one_thread(std::size_t particles, std::size_t bonds) {
+  return particles <= kThreadedParticles && bonds <= kThreadedBonds;
+}
+
 // Deformation measures of one bond at the current state (theta must be current).
 struct BondStrain {
   double u_n = 0, u_s = 0, dpsi = 0;

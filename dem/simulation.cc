@@ -29,6 +29,9 @@ std::string RunPlan::describe() const {
   line("reaction probe", reaction_probe, reaction_probe ? "reaction group requested" : "no reaction group");
   line("energy ledger", true, "always (sampled with the probes)");
   s << "  memory order: " << memory_order << "\n";
+  s << "  kernel threads: " << (one_thread ? "one (a small sample: independent runs of it go side by side)"
+                                           : "the team (a large sample: its runs go one after another)")
+    << "\n";
   return s.str();
 }
 
@@ -43,6 +46,7 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
   plan.region_probe = !o.region_probe.regions.empty();
   plan.reaction_probe = o.reaction_group >= 0;
   plan.memory_order = w.memory_order;
+  plan.one_thread = runs_on_one_thread(w.p.size(), w.bonds.size());
   return plan;
 }
 
@@ -430,7 +434,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   }
   L.progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
   // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
-  L.big = w.p.size() > 50000;
+  L.big = w.p.size() > kThreadedParticles;
   const auto t_loop = std::chrono::steady_clock::now();
   step_loop_for(res.plan, L.free.size() == w.p.size())(L);
 

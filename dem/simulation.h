@@ -68,6 +68,7 @@ struct RunPlan {
   bool bonds = false, contacts = false, gravity = false, damping = false;
   bool kinematics = false, evolution = false, region_probe = false, reaction_probe = false;
   std::string memory_order;  // particles and bonds (dem/reorder.h)
+  bool one_thread = true;    // runs_on_one_thread (dem/bond_kernel.h)
   std::string describe() const;
 };
 RunPlan plan_run(const World& w, const RunOptions& o);

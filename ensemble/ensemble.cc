@@ -21,7 +21,7 @@ namespace granlab::ensemble {
 namespace {
 
 int g_rank = 0, g_size = 1, g_threads = 0;
-bool g_mpi = false;
+bool g_mpi = false, g_side_by_side = false;
 std::size_t g_bytes_sent = 0;
 // run_all calls nested inside a task: they run serially in the task's process.
 thread_local int t_depth = 0;
@@ -84,6 +84,31 @@ TaskResult run_one(const std::function<std::vector<double>(std::size_t)>& task, 
   }
   --t_depth;
   return r;
+}
+
+// This process's tasks (first, first + stride, ...) into out, side by side on the threads when
+// asked. An interruption inside a thread is carried out of the parallel region and rethrown.
+void run_share(const std::function<std::vector<double>(std::size_t)>& task, std::size_t first, std::size_t stride,
+               std::vector<TaskResult>& out) {
+  const std::size_t n = out.size();
+  const auto count = std::ptrdiff_t(first < n ? (n - first + stride - 1) / stride : 0);
+  const int threads = g_side_by_side ? std::min<int>(threads_per_rank(), int(std::max<std::ptrdiff_t>(1, count))) : 1;
+  if (threads <= 1) {
+    for (std::size_t i = first; i < n; i += stride) out[i] = run_one(task, i);
+    return;
+  }
+  std::exception_ptr stop;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const std::size_t i = first + std::size_t(k) * stride;
+    try {
+      out[i] = run_one(task, i);
+    } catch (...) {
+#pragma omp critical(granlab_ensemble_stop)
+      stop = std::current_exception();
+    }
+  }
+  if (stop) std::rethrow_exception(stop);
 }
 
 #ifdef GRANLAB_WITH_MPI
@@ -149,6 +174,15 @@ int size() { return g_size; }
 std::size_t bytes_sent() { return g_bytes_sent; }
 int threads_per_rank() { return g_threads > 0 ? g_threads : threads::max_threads(); }
 
+void set_runs_side_by_side(bool on) { g_side_by_side = on; }
+bool runs_side_by_side() { return g_side_by_side && threads_per_rank() > 1; }
+
+std::string describe_threads() {
+  const std::string t = std::to_string(threads_per_rank());
+  return runs_side_by_side() ? t + " runs at a time on " + t + " threads"
+                             : "one run at a time, " + t + " thread(s) inside it";
+}
+
 bool built_with_mpi() {
 #ifdef GRANLAB_WITH_MPI
   return true;
@@ -159,14 +193,19 @@ bool built_with_mpi() {
 
 std::vector<TaskResult> run_all(std::size_t n, const std::function<std::vector<double>(std::size_t)>& task) {
   std::vector<TaskResult> out(n);
-  if (g_size == 1 || t_depth > 0) {
+  if (t_depth > 0) {
     for (std::size_t i = 0; i < n; ++i) out[i] = run_one(task, i);
+    return out;
+  }
+  if (g_size == 1) {
+    run_share(task, 0, 1, out);
     return out;
   }
 #ifdef GRANLAB_WITH_MPI
   const auto ranks = std::size_t(g_size);
+  run_share(task, std::size_t(g_rank), ranks, out);
   std::string mine;
-  for (std::size_t i = std::size_t(g_rank); i < n; i += ranks) pack(mine, run_one(task, i));
+  for (std::size_t i = std::size_t(g_rank); i < n; i += ranks) pack(mine, out[i]);
   std::vector<int> counts;
   const std::string all = all_gather(mine, counts);
   const char* p = all.data();

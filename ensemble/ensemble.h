@@ -52,6 +52,16 @@ std::vector<TaskResult> run_all(std::size_t n, const std::function<std::vector<d
 // Throws a failed task's error again, as the kind it was (UnstableError for "unstable", ...).
 void rethrow(const TaskResult& r);
 
+// Inside one process: whether each process's share of tasks runs side by side on its
+// threads_per_rank() threads (a small sample, whose kernels run on one thread anyway) or one
+// after another with the threads inside each run (a large one). Decided once by the command
+// from the sample's size (dem::runs_on_one_thread) and reported in its plan; off by default.
+// Results do not depend on it: each task computes the same numbers on any thread.
+void set_runs_side_by_side(bool on);
+bool runs_side_by_side();
+// "2 runs at a time on 2 threads" or "one run at a time, 2 threads inside it", per rank.
+std::string describe_threads();
+
 // Bytes this process has sent in run_all's gathers so far (its own results, packed).
 std::size_t bytes_sent();
 

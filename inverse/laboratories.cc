@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <mutex>
 
 #include "calibrate/griffith.h"
 #include "core/format.h"
@@ -121,8 +122,11 @@ Outputs evaluate_study(const Study& s, const std::vector<double>& x, const std::
   if (derive_bond_toughness) {
     // One sweep per (nu_b, alpha, beta, radius, gap) at the scene's K_Ic_b gives k; the cache
     // is per process and keyed on exactly what k depends on (laboratories.h).
+    // Locked: packings run side by side on threads share it (the first computes, the others wait).
     static std::map<GriffithKey, GriffithLabResult> cache;
+    static std::mutex cache_mutex;
     const GriffithKey key = griffith_key(dem::load_scene(s.scene, sets), s.griffith);
+    const std::lock_guard<std::mutex> lock(cache_mutex);
     auto it = cache.find(key);
     if (it == cache.end()) it = cache.emplace(key, run_griffith_lab(s.scene, sets, s.griffith)).first;
     g = it->second;

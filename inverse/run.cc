@@ -4,7 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
+#include "dem/bond_kernel.h"
+#include "dem/scene_file.h"
+#include "dem/size_estimate.h"
+#include "ensemble/ensemble.h"
 #include "inverse/inverse.h"
 #include "inverse/laboratories.h"
 #include "inverse/report.h"
@@ -30,6 +35,15 @@ nlohmann::json range_over_evaluations(const Study& study, const Objective& objec
   return range;
 }
 
+// Packings of a small sample go side by side on the threads (ensemble/ensemble.h); the plan says so.
+void plan_threads(const Study& study) {
+  const dem::SetupEstimate e = dem::estimate_setup(dem::load_scene(study.scene, study.fixed));
+  ensemble::set_runs_side_by_side(dem::runs_on_one_thread(std::size_t(e.particles), std::size_t(e.bonds)));
+  if (ensemble::is_root())
+    std::cerr << "inverse: " << ensemble::size() << " rank(s), each " << ensemble::describe_threads() << " ("
+              << dem::describe(e) << ")\n";
+}
+
 }  // namespace
 
 std::string default_log_path(const std::string& study) {
@@ -38,6 +52,7 @@ std::string default_log_path(const std::string& study) {
 
 nlohmann::json run_inverse(const RunOptions& o) {
   const Study study = load_study(o.study);
+  plan_threads(study);
   const std::string log = o.log.empty() ? default_log_path(o.study) : o.log;
   Objective objective(study, wave_lab_model(study), log, o.fresh, true);
   const StudyResult r = run_study(objective, true);

@@ -12,6 +12,9 @@
 #include "core/h5_util.h"
 #include "core/interrupt.h"
 #include "core/output.h"
+#include "dem/bond_kernel.h"
+#include "dem/scene_file.h"
+#include "dem/size_estimate.h"
 #include "ensemble/ensemble.h"
 #include "sweep/laboratory.h"
 
@@ -156,6 +159,18 @@ nlohmann::json summary(const SweepRequest& req, const SweepTable& t, const std::
           {"log", log_path(req.out)}, {"csv", csv_path(req.out)}};
 }
 
+// Jobs of small samples go side by side on the threads (ensemble/ensemble.h), decided from the
+// table's largest sample; returns the plan's words.
+std::string plan_threads(const SweepTable& t) {
+  dem::SetupEstimate largest;
+  for (const Job& j : jobs_of(t)) {
+    const dem::SetupEstimate e = dem::estimate_setup(dem::load_scene(t.scene, overrides_of(t, j)));
+    if (e.particles + e.bonds > largest.particles + largest.bonds) largest = e;
+  }
+  ensemble::set_runs_side_by_side(dem::runs_on_one_thread(std::size_t(largest.particles), std::size_t(largest.bonds)));
+  return ensemble::describe_threads() + " (the largest sample: " + dem::describe(largest) + ")";
+}
+
 }  // namespace
 
 std::string log_path(const std::string& out) { return (std::filesystem::path(out) / "sweep.h5").string(); }
@@ -172,14 +187,17 @@ nlohmann::json run_sweep(const SweepRequest& req) {
   ensemble::require_same(std::to_string(resumed) + " jobs of " + fingerprint,
                          log_path(req.out) + ": the ranks read different logs; allowed: an --out every rank sees");
   const bool root = ensemble::is_root();
+  const std::string threads = plan_threads(t);
   if (root) {
     std::filesystem::create_directories(req.out);
     std::cerr << "sweep: " << jobs.size() << " jobs (" << t.rows.size() << " rows x "
-              << std::max<std::size_t>(1, t.seeds.size()) << " seeds) on " << ensemble::size() << " rank(s)";
+              << std::max<std::size_t>(1, t.seeds.size()) << " seeds) on " << ensemble::size() << " rank(s), each "
+              << threads;
     if (resumed) std::cerr << ", " << resumed << " done in " << log_path(req.out);
     std::cerr << "\n";
   }
-  const std::size_t per_round = std::size_t(ensemble::size());
+  const std::size_t per_round =
+      std::size_t(ensemble::size()) * std::size_t(ensemble::runs_side_by_side() ? ensemble::threads_per_rank() : 1);
   for (std::size_t first = done.size(); first < jobs.size(); first += per_round) {
     interrupt::check("between sweep rounds");
     const auto round = run_round(t, jobs, first, std::min(per_round, jobs.size() - first));

@@ -1,6 +1,7 @@
 // `granlab sweep` as a library call (docs/cli.md): every job of a table (sweep/table.h) run in
-// job order, serially or spread over MPI ranks (ensemble/ensemble.h), one round of one job per
-// rank at a time. After each round rank 0 rewrites, each through a temporary and a rename,
+// job order, serially, side by side on threads (samples small enough that their kernels run on
+// one thread) or spread over MPI ranks (ensemble/ensemble.h), a round of one job per rank and
+// thread at a time. After each round rank 0 rewrites, each through a temporary and a rename,
 //   OUT/sweep.h5   the log and the result: one row per job done (docs/cli.md lists the datasets)
 //   OUT/sweep.csv  the same rows as text (numbers that read back to the same doubles)
 // so a killed sweep leaves the rounds it finished, and rerunning it resumes after them. The

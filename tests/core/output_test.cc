@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <unistd.h>
 
 #include "core/errors.h"
@@ -79,6 +80,22 @@ TEST(Output, TempFileIsRemovedUnlessCommitted) {
   }
   EXPECT_TRUE(fs::exists(target));
   EXPECT_FALSE(fs::exists(tmp));
+}
+
+// Two writers of one target at once in one process (runs side by side writing the same cached
+// sample) each get their own temporary, and the last commit leaves a whole file.
+TEST(Output, TempFilesOfOneTargetAtOnceAreDistinct) {
+  Scratch s;
+  const std::string target = (s.dir / "sample.h5").string();
+  TempFile a(target), b(target);
+  EXPECT_NE(a.path(), b.path());
+  std::ofstream(a.path()) << "a";
+  std::ofstream(b.path()) << "b";
+  a.commit();
+  b.commit();
+  std::ifstream in(target);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "b");
 }
 
 TEST(Interrupt, ASignalStopsAtTheNextCheckAndUnwindsTheTemporaries) {

@@ -8,6 +8,7 @@
 
 #include "core/errors.h"
 #include "core/interrupt.h"
+#include "core/threads.h"
 
 namespace granlab::ensemble {
 namespace {
@@ -55,6 +56,38 @@ TEST(Ensemble, NestedCallsRunInTheTasksProcess) {
     return std::vector<double>{sum};
   });
   EXPECT_EQ(r[2].values[0], 8 + 9 + 10 + 11);
+}
+
+// Side by side on the threads: the same results in the same order as one after another, a
+// failure recorded while the others run, an interruption still ends the call.
+TEST(Ensemble, SideBySideOnThreadsGivesTheSameResultsInOrder) {
+  threads::set_max_threads(2);
+  auto task = [](std::size_t i) -> std::vector<double> {
+    if (i == 3) throw UnstableError("ran away");
+    double s = 0;
+    for (int k = 1; k <= 20000 + int(i) * 1000; ++k) s += 1.0 / double(k);  // uneven work
+    return {s, double(i)};
+  };
+  const auto one = run_all(9, task);
+  set_runs_side_by_side(true);
+  const auto two = run_all(9, task);
+  const bool side = runs_side_by_side();
+  EXPECT_THROW(run_all(4, [](std::size_t i) -> std::vector<double> {
+                 if (i == 2) throw interrupt::Interrupted(2, "step 1");
+                 return {1.0};
+               }),
+               interrupt::Interrupted);
+  set_runs_side_by_side(false);
+#ifdef _OPENMP
+  EXPECT_TRUE(side);
+#endif
+  EXPECT_FALSE(runs_side_by_side());
+  ASSERT_EQ(two.size(), 9u);
+  for (std::size_t i = 0; i < 9; ++i) {
+    EXPECT_EQ(one[i].ok, two[i].ok);
+    EXPECT_EQ(one[i].values, two[i].values);
+  }
+  EXPECT_EQ(two[3].kind, "unstable");
 }
 
 TEST(Ensemble, OneRankWithoutALauncher) {
