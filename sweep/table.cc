@@ -125,8 +125,12 @@ void read_csv(SweepTable& t, const SweepTableOptions& o) {
 void check_jobs(const SweepTable& t) {
   if (!std::filesystem::exists(t.scene)) throw InputError(t.path + ": scene '" + t.scene + "' does not exist");
   std::set<std::string> names;
-  for (const auto& r : t.rows)
+  for (const auto& r : t.rows) {
     if (!names.insert(r.name).second) throw InputError(t.path + ": row name '" + r.name + "' is used twice");
+    if (r.name.empty() || r.name.find_first_of(",\n\r\"") != std::string::npos)
+      throw InputError(t.path + ": row name '" + r.name + "'; allowed: a non-empty name without commas, quotes or "
+                                                           "line breaks (it is a CSV field)");
+  }
   for (const Job& j : jobs_of(t)) {
     try {
       dem::load_scene(t.scene, overrides_of(t, j));

@@ -49,42 +49,47 @@ def h5_text(path):
     return re.sub(r'DATASET "wall_s" \{.*?\n   \}\n', "", text, flags=re.S)
 
 
+def on_each(ranks_list, args_for, read):
+    """{ranks: read(tmp, ranks, process)} of granlab args_for(tmp, ranks) on each rank count."""
+    with tempfile.TemporaryDirectory() as tmp:
+        return {r: read(tmp, r, run(r, args_for(tmp, r), tmp)) for r in ranks_list}
+
+
 class Study(unittest.TestCase):
     def test_same_answer_log_and_json_without_mpirun_and_on_one_and_two_ranks(self):
+        # Without mpirun and on 1 rank the packings run side by side on the threads; on 2 ranks
+        # of one thread each, one after another on each rank.
         study = os.path.join(HERE, "small_study.toml")
-        with tempfile.TemporaryDirectory() as tmp:
-            out = {}
-            for ranks in (0, 1, 2):
-                log = os.path.join(tmp, f"log{ranks}.h5")
-                p = run(ranks, ["inverse", study, "--log", log, "--fresh", "--json"], tmp)
-                out[ranks] = (without_wall_times(json.loads(p.stdout)), h5_text(log))
-            self.assertGreater(out[0][0]["runs"], 1)
-            self.assertIn("verification", out[0][0])
-            self.assertIn("validation", out[0][0])
-            for ranks in (1, 2):
-                self.assertEqual(out[0][0], out[ranks][0], f"JSON on {ranks} rank(s)")
-                self.assertEqual(out[0][1], out[ranks][1], f"log on {ranks} rank(s)")
+        out = on_each((0, 1, 2), lambda tmp, r: ["inverse", study, "--log", os.path.join(tmp, f"log{r}.h5"), "--fresh",
+                                                 "--json"],
+                      lambda tmp, r, p: (without_wall_times(json.loads(p.stdout)),
+                                         h5_text(os.path.join(tmp, f"log{r}.h5"))))
+        self.assertGreater(out[0][0]["runs"], 1)
+        self.assertIn("verification", out[0][0])
+        self.assertIn("validation", out[0][0])
+        for ranks in (1, 2):
+            self.assertEqual(out[0][0], out[ranks][0], f"JSON on {ranks} rank(s)")
+            self.assertEqual(out[0][1], out[ranks][1], f"log on {ranks} rank(s)")
 
 
 class Sweep(unittest.TestCase):
     def test_same_table_without_mpirun_and_on_one_and_two_ranks_with_a_failed_row(self):
         table = os.path.join(HERE, "sweep_run.toml")
-        with tempfile.TemporaryDirectory() as tmp:
-            out = {}
-            for ranks in (0, 1, 2):
-                d = os.path.join(tmp, f"s{ranks}")
-                p = run(ranks, ["sweep", table, "--out", d, "--json"], tmp)
-                with open(os.path.join(d, "sweep.csv")) as f:
-                    out[ranks] = (without_wall_times(json.loads(p.stdout)), f.read(), h5_text(os.path.join(d, "sweep.h5")))
-            summary, csv, _ = out[0]
-            # The unstable row is recorded with its reason; the rows after it ran.
-            self.assertEqual([f["row"] for f in summary["failed"]], ["unstable"])
-            self.assertTrue(summary["failed"][0]["reason"].startswith("unstable: "))
-            lines = csv.splitlines()
-            self.assertEqual(len(lines), 5)
-            self.assertEqual([l.split(",")[4] for l in lines[1:]], ["ok", "failed", "ok", "ok"])
-            for ranks in (1, 2):
-                self.assertEqual(out[0], out[ranks], f"sweep on {ranks} rank(s)")
+
+        def read(tmp, r, p):
+            with open(os.path.join(tmp, f"s{r}", "sweep.csv")) as f:
+                return without_wall_times(json.loads(p.stdout)), f.read(), h5_text(os.path.join(tmp, f"s{r}", "sweep.h5"))
+
+        out = on_each((0, 1, 2), lambda tmp, r: ["sweep", table, "--out", os.path.join(tmp, f"s{r}"), "--json"], read)
+        summary, csv, _ = out[0]
+        # The unstable row is recorded with its reason; the rows after it ran.
+        self.assertEqual([f["row"] for f in summary["failed"]], ["unstable"])
+        self.assertTrue(summary["failed"][0]["reason"].startswith("unstable: "))
+        lines = csv.splitlines()
+        self.assertEqual(len(lines), 5)
+        self.assertEqual([l.split(",")[4] for l in lines[1:]], ["ok", "failed", "ok", "ok"])
+        for ranks in (1, 2):
+            self.assertEqual(out[0], out[ranks], f"sweep on {ranks} rank(s)")
 
     def test_killed_sweep_resumes_to_the_same_table(self):
         table = os.path.join(HERE, "sweep_wave.toml")
