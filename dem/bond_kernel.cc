@@ -77,7 +77,7 @@ void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule, BondK
   // no parallel region is entered at all. Either way each colour runs in index order
   // within a thread's static chunk, and both kernels give every bond the same bits
   // wherever a vector starts, so the sums per particle do not depend on threads.
-  if (b.size() <= 20000) {
+  if (b.size() <= kThreadedBonds) {
     for (std::size_t c = 0; c < nc; ++c)
       range(a, order, std::ptrdiff_t(schedule.colour_start[c]), std::ptrdiff_t(schedule.colour_start[c + 1]));
     return;
