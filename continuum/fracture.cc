@@ -9,31 +9,6 @@
 
 namespace granlab::continuum {
 
-namespace {
-
-// K_FF's upper triangle as a CHOLMOD matrix over `arrays` (which own its storage).
-struct UpperCsc {
-  std::vector<cholmod::Index> p, i;
-  std::vector<double> x;
-  cholmod_sparse view() {
-    cholmod_sparse A{};
-    A.nrow = A.ncol = p.size() - 1;
-    A.nzmax = x.size();
-    A.p = p.data();
-    A.i = i.data();
-    A.x = x.data();
-    A.stype = 1;
-    A.itype = CHOLMOD_LONG;
-    A.xtype = CHOLMOD_REAL;
-    A.dtype = CHOLMOD_DOUBLE;
-    A.sorted = 1;
-    A.packed = 1;
-    return A;
-  }
-};
-
-}  // namespace
-
 Vec solve_static(const ElasticOperator& elastic, const std::vector<std::pair<int, double>>& prescribed,
                  const Vec& f_ext) {
   const int n = elastic.num_dofs();
@@ -51,22 +26,23 @@ Vec solve_static(const ElasticOperator& elastic, const std::vector<std::pair<int
   Vec rhs = Vec::Zero(nf);
   for (int d = 0; d < n; ++d)
     if (free_index[d] >= 0) rhs[free_index[d]] = f_ext[d];
-  // Free columns in order, so the free rows of each come out sorted.
-  UpperCsc A;
-  A.p.reserve(std::size_t(nf) + 1);
+  // K_FF's upper triangle; free columns in order, so the free rows of each come out sorted.
+  std::vector<cholmod::Index> colp, rowi;
+  std::vector<double> vals;
+  colp.reserve(std::size_t(nf) + 1);
   for (int col = 0; col < K.outerSize(); ++col) {
     const int j = free_index[col];
-    if (j >= 0) A.p.push_back(cholmod::Index(A.x.size()));
+    if (j >= 0) colp.push_back(cholmod::Index(vals.size()));
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
       const int i = free_index[it.row()];
-      if (i >= 0 && j >= 0 && i <= j) A.i.push_back(i), A.x.push_back(it.value());
+      if (i >= 0 && j >= 0 && i <= j) rowi.push_back(i), vals.push_back(it.value());
       else if (i >= 0 && j < 0) rhs[i] -= it.value() * u[col];
     }
   }
-  A.p.push_back(cholmod::Index(A.x.size()));
+  colp.push_back(cholmod::Index(vals.size()));
   if (nf == 0) return u;
   cholmod::Common cm;
-  cholmod_sparse As = A.view();
+  cholmod_sparse As = cholmod::upper_triangle(std::size_t(nf), colp, rowi, vals.data());
   cholmod_factor* L = cholmod_l_analyze(&As, &cm.c);
   cm.check(L != nullptr, "analysis");
   {

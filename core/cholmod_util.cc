@@ -59,6 +59,22 @@ SerialRegions::~SerialRegions() {
 #endif
 }
 
+cholmod_sparse upper_triangle(std::size_t n, const std::vector<Index>& p, const std::vector<Index>& i, double* x) {
+  cholmod_sparse A{};
+  A.nrow = A.ncol = n;
+  A.nzmax = i.size();
+  A.p = const_cast<Index*>(p.data());  // CHOLMOD reads them only; its type has no const
+  A.i = const_cast<Index*>(i.data());
+  A.x = x;
+  A.stype = 1;  // symmetric, upper triangle stored
+  A.itype = CHOLMOD_LONG;
+  A.xtype = CHOLMOD_REAL;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  return A;
+}
+
 void modify(bool update, std::vector<Column>& columns, cholmod_factor* L, Common& cm) {
   if (columns.empty()) return;
   std::size_t nnz = 0;

@@ -40,6 +40,10 @@ class SerialRegions {
   int saved_ = -1;
 };
 
+// A view of a symmetric matrix held as its upper triangle in compressed columns (n + 1
+// column starts p, sorted row indices i, values x), as CHOLMOD's own matrix type.
+cholmod_sparse upper_triangle(std::size_t n, const std::vector<Index>& p, const std::vector<Index>& i, double* x);
+
 // One column of a modification C: (row of the factor's permuted order, value).
 using Column = std::vector<std::pair<Index, double>>;
 

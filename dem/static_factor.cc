@@ -51,21 +51,7 @@ struct StaticAnalysis::Impl {
     return Index(std::lower_bound(b, e, r) - rowi.begin());
   }
   // A cholmod_sparse view of K's pattern with values x (length rowi.size()).
-  cholmod_sparse view(double* x) const {
-    cholmod_sparse A{};
-    A.nrow = A.ncol = std::size_t(nfree());
-    A.nzmax = rowi.size();
-    A.p = const_cast<Index*>(colp.data());
-    A.i = const_cast<Index*>(rowi.data());
-    A.x = x;
-    A.stype = 1;  // symmetric, upper triangle stored
-    A.itype = CHOLMOD_LONG;
-    A.xtype = CHOLMOD_REAL;
-    A.dtype = CHOLMOD_DOUBLE;
-    A.sorted = 1;
-    A.packed = 1;
-    return A;
-  }
+  cholmod_sparse view(double* x) const { return cholmod::upper_triangle(std::size_t(nfree()), colp, rowi, x); }
 };
 
 namespace {

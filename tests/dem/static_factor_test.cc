@@ -31,6 +31,14 @@ Eigen::VectorXd fresh_solution(const World& w) {
 
 int id(int row, int col) { return row * large_spec(0).columns + col; }
 
+// `edit` changes bond k of w (its stiffnesses or its break), and the factor is told.
+template <class Edit>
+void change(World& w, StaticFactor& f, std::size_t k, Edit&& edit) {
+  const double kn0 = w.bonds.kn[k], ks0 = w.bonds.ks[k], kr0 = w.bonds.kr[k];
+  edit(w.bonds);
+  f.change_bond(w.p, w.bonds, k, kn0, ks0, kr0);
+}
+
 }  // namespace
 
 // 100 events, one solve after each (so each is its own update): 80 bonds softened in all
@@ -52,15 +60,15 @@ TEST(StaticFactor, HundredUpdatesMatchAFreshFactorisation) {
   }
   for (std::size_t e = 0; e < events.size(); ++e) {
     const std::size_t k = events[e];
-    const double kn0 = w.bonds.kn[k], ks0 = w.bonds.ks[k], kr0 = w.bonds.kr[k];
-    if (e < 4 || e % 5 == 0) {
-      w.bonds.broken[k] = 1;
-    } else {
-      w.bonds.kn[k] *= 0.6;
-      w.bonds.ks[k] *= 0.7;
-      w.bonds.kr[k] *= 0.5;
-    }
-    f.change_bond(w.p, w.bonds, k, kn0, ks0, kr0);
+    change(w, f, k, [&](Bonds& b) {
+      if (e < 4 || e % 5 == 0) {
+        b.broken[k] = 1;
+      } else {
+        b.kn[k] *= 0.6;
+        b.ks[k] *= 0.7;
+        b.kr[k] *= 0.5;
+      }
+    });
     ASSERT_TRUE(f.ok()) << "event " << e;
     f.solve(w.p, w.bonds);
   }
@@ -108,11 +116,7 @@ TEST(StaticFactor, LooseBlockIsSingularThroughUpdatesAndAfresh) {
     cut.push_back(find_bond(w, id(r0 - 1, c0 + d), id(r0, c0 + d)));
     cut.push_back(find_bond(w, id(r0 + 1, c0 + d), id(r0 + 2, c0 + d)));
   }
-  for (std::size_t k : cut) {
-    const double kn0 = w.bonds.kn[k], ks0 = w.bonds.ks[k], kr0 = w.bonds.kr[k];
-    w.bonds.broken[k] = 1;
-    f.change_bond(w.p, w.bonds, k, kn0, ks0, kr0);
-  }
+  for (std::size_t k : cut) change(w, f, k, [&](Bonds& b) { b.broken[k] = 1; });
   EXPECT_FALSE(f.ok());
   EXPECT_EQ(f.factorisations(), 1u) << "the cut must have gone in as downdates";
   StaticFactor fresh(a, w.p, w.bonds, load);
