@@ -17,6 +17,7 @@
 #include "continuum/scene.h"
 #include "core/data_dir.h"
 #include "core/output.h"
+#include "core/parallel.h"
 #include "core/law.h"
 #include "dem/scene.h"
 #include "dem/wave_lab.h"
@@ -40,8 +41,12 @@ constexpr double kBondE_Pa = 20e9;
 std::string packings_csv(const std::string& scene, const std::string& out, int seeds, json& log) {
   std::string csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds\n"
                     "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
+  // Side by side on the threads (each run is small), read in seed order.
+  const std::vector<dem::WaveLabResult> runs = parallel::map<dem::WaveLabResult>(std::size_t(seeds), [&](std::size_t i) {
+    return dem::run_wave_lab(dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(i + 1)}));
+  });
   for (int seed = 1; seed <= seeds; ++seed) {
-    const dem::WaveLabResult r = dem::run_wave_lab(dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(seed)}));
+    const dem::WaveLabResult& r = runs[std::size_t(seed - 1)];
     std::cerr << "  seed " << seed << ": c_l " << r.physical.c_l_m_s << " m/s, c_s " << r.physical.c_s_m_s << " m/s, "
               << r.n_bonds << " bonds\n";
     csv += std::to_string(r.physical.c_l_m_s) + "," + std::to_string(r.physical.c_s_m_s) + "," +

@@ -7,6 +7,7 @@
 #include "calibrate/continuum_fit.h"
 #include "compare/common.h"
 #include "core/data_dir.h"
+#include "core/parallel.h"
 #include "dem/scene.h"
 #include "plot/plot.h"
 
@@ -149,9 +150,13 @@ json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double driv
 void compare_tall_waves(const WaveLaws& laws, const std::string& scene, int seeds, double drive_s,
                         const std::string& out, json& j) {
   json tall_runs = json::array();
+  // The DEM runs side by side on the threads (each is small); the continuum's, in seed order.
+  const std::vector<dem::WaveLabResult> talls = parallel::map<dem::WaveLabResult>(std::size_t(seeds), [&](std::size_t i) {
+    return dem::run_wave_lab(
+        dem::load_scene(scene, {"sample.deposit.count=540", "sample.deposit.seed=" + std::to_string(i + 1)}));
+  });
   for (int seed = 1; seed <= seeds; ++seed) {
-    const dem::WaveLabResult tall = dem::run_wave_lab(
-        dem::load_scene(scene, {"sample.deposit.count=540", "sample.deposit.seed=" + std::to_string(seed)}));
+    const dem::WaveLabResult& tall = talls[std::size_t(seed - 1)];
     json t = compare_wave(laws, tall, drive_s, out, "tall_", "twice as tall, seed " + std::to_string(seed), seed == 1);
     t["seed"] = seed;
     if (seed == 1) j["wave_tall"] = t;

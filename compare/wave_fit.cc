@@ -9,6 +9,7 @@
 #include "compare/common.h"
 #include "core/data_dir.h"
 #include "core/output.h"
+#include "core/parallel.h"
 #include "dem/scene.h"
 
 namespace granlab::compare {
@@ -42,11 +43,21 @@ Packings run_packings(const std::string& scene, int seeds) {
   const std::string head = "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
   k.csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds, front moving with the drive\n" + head;
   k.csv_spectrum = "# DEM wave tests of data/scenes/paper_wave.toml, physical speeds 4 L / T (spectrum)\n" + head;
-  for (int seed = 1; seed <= seeds; ++seed) {
-    const dem::Scene sc = dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(seed)});
-    dem::WaveLabResult r = dem::run_wave_lab(sc);
+  // The packings' runs side by side on the threads (each is small), read in seed order below.
+  struct Runs {
+    dem::WaveLabResult along, across;
+  };
+  std::vector<Runs> runs = parallel::map<Runs>(std::size_t(seeds), [&](std::size_t i) {
+    const dem::Scene sc = dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(i + 1)});
+    Runs u;
+    u.along = dem::run_wave_lab(sc);
     // The same tests across the deposition direction: the sample turned, its wall the base.
-    const dem::WaveLabResult t = dem::run_wave_tests(dem::turned_sample(r.world), sc);
+    u.across = dem::run_wave_tests(dem::turned_sample(u.along.world), sc);
+    return u;
+  });
+  for (int seed = 1; seed <= seeds; ++seed) {
+    dem::WaveLabResult& r = runs[std::size_t(seed - 1)].along;
+    const dem::WaveLabResult& t = runs[std::size_t(seed - 1)].across;
     k.across.push_back({t.p.speeds.spectrum_m_s, t.s.speeds.spectrum_m_s, r.rho_bulk_kg_m3});
     k.across_length += t.length_m / seeds;
     k.across_width += t.width_m / seeds;

@@ -3,8 +3,10 @@
 
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "dem/scene.h"
 #include "dem/wave_lab.h"
 #include "lab/wave_report.h"
@@ -36,14 +38,19 @@ nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, 
                        ", which sets " + list + ")");
     }
   }
+  if (progress)
+    for (const auto& pc : paper["cases"])
+      std::cerr << "table1: test " << pc["test"].get<int>() << " (" << pc["description"].get<std::string>() << ")\n";
+  // The six cases side by side on the threads (each is small).
+  const std::vector<dem::WaveLabResult> runs = parallel::map<dem::WaveLabResult>(
+      scenes.size(), [&](std::size_t i) { return dem::run_wave_lab(scenes[i]); });
   nlohmann::json cases = nlohmann::json::array();
   std::size_t k = 0;
   for (const auto& pc : paper["cases"]) {
     const int test = pc["test"];
     const std::vector<std::string> sets = pc["set"].get<std::vector<std::string>>();
-    if (progress) std::cerr << "table1: test " << test << " (" << pc["description"].get<std::string>() << ")\n";
-    const dem::Scene& sc = scenes[k++];
-    const dem::WaveLabResult r = dem::run_wave_lab(sc);
+    const dem::Scene& sc = scenes[k];
+    const dem::WaveLabResult& r = runs[k++];
     nlohmann::json c = wave_json(r);
     c["test"] = test;
     c["description"] = pc["description"];
