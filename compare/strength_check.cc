@@ -14,6 +14,7 @@
 #include "continuum/scene.h"
 #include "core/data_dir.h"
 #include "core/output.h"
+#include "core/parallel.h"
 #include "dem/griffith.h"
 #include "dem/scene.h"
 #include "dem/uniaxial.h"
@@ -186,13 +187,27 @@ json griffith_rows(const Law& law, const dem::GriffithSpec& spec, const std::vec
                    const char* geometry, int per_spacing, int j_inner, int j_outer, bool with_pure, int n_min) {
   json rows = json::array();
   const double a0 = law.a0_m ? law.a0_m->value : 0.0;
-  for (const auto& p : dem_pts) {
-    if (p.n < n_min) continue;
-    const double c = continuum_strength_at(law, spec, p.a_m + a0, per_spacing, j_inner, j_outer);
+  std::vector<Strength> pts;
+  for (const auto& p : dem_pts)
+    if (p.n >= n_min) pts.push_back(p);
+  // The cracks' continuum solves side by side on the threads; read in crack order.
+  struct Continuum {
+    double with_a0 = 0, without_a0 = 0;
+  };
+  const std::vector<Continuum> cs = parallel::map<Continuum>(pts.size(), [&](std::size_t k) {
+    Continuum c;
+    c.with_a0 = continuum_strength_at(law, spec, pts[k].a_m + a0, per_spacing, j_inner, j_outer);
+    c.without_a0 = with_pure && a0 > 0 ? continuum_strength_at(law, spec, pts[k].a_m, per_spacing, j_inner, j_outer)
+                                       : c.with_a0;
+    return c;
+  });
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const Strength& p = pts[k];
+    const double c = cs[k].with_a0;
     const double fed = calibrate::griffith_strength(law.K_Ic_Pa_sqrt_m->value, a0, p.a_m, dem::width_m(spec));
     json row = {{"geometry", geometry}, {"set", "flat"}, {"n_bonds", p.n}, {"half_length_m", p.a_m},
                 {"dem_Pa", p.dem_Pa}, {"continuum_Pa", c}, {"feddersen_Pa", fed}, {"relative_error", rel(c, p.dem_Pa)}};
-    if (with_pure) row["continuum_no_a0_Pa"] = a0 > 0 ? continuum_strength_at(law, spec, p.a_m, per_spacing, j_inner, j_outer) : c;
+    if (with_pure) row["continuum_no_a0_Pa"] = cs[k].without_a0;
     rows.push_back(row);
     std::fprintf(stderr, "  %s N = %2d: DEM %.4g Pa, continuum %.4g Pa (%+.1f %%)\n", geometry, p.n, p.dem_Pa, c,
                  100 * rel(c, p.dem_Pa));
@@ -261,10 +276,20 @@ double point_stress_check(const Law& law, const calibrate::GriffithFit& gf, cons
   const double C = gf.point_stress.C_Pa->value, r = gf.point_stress.r_m->value;
   std::fprintf(stderr, "  point-stress law (large sample): C = %.4g Pa, r = %.3g mm (%.2f spacings), rms %.2f %%\n", C,
                1e3 * r, r / dem::spacing_m(paper), 100 * gf.point_stress.rms_log_residual.value_or(NAN));
+  std::vector<json*> picked;
   for (auto& row : paper_rows) {
     const int n = row["n_bonds"].get<int>();
-    if (std::find(std::begin(kPointStressCracks), std::end(kPointStressCracks), n) == std::end(kPointStressCracks)) continue;
-    const double c = continuum_point_strength(law, paper, row["half_length_m"].get<double>(), r, C, kPointStressPerSpacing);
+    if (std::find(std::begin(kPointStressCracks), std::end(kPointStressCracks), n) != std::end(kPointStressCracks))
+      picked.push_back(&row);
+  }
+  // The cracks' continuum solves side by side on the threads; read in crack order.
+  const std::vector<double> cs = parallel::map<double>(picked.size(), [&](std::size_t k) {
+    return continuum_point_strength(law, paper, (*picked[k])["half_length_m"].get<double>(), r, C, kPointStressPerSpacing);
+  });
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    json& row = *picked[k];
+    const int n = row["n_bonds"].get<int>();
+    const double c = cs[k];
     row["continuum_point_stress_Pa"] = c;
     row["point_stress_relative_error"] = rel(c, row["dem_Pa"].get<double>());
     point_max = std::max(point_max, std::abs(rel(c, row["dem_Pa"].get<double>())));

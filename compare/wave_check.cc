@@ -102,9 +102,11 @@ void overlay(const std::string& path, const std::string& title, const analysis::
 // the dispersion.
 json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double drive_s, const std::string& out,
                   const std::string& tag, const std::string& what, bool plots) {
-  const calibrate::ContinuumReading c = continuum_wave(laws.main, d, drive_s);
-  const calibrate::ContinuumReading ca = continuum_wave(laws.arrival, d, drive_s);
-  const calibrate::ContinuumReading c0 = continuum_wave(laws.plane, d, drive_s);
+  // The three laws' continuum runs side by side on the threads.
+  const Law* each[3] = {&laws.main, &laws.arrival, &laws.plane};
+  const std::vector<calibrate::ContinuumReading> runs = parallel::map<calibrate::ContinuumReading>(
+      3, [&](std::size_t k) { return continuum_wave(*each[k], d, drive_s); });
+  const calibrate::ContinuumReading &c = runs[0], &ca = runs[1], &c0 = runs[2];
   const analysis::WaveSpeeds dp = calibrate::read_record(d.p.record, -1.0, calibrate::FrontSign::kDrive);
   const analysis::WaveSpeeds ds = calibrate::read_record(d.s.record, +1.0, calibrate::FrontSign::kDrive);
   const calibrate::WaveSpeeds dem_arrival{dp.arrival_m_s, ds.arrival_m_s}, dem_spectrum{dp.spectrum_m_s, ds.spectrum_m_s};
