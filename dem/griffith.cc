@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <memory>
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "dem/frames.h"
 #include "dem/run_options.h"
 #include "dem/sample.h"
@@ -133,22 +133,14 @@ std::vector<StrengthResult> static_strengths(const GriffithSpec& s, const std::v
   const World intact = build_tensile_sample(s);
   StaticAnalysis analysis(intact.p, intact.bonds, tensile_loading(intact));
   analysis.factorise_reference(intact.p, intact.bonds);
-  std::vector<StrengthResult> out(cases.size());
-  // An exception may not leave a parallel region: the first one is kept and rethrown.
-  std::exception_ptr error;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t c = 0; c < cases.size(); ++c) {
-    try {
-      out[c] = strength_of(intact, s, cases[c].set, cases[c].n_bonds, law, opt, nullptr, &analysis);
-#pragma omp critical(granlab_static_strengths)
-      if (done) done(c, out[c]);
-    } catch (...) {
-#pragma omp critical(granlab_static_strengths)
-      if (!error) error = std::current_exception();
-    }
-  }
-  if (error) std::rethrow_exception(error);
-  return out;
+  return parallel::map<StrengthResult>(
+      cases.size(),
+      [&](std::size_t c) {
+        return strength_of(intact, s, cases[c].set, cases[c].n_bonds, law, opt, nullptr, &analysis);
+      },
+      [&](std::size_t c, const StrengthResult& r) {
+        if (done) done(c, r);
+      });
 }
 
 DynamicResult dynamic_strength(const GriffithSpec& s, CrackSet set, int n, const CrackLaw& law,

@@ -131,8 +131,6 @@ StaticResult run_static_events(World& w, const StaticLoading& load, const CrackL
     }
     if (broke && opt.stop_at_first_break) break;
   }
-  res.factorisations = factor.factorisations();
-  res.rank_one_updates = factor.updates();
   return res;
 }
 

@@ -57,7 +57,6 @@ struct StaticResult {
   double peak_reaction_N_m = 0;
   double intact_reaction_per_load = 0;  // the first solve's stiffness (N/m per m)
   std::size_t solves = 0;
-  std::size_t factorisations = 0, rank_one_updates = 0;  // of the factor (dem/static_factor.h)
   bool failed = false;                  // reached the failure fraction or a singular network
 };
 

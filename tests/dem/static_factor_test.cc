@@ -31,6 +31,14 @@ Eigen::VectorXd fresh_solution(const World& w) {
 
 int id(int row, int col) { return row * large_spec(0).columns + col; }
 
+// The sample, its loading, their analysis and a factor of the intact network.
+struct Factored {
+  World w = sample();
+  StaticLoading load = tensile_loading(w);
+  StaticAnalysis a{w.p, w.bonds, load};
+  StaticFactor f{a, w.p, w.bonds, load};
+};
+
 // `edit` changes bond k of w (its stiffnesses or its break), and the factor is told.
 template <class Edit>
 void change(World& w, StaticFactor& f, std::size_t k, Edit&& edit) {
@@ -46,10 +54,9 @@ void change(World& w, StaticFactor& f, std::size_t k, Edit&& edit) {
 // then held by the stand-in diagonal. Tolerance 1e-10 of the largest displacement: the updates
 // are backward stable, and the difference measured is at 1e-13.
 TEST(StaticFactor, HundredUpdatesMatchAFreshFactorisation) {
-  World w = sample();
-  const StaticLoading load = tensile_loading(w);
-  const StaticAnalysis a(w.p, w.bonds, load);
-  StaticFactor f(a, w.p, w.bonds, load);
+  Factored s;
+  World& w = s.w;
+  StaticFactor& f = s.f;
   ASSERT_TRUE(f.ok());
   std::vector<std::size_t> events;
   for (int q : {id(20, 50) - 1, id(20, 50) + 1, id(19, 50), id(21, 50)}) events.push_back(find_bond(w, id(20, 50), q));
@@ -103,10 +110,9 @@ TEST(StaticFactor, CopyOfTheReferenceMatchesAFreshFactorisation) {
 // A 2 x 2 block cut loose from the rest: K becomes singular, and the downdates say so as a
 // factorisation of the cut sample does.
 TEST(StaticFactor, LooseBlockIsSingularThroughUpdatesAndAfresh) {
-  World w = sample();
-  const StaticLoading load = tensile_loading(w);
-  const StaticAnalysis a(w.p, w.bonds, load);
-  StaticFactor f(a, w.p, w.bonds, load);
+  Factored s;
+  World& w = s.w;
+  StaticFactor& f = s.f;
   ASSERT_TRUE(f.ok());
   const int r0 = 20, c0 = 50;
   std::vector<std::size_t> cut;
@@ -119,7 +125,7 @@ TEST(StaticFactor, LooseBlockIsSingularThroughUpdatesAndAfresh) {
   for (std::size_t k : cut) change(w, f, k, [&](Bonds& b) { b.broken[k] = 1; });
   EXPECT_FALSE(f.ok());
   EXPECT_EQ(f.factorisations(), 1u) << "the cut must have gone in as downdates";
-  StaticFactor fresh(a, w.p, w.bonds, load);
+  StaticFactor fresh(s.a, w.p, w.bonds, s.load);
   EXPECT_FALSE(fresh.ok());
 }
 
