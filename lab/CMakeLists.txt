@@ -3,8 +3,12 @@
 add_library(granlab_lab
   wave_report.cc
   table1.cc
+  table1_ensemble.cc
+  table1_fit.cc
+  table1_scan.cc
   crack_list.cc
   griffith_sweep.cc
   griffith_figures.cc)
 target_include_directories(granlab_lab PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_lab PUBLIC granlab_core granlab_dem granlab_plot nlohmann_json::nlohmann_json)
+target_link_libraries(granlab_lab PUBLIC granlab_core granlab_dem granlab_plot nlohmann_json::nlohmann_json
+  PRIVATE NLopt::nlopt)
