@@ -111,6 +111,8 @@ std::vector<Table1Case> run_table1_cases(const Table1Recipe& r, const std::vecto
     c.c_l_m_s.push_back(runs[i].paper.c_l_m_s);
     c.c_s_m_s.push_back(runs[i].paper.c_s_m_s);
     c.n_bonds.push_back(double(runs[i].n_bonds));
+    c.ratio_arrival.push_back(runs[i].physical.c_s_m_s / runs[i].physical.c_l_m_s);
+    c.ratio_spectrum.push_back(runs[i].spectral.c_s_m_s / runs[i].spectral.c_l_m_s);
   }
   return cases;
 }
@@ -138,7 +140,9 @@ nlohmann::json table1_cases_json(const std::vector<Table1Case>& cases, double to
                         {"c_l_m_s", reading(c.c_l_m_s, c.paper_c_l_m_s, tolerance)},
                         {"c_s_m_s", reading(c.c_s_m_s, c.paper_c_s_m_s, tolerance)},
                         {"c_s_over_c_l", reading(ratio, c.paper_c_s_m_s / c.paper_c_l_m_s, tolerance)},
-                        {"n_bonds", reading(c.n_bonds, c.paper_n_bonds, tolerance)}};
+                        {"n_bonds", reading(c.n_bonds, c.paper_n_bonds, tolerance)},
+                        {"c_s_over_c_l_arrival", reading(c.ratio_arrival, c.paper_c_s_m_s / c.paper_c_l_m_s, tolerance)},
+                        {"c_s_over_c_l_spectrum", reading(c.ratio_spectrum, c.paper_c_s_m_s / c.paper_c_l_m_s, tolerance)}};
     if (per_packing) j["per_packing"] = {{"c_l_m_s", c.c_l_m_s}, {"c_s_m_s", c.c_s_m_s}, {"n_bonds", c.n_bonds}};
     out.push_back(j);
   }

@@ -1,5 +1,5 @@
 // The paper's Table 1 over an ensemble of packings of one sample recipe (docs/physics.md
-// section 6.1.5): every test on deposition seeds first_seed .. first_seed + packings - 1, the
+// section 6.1.6): every test on deposition seeds first_seed .. first_seed + packings - 1, the
 // readings in the paper's convention (c = 2 L cycles / time), reported as the mean and its
 // standard error over the seeds, so that a recipe is judged by what it gives on average and
 // not by one chosen packing.
@@ -33,6 +33,9 @@ struct Table1Case {
   std::string description;
   std::vector<std::string> changes;  // the test's overrides as run
   std::vector<double> c_l_m_s, c_s_m_s, n_bonds;  // per packing, the paper's convention
+  // c_s / c_l per packing read the other two ways (docs/physics.md section 6.1): the arrival
+  // regression and the spectrum's 4 L / T.
+  std::vector<double> ratio_arrival, ratio_spectrum;
   double paper_c_l_m_s = 0, paper_c_s_m_s = 0, paper_n_bonds = 0;
 };
 

@@ -1,5 +1,5 @@
 // The bond modulus and half-width of a Table 1 recipe fitted to the paper's speeds over the
-// recipe's packings (docs/physics.md section 6.1.5): to test 1 alone, with tests 2-6 then
+// recipe's packings (docs/physics.md section 6.1.6): to test 1 alone, with tests 2-6 then
 // predictions, or to all six tests at once. The objective is the sum of squared log ratios
 //     F(E_b, alpha) = sum_tests sum_{c_l, c_s} ln^2( <c>_packings / c_paper ),
 // minimised by NLopt's Subplex over (log E_b, alpha) in the unit box. The bond counts are the

@@ -123,6 +123,8 @@ RecipeReading read_recipe(const std::vector<Table1Case>& c) {
   r.ratio = mean_se(paired(c[0].c_s_m_s, c[0].c_l_m_s));
   r.gap_gain = mean_se(paired(c[2].c_l_m_s, c[1].c_l_m_s));
   r.crack_effect = mean_se(paired(c[3].c_l_m_s, c[2].c_l_m_s));
+  r.ratio_arrival = mean_se(c[0].ratio_arrival);
+  r.ratio_spectrum = mean_se(c[0].ratio_spectrum);
   r.bonds_1 = mean_se(c[0].n_bonds);
   r.bonds_3 = mean_se(c[2].n_bonds);
   r.miss_ratio = r.ratio.mean / kPaperRatio - 1;
@@ -136,7 +138,8 @@ nlohmann::json ms(const MeanSe& m) { return {{"mean", m.mean}, {"se", m.se}}; }
 std::string scan_csv(const Table1Scan& s, const std::vector<RecipeReading>& r) {
   std::ostringstream o;
   o << "recipe,sets,ratio,ratio_se,gap_gain,gap_gain_se,crack_effect,crack_effect_se,bonds_1,bonds_1_se,bonds_3,"
-       "bonds_3_se,miss_ratio,miss_gap,miss_bonds,pareto\n";
+       "bonds_3_se,ratio_arrival,ratio_arrival_se,ratio_spectrum,ratio_spectrum_se,miss_ratio,miss_gap,miss_bonds,"
+       "pareto\n";
   o.precision(6);
   for (std::size_t i = 0; i < r.size(); ++i) {
     std::string sets;
@@ -144,7 +147,8 @@ std::string scan_csv(const Table1Scan& s, const std::vector<RecipeReading>& r) {
     const RecipeReading& x = r[i];
     o << '"' << s.recipes[i].name << "\",\"" << sets << "\"," << x.ratio.mean << ',' << x.ratio.se << ','
       << x.gap_gain.mean << ',' << x.gap_gain.se << ',' << x.crack_effect.mean << ',' << x.crack_effect.se << ','
-      << x.bonds_1.mean << ',' << x.bonds_1.se << ',' << x.bonds_3.mean << ',' << x.bonds_3.se << ',' << x.miss_ratio
+      << x.bonds_1.mean << ',' << x.bonds_1.se << ',' << x.bonds_3.mean << ',' << x.bonds_3.se << ',' << x.ratio_arrival.mean << ','
+      << x.ratio_arrival.se << ',' << x.ratio_spectrum.mean << ',' << x.ratio_spectrum.se << ',' << x.miss_ratio
       << ',' << x.miss_gap << ',' << x.miss_bonds << ',' << (x.pareto ? 1 : 0) << '\n';
   }
   return o.str();
@@ -180,9 +184,9 @@ nlohmann::json run_table1_scan(const Table1Scan& s, const std::string& out_dir, 
     t.sets.insert(t.sets.end(), s.recipes[i].sets.begin(), s.recipes[i].sets.end());
     readings.push_back(read_recipe(run_table1_cases(t, {1, 2, 3, 4}, false)));
     if (progress)
-      std::fprintf(stderr, "table1 scan: %zu of %zu: %-40s ratio %.3f, gap gain %.3f, bonds %.0f / %.0f\n", i + 1,
+      std::fprintf(stderr, "table1 scan: %zu of %zu: %-40s ratio %.3f (arrival %.3f), gap gain %.3f, bonds %.0f / %.0f\n", i + 1,
                    s.recipes.size(), s.recipes[i].name.c_str(), readings.back().ratio.mean,
-                   readings.back().gap_gain.mean, readings.back().bonds_1.mean, readings.back().bonds_3.mean);
+                   readings.back().ratio_arrival.mean, readings.back().gap_gain.mean, readings.back().bonds_1.mean, readings.back().bonds_3.mean);
   }
   mark_pareto(readings);
   nlohmann::json recipes = nlohmann::json::array();
@@ -191,6 +195,7 @@ nlohmann::json run_table1_scan(const Table1Scan& s, const std::string& out_dir, 
     recipes.push_back({{"name", s.recipes[i].name}, {"set", s.recipes[i].sets}, {"ratio", ms(x.ratio)},
                        {"gap_gain", ms(x.gap_gain)}, {"crack_effect", ms(x.crack_effect)},
                        {"bonds_test1", ms(x.bonds_1)}, {"bonds_test3", ms(x.bonds_3)},
+                       {"ratio_arrival", ms(x.ratio_arrival)}, {"ratio_spectrum", ms(x.ratio_spectrum)},
                        {"miss", {{"ratio", x.miss_ratio}, {"gap_gain", x.miss_gap}, {"bonds", x.miss_bonds}}},
                        {"pareto", x.pareto}});
   }

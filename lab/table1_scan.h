@@ -1,10 +1,11 @@
 // A scan of sample recipes against the three findings of Table 1 that E_b and alpha cannot
-// move (docs/physics.md section 6.1.5), each recipe judged over its packings:
+// move (docs/physics.md section 6.1.6), each recipe judged over its packings:
 //     ratio      <c_s / c_l> of test 1                      (paper 830 / 1480 = 0.561)
 //     gap gain   <c_l>(test 3) / <c_l>(test 2): the wider bonding gap at equal E_b
 //                                                           (paper 1430 / 1050 = 1.362)
 //     bonds      <n_bonds> of tests 1 and 3                 (paper 397 and 480)
-// with the crack effect <c_l>(test 4) / <c_l>(test 3) reported beside them (paper 0.811).
+// with the crack effect <c_l>(test 4) / <c_l>(test 3) reported beside them (paper 0.811), and
+// test 1's c_s / c_l read by the arrival and the spectrum estimators too.
 // The recipes on the Pareto front of the three relative misses
 //     |ratio / 0.561 - 1|, |gap gain / 1.362 - 1|, max(|n_1 / 397 - 1|, |n_3 / 480 - 1|)
 // are marked: no other recipe of the scan is as close on all three and closer on one.
@@ -45,6 +46,7 @@ Table1Scan load_table1_scan(const std::string& path);
 
 struct RecipeReading {
   MeanSe ratio, gap_gain, crack_effect, bonds_1, bonds_3;
+  MeanSe ratio_arrival, ratio_spectrum;  // test 1's c_s / c_l read by arrival and by spectrum
   double miss_ratio = 0, miss_gap = 0, miss_bonds = 0;
   bool pareto = false;
 };

@@ -146,6 +146,18 @@ const BadInputCase kScenes[] = {
     {"table1_out_of_range", {"table1", "--scene", "x.toml", "--out", "figs"}, {edit("x.toml", kW, {{"radius_spread = 0.0", "radius_spread = 0.95"}})},
      {"x.toml", "'sample.deposit.radius_spread'", "value 0.95", "[0, 0.9]"}, {"figs"}},
     {"table1_out_is_the_scene", {"table1", "--scene", "x.toml", "--out", "x.toml"}, {edit("x.toml", kW, {})}, {"--out 'x.toml'", "is the input"}, {}},
+    {"table1_no_packings", {"table1", "--packings", "0", "--json"}, {}, {"--packings", "Value 0 not in range 1 to 10000"}, {}},
+    {"table1_unknown_fit", {"table1", "--fit", "test2", "--json"}, {}, {"--fit", "test2", "test1", "all"}, {}},
+    {"table1_fit_sets_what_it_fits", {"table1", "--fit", "test1", "--set", "bond.alpha=0.5", "--json"}, {},
+     {"--set bond.alpha=0.5", "the fit chooses bond.alpha"}, {}},
+    {"table1_recipe_out_of_range", {"table1", "--packings", "2", "--set", "sample.deposit.friction=-1", "--json"}, {},
+     {"sample.deposit.friction", "-1"}, {}},
+    {"table1_scan_missing_file", {"table1", "--scan", "nosuch.toml", "--out", "s"}, {}, {"nosuch.toml", "cannot open"}, {"s"}},
+    {"table1_scan_with_packings", {"table1", "--scan", "x.toml", "--packings", "3", "--out", "s"}, {text("x.toml", "")},
+     {"--scan", "allowed with --scan: --out, --json"}, {"s"}},
+    {"table1_scan_bad_grid", {"table1", "--scan", "x.toml", "--out", "s"},
+     {text("x.toml", "scene = \"<data>/scenes/paper_wave.toml\"\n[grid]\n\"sample.deposit.friction\" = [\"a\"]\n")},
+     {"x.toml", "sample.deposit.friction", "'a'"}, {"s"}},
     {"table1_data_folder_without_the_paper", {"table1", "--json"}, {}, {"<tmp>/nodata/paper/table1.json", "cannot open"}, {}, "GRANLAB_DATA_DIR=<tmp>/nodata"},
 
     // granlab griffith [options]
