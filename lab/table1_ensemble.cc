@@ -13,13 +13,17 @@
 namespace granlab::lab {
 
 MeanSe mean_se(const std::vector<double>& v) {
+  std::vector<double> x;
+  for (double e : v)
+    if (std::isfinite(e)) x.push_back(e);
   MeanSe m;
-  if (v.empty()) return {std::nan(""), std::nan("")};
-  for (double x : v) m.mean += x / double(v.size());
-  if (v.size() < 2) return m;
+  m.n = int(x.size());
+  if (x.empty()) return {std::nan(""), std::nan(""), 0};
+  for (double e : x) m.mean += e / double(x.size());
+  if (x.size() < 2) return m;
   double var = 0;
-  for (double x : v) var += (x - m.mean) * (x - m.mean) / double(v.size() - 1);
-  m.se = std::sqrt(var / double(v.size()));
+  for (double e : x) var += (e - m.mean) * (e - m.mean) / double(x.size() - 1);
+  m.se = std::sqrt(var / double(x.size()));
   return m;
 }
 
@@ -42,6 +46,7 @@ namespace {
 
 struct Job {
   std::size_t case_index;
+  int seed;
   dem::Scene scene;
 };
 
@@ -84,7 +89,7 @@ std::vector<Table1Case> prepare_cases(const Table1Recipe& r, const std::vector<i
     cases.push_back(c);
   }
   for (std::size_t k = 0; k < cases.size(); ++k)
-    for (int p = 0; p < r.packings; ++p) jobs.push_back({k, case_scene(r, cases[k], r.first_seed + p)});
+    for (int p = 0; p < r.packings; ++p) jobs.push_back({k, r.first_seed + p, case_scene(r, cases[k], r.first_seed + p)});
   return cases;
 }
 
@@ -111,6 +116,7 @@ std::vector<Table1Case> run_table1_cases(const Table1Recipe& r, const std::vecto
     c.c_l_m_s.push_back(runs[i].paper.c_l_m_s);
     c.c_s_m_s.push_back(runs[i].paper.c_s_m_s);
     c.n_bonds.push_back(double(runs[i].n_bonds));
+    c.seeds.push_back(jobs[i].seed);
     c.ratio_arrival.push_back(runs[i].physical.c_s_m_s / runs[i].physical.c_l_m_s);
     c.ratio_spectrum.push_back(runs[i].spectral.c_s_m_s / runs[i].spectral.c_l_m_s);
   }
@@ -119,10 +125,17 @@ std::vector<Table1Case> run_table1_cases(const Table1Recipe& r, const std::vecto
 
 namespace {
 
+// A packing without a reading is null on purpose (core/result_check.h).
+nlohmann::json nullable(const std::vector<double>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : v) out.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+  return out;
+}
+
 nlohmann::json reading(const std::vector<double>& v, double paper, double tolerance) {
   const MeanSe m = mean_se(v);
   const double rel = m.mean / paper - 1;
-  return {{"mean", m.mean}, {"se", m.se}, {"paper", paper}, {"relative", rel},
+  return {{"mean", m.mean}, {"se", m.se}, {"packings_read", m.n}, {"paper", paper}, {"relative", rel},
           {"within_tolerance", std::fabs(rel) <= tolerance}};
 }
 
@@ -143,7 +156,9 @@ nlohmann::json table1_cases_json(const std::vector<Table1Case>& cases, double to
                         {"n_bonds", reading(c.n_bonds, c.paper_n_bonds, tolerance)},
                         {"c_s_over_c_l_arrival", reading(c.ratio_arrival, c.paper_c_s_m_s / c.paper_c_l_m_s, tolerance)},
                         {"c_s_over_c_l_spectrum", reading(c.ratio_spectrum, c.paper_c_s_m_s / c.paper_c_l_m_s, tolerance)}};
-    if (per_packing) j["per_packing"] = {{"c_l_m_s", c.c_l_m_s}, {"c_s_m_s", c.c_s_m_s}, {"n_bonds", c.n_bonds}};
+    if (per_packing)
+      j["per_packing"] = {{"seeds", c.seeds}, {"c_l_m_s", nullable(c.c_l_m_s)}, {"c_s_m_s", nullable(c.c_s_m_s)},
+                          {"n_bonds", c.n_bonds}};
     out.push_back(j);
   }
   return out;

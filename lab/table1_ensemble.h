@@ -22,9 +22,13 @@ struct Table1Recipe {
   int first_seed = 1;
 };
 
-// Mean and standard error of the mean (sample standard deviation / sqrt(n); 0 for n = 1).
+// Mean and standard error of the mean (sample standard deviation / sqrt(n); 0 for n = 1) over
+// the finite values: a packing whose record gives an estimator no reading (NaN: too few
+// cycles of a slow wave in the record, docs/physics.md section 6.1.1) is left out and counted,
+// n being the packings that gave one. NaN when none did.
 struct MeanSe {
   double mean = 0, se = 0;
+  int n = 0;
 };
 MeanSe mean_se(const std::vector<double>& v);
 
@@ -32,6 +36,7 @@ struct Table1Case {
   int test = 0;
   std::string description;
   std::vector<std::string> changes;  // the test's overrides as run
+  std::vector<int> seeds;
   std::vector<double> c_l_m_s, c_s_m_s, n_bonds;  // per packing, the paper's convention
   // c_s / c_l per packing read the other two ways (docs/physics.md section 6.1): the arrival
   // regression and the spectrum's 4 L / T.

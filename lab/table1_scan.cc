@@ -133,7 +133,7 @@ RecipeReading read_recipe(const std::vector<Table1Case>& c) {
   return r;
 }
 
-nlohmann::json ms(const MeanSe& m) { return {{"mean", m.mean}, {"se", m.se}}; }
+nlohmann::json ms(const MeanSe& m) { return {{"mean", m.mean}, {"se", m.se}, {"packings_read", m.n}}; }
 
 std::string scan_csv(const Table1Scan& s, const std::vector<RecipeReading>& r) {
   std::ostringstream o;

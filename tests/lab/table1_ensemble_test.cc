@@ -19,8 +19,14 @@ TEST(Table1Ensemble, MeanAndStandardErrorOfTheMean) {
   const MeanSe m = mean_se({1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.0);
   EXPECT_NEAR(m.se, 1.0 / std::sqrt(3.0), 1e-15);  // sd 1 over sqrt(3)
+  EXPECT_EQ(m.n, 3);
   EXPECT_EQ(mean_se({5.0}).se, 0.0);
   EXPECT_TRUE(std::isnan(mean_se({}).mean));
+  // A packing without a reading is left out and counted.
+  const MeanSe g = mean_se({1.0, std::nan(""), 3.0});
+  EXPECT_DOUBLE_EQ(g.mean, 2.0);
+  EXPECT_EQ(g.n, 2);
+  EXPECT_TRUE(std::isnan(mean_se({std::nan("")}).mean));
 }
 
 TEST(Table1Ensemble, HalfTheBondModulusIsHalfTheRecipes) {
