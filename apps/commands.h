@@ -15,5 +15,6 @@ void register_compare(CLI::App& app);
 void register_demo(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_sweep(CLI::App& app);
+void register_network(CLI::App& app);
 
 }  // namespace granlab::app

@@ -52,6 +52,7 @@ int run_command(int argc, char** argv) {
   granlab::app::register_demo(app);
   granlab::app::register_bench(app);
   granlab::app::register_sweep(app);
+  granlab::app::register_network(app);
 
   granlab::interrupt::install_handlers();
   granlab::set_command_line(argc, argv);

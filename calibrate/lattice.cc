@@ -59,6 +59,18 @@ PlaneStiffness square_lattice_long_wave(const SquareLattice& l) {
   return C;
 }
 
+PlaneStiffness hexagonal_lattice_long_wave(const SquareLattice& l) {
+  const double lever = 2.0 * l.radius_m;
+  const double ks = l.k_s_Pa * lever * lever / (l.spacing_m * l.spacing_m);
+  const double q = std::sqrt(3.0) / 4.0;
+  PlaneStiffness C;
+  C.C11_Pa = q * (3.0 * l.k_n_Pa + ks);
+  C.C22_Pa = C.C11_Pa;
+  C.C12_Pa = q * (l.k_n_Pa - ks);
+  C.C66_Pa = q * (l.k_n_Pa + ks);
+  return C;
+}
+
 double square_lattice_density(const SquareLattice& l, double rho_particle_kg_m3) {
   const double pi = 3.14159265358979323846;
   return rho_particle_kg_m3 * pi * l.radius_m * l.radius_m / (l.spacing_m * l.spacing_m);

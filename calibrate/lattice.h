@@ -93,6 +93,18 @@ struct PlaneStiffness {
 //     sets the rotational (optical) branch and the dispersion at shorter wavelength.
 PlaneStiffness square_lattice_long_wave(const SquareLattice& lattice);
 
+// Long-wave stiffness of the hexagonal (triangular) lattice of the same disks, spacing and
+// bonds (three bond directions 60 degrees apart, cell area sqrt(3)/2 s^2), isotropic:
+//
+//   C11 = C22 = sqrt(3)/4 (3 k_n + k_s'),   C12 = sqrt(3)/4 (k_n - k_s'),
+//   C66 = (C11 - C12) / 2 = sqrt(3)/4 (k_n + k_s'),   k_s' = k_s (2R)^2 / s^2
+//
+// Derivation (docs/physics.md section 10.2): every disk is a centre of inversion and the
+// three bond directions' shear modes cancel at each disk, so the affine field u = eps x with
+// no rotation is in equilibrium and C = (1/A_cell) sum over the three directions of
+// (k_n s^2 a a^T + k_s (2R)^2 s s^T), a = (nx^2, ny^2, nx ny), s = (-nx ny, nx ny, (nx^2 - ny^2)/2).
+PlaneStiffness hexagonal_lattice_long_wave(const SquareLattice& lattice);
+
 // Bulk (area) density of the square lattice of disks of material density rho: rho pi R^2 / s^2.
 double square_lattice_density(const SquareLattice& lattice, double rho_particle_kg_m3);
 

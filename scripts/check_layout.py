@@ -13,7 +13,7 @@ import pathlib
 import re
 import sys
 
-LIBRARIES = ["core", "ensemble", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "sweep",
+LIBRARIES = ["core", "ensemble", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "sweep", "network",
              "apps", "python"]
 TARGET_OF = {lib: "granlab_" + lib for lib in LIBRARIES}
 TARGET_OF["apps"] = "granlab"

@@ -42,6 +42,7 @@ add_subdirectory(calibrate)
 add_subdirectory(inverse)
 add_subdirectory(continuum)
 add_subdirectory(compare)
+add_subdirectory(network)
 # The command line's contract (docs/cli.md) and the stored reference outputs.
 add_subdirectory(apps)
 add_subdirectory(regression)

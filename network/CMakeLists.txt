@@ -1,0 +1,10 @@
+# granlab_network: the analytic elastic model of a bond network (docs/physics.md section 10):
+# the affine, Rayleigh-Ritz and exact plane stiffness of a window of a sample, from the DEM's
+# own linearised bond blocks (granlab_dem), the exact one through CHOLMOD (granlab_core's
+# workspace); and the scene-level report the command prints.
+add_library(granlab_network
+  dirichlet_solve.cc
+  effective_elastic.cc
+  report.cc)
+target_include_directories(granlab_network PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(granlab_network PUBLIC granlab_core granlab_dem Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -1,0 +1,129 @@
+#include "network/report.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "dem/build_world.h"
+#include "dem/scene_file.h"
+#include "dem/uniaxial.h"
+#include "dem/wave_lab.h"
+
+namespace granlab::network {
+
+using nlohmann::json;
+
+namespace {
+
+json window_json(const WindowNetwork& n) {
+  return json{{"x0_m", n.window.x0}, {"x1_m", n.window.x1}, {"y0_m", n.window.y0}, {"y1_m", n.window.y1},
+              {"area_m2", n.area_m2}};
+}
+
+json matrix_json(const Eigen::Matrix3d& C) {
+  return json::array({json::array({C(0, 0), C(0, 1), C(0, 2)}), json::array({C(1, 0), C(1, 1), C(1, 2)}),
+                      json::array({C(2, 0), C(2, 1), C(2, 2)})});
+}
+
+json gauge_json(const dem::UniaxialResult& u) {
+  if (!u.ok) return nullptr;
+  return json{{"stiffness_Pa", u.stiffness_Pa},
+              {"gauge_stiffness_Pa", u.gauge_stiffness_Pa > 0 ? json(u.gauge_stiffness_Pa) : json(nullptr)},
+              {"grip_height_m", u.grip_height_m}, {"width_m", u.width_m}};
+}
+
+// The static DEM uniaxial test along the deposition (grips: the driven base and the highest
+// disk of as many columns) and across it (dem::turned_sample, gripped as compare's static
+// check grips it), on the whole sample.
+json dem_uniaxial(const dem::World& w) {
+  if (w.drives.empty()) return nullptr;
+  const std::vector<std::int32_t>& bottom = w.groups.at(w.drives.front().group).members;
+  double x0 = HUGE_VAL;
+  for (std::size_t k = 0; k < w.p.size(); ++k) x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
+  const std::vector<std::int32_t> top = dem::top_layer(w.p, x0, w.box_width_m, int(bottom.size()), bottom);
+  const dem::UniaxialResult along = dem::uniaxial_stiffness(w, bottom, top, w.box_width_m);
+  const dem::World r = dem::turned_sample(w);
+  const int bins = int(std::lround(r.box_width_m / (2.0 * r.p.r[0])));
+  const std::vector<std::int32_t>& rbottom = r.groups.at(r.drives.front().group).members;
+  const std::vector<std::int32_t> rtop = dem::top_layer(r.p, 0.0, r.box_width_m, bins, rbottom);
+  const dem::UniaxialResult across = dem::uniaxial_stiffness(r, rbottom, rtop, r.box_width_m);
+  return json{{"along_y", gauge_json(along)}, {"across_x", gauge_json(across)}};
+}
+
+double ratio_or_null_guard(double v, double ref, double scale) {
+  return std::abs(ref) > 1e-9 * scale ? v / ref : NAN;
+}
+
+}  // namespace
+
+dem::Window sample_window(const dem::World& w, const std::string& kind) {
+  if (kind == "bulk") return dem::bulk_window(w.p, w.box_width_m);
+  if (kind == "full") {
+    double top = 0.0;
+    for (std::size_t k = 0; k < w.p.size(); ++k) top = std::max(top, w.p.y[k] + w.p.r[k]);
+    return {0.0, w.box_width_m, 0.0, top};
+  }
+  throw InputError("--window: '" + kind + "' is not a window; allowed: \"bulk\", \"full\"");
+}
+
+json estimate_json(const Eigen::Matrix3d& C, double rho, const Eigen::Matrix3d* exact) {
+  const UniaxialModuli m = uniaxial_moduli(C);
+  json j = {{"C11_Pa", C(0, 0)}, {"C22_Pa", C(1, 1)}, {"C12_Pa", C(0, 1)}, {"C66_Pa", C(2, 2)},
+            {"C16_Pa", C(0, 2)}, {"C26_Pa", C(1, 2)}, {"C_Pa", matrix_json(C)},
+            {"E_x_Pa", m.E_x_Pa}, {"E_y_Pa", m.E_y_Pa}, {"nu_xy", m.nu_xy}, {"nu_yx", m.nu_yx},
+            {"c_l_y_m_s", std::sqrt(C(1, 1) / rho)}, {"c_l_x_m_s", std::sqrt(C(0, 0) / rho)},
+            {"c_s_m_s", std::sqrt(C(2, 2) / rho)}};
+  if (exact) {
+    const Eigen::Matrix3d& X = *exact;
+    const double scale = X.diagonal().cwiseAbs().maxCoeff();
+    json r;
+    const char* names[4] = {"C11", "C22", "C12", "C66"};
+    const int rows[4] = {0, 1, 0, 2}, cols[4] = {0, 1, 1, 2};
+    for (int k = 0; k < 4; ++k) {
+      const double q = ratio_or_null_guard(C(rows[k], cols[k]), X(rows[k], cols[k]), scale);
+      r[names[k]] = std::isnan(q) ? json(nullptr) : json(q);
+    }
+    r["E_x"] = m.E_x_Pa / uniaxial_moduli(X).E_x_Pa;
+    r["E_y"] = m.E_y_Pa / uniaxial_moduli(X).E_y_Pa;
+    j["over_exact"] = r;
+  }
+  return j;
+}
+
+NetworkReport network_report(const std::string& scene, const std::vector<std::string>& sets,
+                             const std::string& window_kind, bool uniaxial) {
+  const dem::Scene sc = dem::load_scene(scene, sets);
+  const dem::World w = dem::build_world(sc);
+  const dem::Window win = sample_window(w, window_kind);
+  NetworkReport out;
+  out.estimates = effective_elastic(w.p, w.bonds, win);
+  const ElasticEstimates& e = out.estimates;
+  const WindowNetwork& n = e.net;
+  const double porosity = dem::window_porosity(w.p, win);
+  out.rho_bulk_kg_m3 = sc.density_kg_m3 * (1.0 - porosity);
+  const double rho = out.rho_bulk_kg_m3;
+  out.json = {{"scene", scene},
+              {"window", window_kind},
+              {"window_m", window_json(n)},
+              {"n_particles", w.p.size()},
+              {"n_bonds", w.bonds.count_intact()},
+              {"n_inside", n.n_inside},
+              {"n_boundary", n.n_boundary},
+              {"n_free", n.n_free},
+              {"n_floating", n.n_floating},
+              {"n_bonds_inside", n.n_bonds_inside},
+              {"weighted_bonds", n.weighted_bonds},
+              {"coordination", n.coordination},
+              {"porosity_window", porosity},
+              {"rho_bulk_kg_m3", rho},
+              {"ritz_rank", e.ritz_rank},
+              {"exact_residual", e.exact_residual}};
+  out.json["affine"] = estimate_json(e.affine, rho, &e.exact);
+  out.json["local"] = estimate_json(e.local, rho, &e.exact);
+  out.json["ritz"] = estimate_json(e.ritz, rho, &e.exact);
+  out.json["exact"] = estimate_json(e.exact, rho, nullptr);
+  out.json["dem_uniaxial"] = uniaxial ? dem_uniaxial(w) : json(nullptr);
+  return out;
+}
+
+}  // namespace granlab::network
