@@ -182,6 +182,11 @@ double Objective::operator()(const std::vector<double>& x) {
   return e.objective;
 }
 
+const Evaluation& Objective::last_asked() const {
+  if (asked_.empty()) throw std::logic_error("inverse: no training evaluation asked for yet");
+  return evals_[asked_.back()];
+}
+
 Evaluation Objective::validate(const std::vector<double>& x) {
   if (!packing_model_) throw std::logic_error("inverse: validation needs a per-packing model");
   ++validation_calls_;
@@ -287,7 +292,7 @@ double search_objective(unsigned m, const double* u, double*, void* data) {
 }
 
 // NLopt on the training objective from the study's start; returns the stop reason.
-std::string search(Objective& objective, bool validating) {
+std::string search(Objective& objective, bool validating, const std::vector<double>& start) {
   const Study& s = objective.study();
   const std::size_t n = s.parameters.size();
   nlopt::srand(1);  // the local algorithms are deterministic; this pins any tie-breaking
@@ -301,7 +306,7 @@ std::string search(Objective& objective, bool validating) {
   opt.set_min_objective(search_objective, &ctx);
 
   std::vector<double> u(n);
-  for (std::size_t i = 0; i < n; ++i) u[i] = s.parameters[i].to_unit(s.parameters[i].start);
+  for (std::size_t i = 0; i < n; ++i) u[i] = s.parameters[i].to_unit(start[i]);
   double fmin = 0;
   std::string reason;
   try {
@@ -347,7 +352,14 @@ StudyResult run_study(Objective& objective, bool progress) {
   if (validating && !objective.can_validate())
     throw std::logic_error("inverse: validate_candidates > 0 needs a per-packing model");
   StudyResult out;
-  out.stop_reason = search(objective, validating);
+  std::vector<double> start;
+  for (const auto& p : s.parameters) start.push_back(p.start);
+  if (s.network_model_start) {
+    out.network_started = true;
+    out.network_start = place_network_start(objective);
+    start = out.network_start.x;
+  }
+  out.stop_reason = search(objective, validating, start);
   out.best = objective.best();
   if (validating) {
     // The K best distinct training candidates on the validation seeds; the answer is the one

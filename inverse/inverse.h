@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "inverse/laboratories.h"
+#include "inverse/network_start.h"
 #include "inverse/study.h"
 
 namespace granlab::inverse {
@@ -131,6 +132,8 @@ class Objective {
   const std::vector<Evaluation>& evaluations() const { return evals_; }
   // The best evaluation NLopt has asked for in this study (cached or run); throws if none.
   const Evaluation& best() const;
+  // The training evaluation asked for last (cached or run); throws if none.
+  const Evaluation& last_asked() const;
 
  private:
   using Key = std::tuple<int, int, int, std::vector<double>>;  // stage, first seed, count, x
@@ -190,10 +193,13 @@ struct StudyResult {
   int calls = 0, runs = 0, cache_hits = 0, resumed = 0;
   int validation_calls = 0, validation_runs = 0, validation_cache_hits = 0;
   int failed = 0;                // evaluations (either stage, resumed ones too) that failed
+  bool network_started = false;  // start = "network_model": where it started (network_start.h)
+  NetworkStart network_start;
   double wall_s = 0;
 };
 
-// Runs NLopt on the objective (the study's algorithm, start, bounds, budget), then the
+// Runs NLopt on the objective (the study's algorithm, start, bounds, budget; with start =
+// "network_model" from the start place_network_start places, its DEM evaluation counted), then the
 // validation stage when the study asks for it (validate_candidates > 0; needs a PackingModel).
 StudyResult run_study(Objective& objective, bool progress = false);
 

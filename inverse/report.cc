@@ -93,6 +93,7 @@ nlohmann::json result_json(const Study& s, const StudyResult& r, const std::stri
                       {"log", log},           {"wall_s", r.wall_s}};
   if (r.validated) j["validation"] = validation_json(s, r);
   j["failed_evaluations"] = r.failed;
+  if (r.network_started) j["network_start"] = network_start_json(s, r.network_start);
   return j;
 }
 

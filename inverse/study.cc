@@ -106,6 +106,27 @@ FreeParameter read_parameter(TableReader& r, const std::string& file) {
   return p;
 }
 
+// What start = "network_model" needs (inverse/network_start.h): the model's speeds scale as
+// sqrt(E_b), so E_b is placed from the speeds' level and one other parameter from their ratio.
+void check_network_start(TableReader& r, const Study& s) {
+  int others = 0;
+  bool modulus = false;
+  for (const auto& p : s.parameters) {
+    if (p.key == "bond.E_Pa") modulus = true;
+    else ++others;
+  }
+  if (!modulus || others > 1)
+    r.fail("start", "'network_model' needs the free parameter bond.E_Pa and at most one other (this study frees " +
+                        std::to_string(s.parameters.size()) + ")");
+  const auto convention_of = [&](Quantity a, Quantity b) {
+    const Target* ta = find_target(s, a);
+    const Target* tb = find_target(s, b);
+    return ta && tb && ta->paper_convention == tb->paper_convention;
+  };
+  if (!convention_of(Quantity::kCl, Quantity::kCs) && !convention_of(Quantity::kE, Quantity::kNu))
+    r.fail("start", "'network_model' needs targets c_l and c_s, or E and nu, each pair in one convention");
+}
+
 Target read_target(TableReader& r) {
   Target t;
   t.quantity = choose<Quantity>(r, "quantity", required_string(r, "quantity"),
@@ -212,6 +233,8 @@ Study load_study(const std::string& path) {
   s.stop_when_reached = r.boolean("stop_when_reached", true);
   s.initial_step = r.real("initial_step", 0.1, 1e-6, 1);
   s.predict_table1 = r.boolean("predict_table1", false);
+  s.network_model_start = choose<bool>(r, "start", r.string("start", "given"),
+                                       {{"given", false}, {"network_model", true}});
   s.verify_seeds = ints(r.integers("verify_seeds", {}, 1, 1000000000));
   s.validate_candidates = r.integer("validate_candidates", 0, 0, 1000);
   s.validation_seed_offset = r.integer("validation_seed_offset", 1000, s.packings, 1000000000 - 1000);
@@ -243,6 +266,7 @@ Study load_study(const std::string& path) {
       if (p.key == "bond.K_Ic_Pa_sqrt_m")
         r.fail("parameter", "'bond.K_Ic_Pa_sqrt_m' cannot be free with a K_Ic target: the macroscopic K_Ic is "
                             "proportional to it, so it is derived (target / K_Ic per unit bond toughness)");
+  if (s.network_model_start) check_network_start(r, s);
   if (s.algorithm == Algorithm::kBobyqa && s.parameters.size() < 2)
     r.fail("algorithm", "BOBYQA needs at least 2 free parameters; use SBPLX or COBYLA");
   check_against_scene(s);

@@ -13,6 +13,10 @@
 //     fixed = ["bond.nu=0.18"]               # overrides applied to every evaluation
 //     stop_when_reached = true               # stop once every target is within its tolerance
 //     initial_step = 0.1                     # in the unit box the optimiser sees
+//     start = "given"                        # given | network_model: the optimiser starts
+//                                            # where the network model (inverse/network_start.h),
+//                                            # corrected by one DEM evaluation at the given
+//                                            # start, predicts the targets
 //     predict_table1 = false                 # afterwards, run Table 1 tests 2-6 as predictions
 //     verify_seeds = [11, 12, 13]            # afterwards, rerun the laboratories on these seeds
 //     validate_candidates = 0                # > 0: after the optimiser, re-evaluate the best K
@@ -79,6 +83,9 @@ struct Study {
   std::vector<std::string> fixed;
   bool stop_when_reached = true;
   double initial_step = 0.1;
+  // start = "network_model": needs a free bond.E_Pa, at most one other free parameter, and
+  // targets c_l and c_s, or E and nu, in one convention (checked by load_study).
+  bool network_model_start = false;
   bool predict_table1 = false;
   std::vector<int> verify_seeds;  // empty: no verification run unless asked (--verify)
   // The validation stage (inverse.h): 0 = off. The training seeds are 1..packings, the
