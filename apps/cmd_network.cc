@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "apps/commands.h"
 #include "core/errors.h"
@@ -22,13 +23,18 @@ struct NetworkArgs {
 };
 
 void print_row(const char* name, const nlohmann::json& e) {
+  // The ratio to the exact estimate, or "-" where it is not defined (an exact entry at round-off).
   const auto ratio = [&](const char* k) {
-    return e.contains("over_exact") && e["over_exact"][k].is_number() ? e["over_exact"][k].get<double>() : 1.0;
+    char buf[16] = "-";
+    if (!e.contains("over_exact")) return std::string("1");  // the exact row itself
+    if (e["over_exact"][k].is_number())
+      std::snprintf(buf, sizeof buf, "%.3f", e["over_exact"][k].get<double>());
+    return std::string(buf);
   };
-  std::fprintf(stderr, "%-7s C11 %9.4g  C22 %9.4g  C12 %9.4g  C66 %9.4g Pa  (/exact %.3f %.3f %.3f %.3f)  E_x %9.4g  E_y %9.4g Pa\n",
+  std::fprintf(stderr, "%-7s C11 %9.4g  C22 %9.4g  C12 %9.4g  C66 %9.4g Pa  (/exact %s %s %s %s)  E_x %9.4g  E_y %9.4g Pa\n",
                name, e["C11_Pa"].get<double>(), e["C22_Pa"].get<double>(), e["C12_Pa"].get<double>(),
-               e["C66_Pa"].get<double>(), ratio("C11"), ratio("C22"), ratio("C12"), ratio("C66"),
-               e["E_x_Pa"].get<double>(), e["E_y_Pa"].get<double>());
+               e["C66_Pa"].get<double>(), ratio("C11").c_str(), ratio("C22").c_str(), ratio("C12").c_str(),
+               ratio("C66").c_str(), e["E_x_Pa"].get<double>(), e["E_y_Pa"].get<double>());
 }
 
 void print_summary(const nlohmann::json& j) {
