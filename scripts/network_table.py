@@ -2,7 +2,7 @@
 """The network model on packings of a recipe (docs/network_model.md): runs
 `granlab network SCENE --json --set ... --set sample.deposit.seed=N` for seeds 1..N and prints,
 per recipe, the mean and standard error of the coordination, the exact C11, C22, C12, C66,
-the ratios affine/exact and Ritz/exact, the DEM uniaxial gauge stiffness against E_y and E_x,
+the ratios affine/exact and Ritz/exact, the bulk-wave ratio c_s / c_l = sqrt(C66 / C22), the DEM uniaxial gauge stiffness against E_y and E_x,
 and how the ratios move with the coordination (least-squares slope), then the per-packing rows.
 
 Usage: network_table.py GRANLAB SCENE SEEDS NAME --set KEY=VALUE [--set ...] [NAME --set ...]
@@ -47,6 +47,8 @@ def report(name, rows):
     for est in ("affine", "ritz", "local"):
         for c in ("C11", "C22", "C12", "C66", "E_x", "E_y"):
             line(f"{c} {est}/exact", [r[est]["over_exact"][c] for r in rows])
+    for est in ("affine", "ritz", "exact"):
+        line(f"c_s / c_l along y {est}, sqrt(C66 / C22)", [(r[est]["C66_Pa"] / r[est]["C22_Pa"]) ** 0.5 for r in rows])
     for est in ("affine", "ritz", "exact"):
         line(f"E_y {est} (GPa)", [r[est]["E_y_Pa"] / 1e9 for r in rows])
         line(f"E_x {est} (GPa)", [r[est]["E_x_Pa"] / 1e9 for r in rows])
