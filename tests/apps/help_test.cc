@@ -6,8 +6,8 @@ using granlab::cli_test::CommandTest;
 
 namespace {
 
-const std::vector<std::string> kCommands = {"run",       "wave",    "table1", "griffith", "calibrate",
-                                            "inverse",   "continuum", "compare", "demo",   "bench"};
+const std::vector<std::string> kCommands = {"run",     "wave",      "table1",  "griffith", "calibrate", "inverse",
+                                            "sweep",   "continuum", "compare", "demo",     "bench",     "network"};
 
 using Help = CommandTest;
 
@@ -61,7 +61,7 @@ TEST_F(Help, UnknownOptionExits2NamingIt) {
       {"run", scene}, {"wave", scene}, {"table1"}, {"griffith"},
       {"calibrate", "elastic", data("calibrate/elastic_waves.csv")}, {"inverse", data("studies/paper_table1.toml")},
       {"continuum", data("continuum/example_law.json"), data("continuum/wave_p.toml")}, {"compare"}, {"demo"},
-      {"bench"}};
+      {"bench"}, {"sweep", data("sweeps/paper_moduli.toml")}, {"network", scene}};
   for (std::vector<std::string> args : commands) {
     args.push_back("--frobnicate");
     EXPECT_TRUE(bad_input(args, {"The following argument was not expected: --frobnicate"}));
