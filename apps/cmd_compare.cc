@@ -22,6 +22,9 @@ void register_compare(CLI::App& app) {
   CLI::Option* large = cmd->add_option("--large-cracks", *cracks, "crack lengths (bonds) of the large-sample sweep for K_Ic, a0");
   cmd->add_option("--paper-max-crack", opt->paper_max_crack, "8 x 59 sweep N = 1..this (default 25)")
       ->check(CLI::Range(1, 57));
+  cmd->add_option("--set", opt->sets,
+                  "override a key of the wave sample's scene (data/scenes/paper_wave.toml), dotted.key=value; "
+                  "steps 1-4 run on that sample");
   cmd->add_flag("--reuse-large", opt->reuse_large, "reuse DIR/griffith_large_flat.csv from an earlier run");
   cmd->add_flag("--no-large-continuum", [opt](std::int64_t) { opt->large_continuum = false; },
                 "skip the continuum on the large geometry");

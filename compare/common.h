@@ -1,6 +1,9 @@
 // What the checks of the end-to-end comparison share: the continuum mesh they run on, the
 // reading the laws are judged by, and the JSON of wave speeds and relative errors.
 #pragma once
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "calibrate/continuum_fit.h"
@@ -23,6 +26,13 @@ constexpr calibrate::WaveReading kLawReading = calibrate::WaveReading::kSpectrum
 // 150 x 301 array, whose strength at N = 25 moves by under 2 % when grown further
 // (dem/griffith.h).
 constexpr int kLargeSampleScale = 2;
+
+// The wave sample's scene overrides (CompareOptions::sets) followed by a step's own: the
+// step's seed or count wins.
+inline std::vector<std::string> with_sets(std::vector<std::string> sets, const std::vector<std::string>& own) {
+  sets.insert(sets.end(), own.begin(), own.end());
+  return sets;
+}
 
 // Relative error of a prediction against its reference.
 inline double rel(double pred, double ref) { return (pred - ref) / ref; }

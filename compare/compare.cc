@@ -74,13 +74,15 @@ std::vector<int> parse_large_cracks(const std::string& option, const std::string
 
 json run_compare(const CompareOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(opt.out);
   const std::string scene = data_path("scenes/paper_wave.toml");
-  const double drive_s = dem::load_scene(scene).drives.at(0).until_s;
+  // Read first, so that a bad --set stops the run before anything is written.
+  const double drive_s = dem::load_scene(scene, opt.sets).drives.at(0).until_s;
+  std::filesystem::create_directories(opt.out);
   json j;
+  if (!opt.sets.empty()) j["scene_overrides"] = opt.sets;
 
   std::fprintf(stderr, "[compare 1/6] E, nu from the paper's wave sample, %d packings, through the continuum\n", opt.seeds);
-  const WaveFit wf = fit_wave_law(scene, opt.out, opt.seeds, drive_s);
+  const WaveFit wf = fit_wave_law(scene, opt.sets, opt.out, opt.seeds, drive_s);
   put_wave_fit(wf, j);
   const WaveLaws laws{wf.law, wf.arrival_law, wf.plane_law};
 
@@ -88,7 +90,7 @@ json run_compare(const CompareOptions& opt) {
   j["wave"] = compare_wave(laws, wf.seed1, drive_s, opt.out, "", "same sample (seed 1)");
 
   std::fprintf(stderr, "[compare 3/6] unseen: twice-as-tall samples (540 disks, same box), %d packings\n", opt.seeds);
-  compare_tall_waves(laws, scene, opt.seeds, drive_s, opt.out, j);
+  compare_tall_waves(laws, scene, opt.sets, opt.seeds, drive_s, opt.out, j);
 
   std::fprintf(stderr, "[compare 4/6] unseen: quasi-static uniaxial stiffness of the wave sample\n");
   j["static_stiffness"] = compare_static(laws, wf.orthotropic_law, wf.seed1);

@@ -29,6 +29,7 @@ struct CompareOptions {
   bool reuse_large = false;            // read out/griffith_large_flat.csv if it is there
   bool large_continuum = true;         // continuum on the large geometry too (slowest part)
   bool griffith = true;                // the square array's laws and strengths (steps 5-6)
+  std::vector<std::string> sets;       // overrides of the wave sample's scene (steps 1-4), key=value
 };
 
 // The large-sample sweep named by an option ("1:4,6,9", lab/crack_list.h): each crack within

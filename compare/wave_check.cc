@@ -149,13 +149,13 @@ json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double driv
   return j;
 }
 
-void compare_tall_waves(const WaveLaws& laws, const std::string& scene, int seeds, double drive_s,
-                        const std::string& out, json& j) {
+void compare_tall_waves(const WaveLaws& laws, const std::string& scene, const std::vector<std::string>& sets, int seeds,
+                        double drive_s, const std::string& out, json& j) {
   json tall_runs = json::array();
   // The DEM runs side by side on the threads (each is small); the continuum's, in seed order.
   const std::vector<dem::WaveLabResult> talls = parallel::map<dem::WaveLabResult>(std::size_t(seeds), [&](std::size_t i) {
     return dem::run_wave_lab(
-        dem::load_scene(scene, {"sample.deposit.count=540", "sample.deposit.seed=" + std::to_string(i + 1)}));
+        dem::load_scene(scene, with_sets(sets, {"sample.deposit.count=540", "sample.deposit.seed=" + std::to_string(i + 1)})));
   });
   for (int seed = 1; seed <= seeds; ++seed) {
     const dem::WaveLabResult& tall = talls[std::size_t(seed - 1)];

@@ -3,6 +3,7 @@
 // reading it was fitted to); the arrival law and the plane-wave law by arrival, theirs.
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,10 +26,12 @@ struct WaveLaws {
 nlohmann::json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double drive_s, const std::string& out,
                             const std::string& tag, const std::string& what, bool plots = true);
 
-// The same comparison on twice-as-tall samples (540 disks, same box) of seeds 1..seeds: seed
+// The same comparison on twice-as-tall samples (540 disks, same box, the wave sample's scene
+// overrides `sets` besides) of seeds 1..seeds: seed
 // 1 region by region (overlays, "wave_tall") and the mean over the seeds ("wave_tall_mean"),
 // put into j. One packing scatters by the seed spread, the law is a mean.
-void compare_tall_waves(const WaveLaws& laws, const std::string& scene, int seeds, double drive_s,
+void compare_tall_waves(const WaveLaws& laws, const std::string& scene, const std::vector<std::string>& sets, int seeds,
+                        double drive_s,
                         const std::string& out, nlohmann::json& j);
 
 // DEM (solid) against continuum (dashed), one panel per region, top region first.

@@ -38,7 +38,7 @@ struct Packings {
   json packings = json::array();
 };
 
-Packings run_packings(const std::string& scene, int seeds) {
+Packings run_packings(const std::string& scene, const std::vector<std::string>& sets, int seeds) {
   Packings k;
   const std::string head = "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
   k.csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds, front moving with the drive\n" + head;
@@ -48,7 +48,7 @@ Packings run_packings(const std::string& scene, int seeds) {
     dem::WaveLabResult along, across;
   };
   std::vector<Runs> runs = parallel::map<Runs>(std::size_t(seeds), [&](std::size_t i) {
-    const dem::Scene sc = dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(i + 1)});
+    const dem::Scene sc = dem::load_scene(scene, with_sets(sets, {"sample.deposit.seed=" + std::to_string(i + 1)}));
     Runs u;
     u.along = dem::run_wave_lab(sc);
     // The same tests across the deposition direction: the sample turned, its wall the base.
@@ -130,9 +130,10 @@ void fit_orthotropic(WaveFit& f, const Packings& k, const calibrate::ElasticData
 
 }  // namespace
 
-WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds, double drive_s) {
+WaveFit fit_wave_law(const std::string& scene, const std::vector<std::string>& sets, const std::string& out, int seeds,
+                     double drive_s) {
   WaveFit f;
-  Packings k = run_packings(scene, seeds);
+  Packings k = run_packings(scene, sets, seeds);
   f.packings = std::move(k.packings);
   const std::string csv_path = out + "/elastic_waves.csv", csv_spectrum_path = out + "/elastic_waves_spectrum.csv";
   output::write_text(csv_path, k.csv);

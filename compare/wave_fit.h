@@ -8,6 +8,7 @@
 // what each reading does.
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -29,9 +30,11 @@ struct WaveFit {
   nlohmann::json packings = nlohmann::json::array();
 };
 
-// The DEM wave tests of `seeds` packings of `scene` and the four fits; writes the readings
-// (elastic_waves.csv, elastic_waves_spectrum.csv) and the four law files under `out`.
-WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds, double drive_s);
+// The DEM wave tests of `seeds` packings of `scene` (with the overrides `sets`) and the four
+// fits; writes the readings (elastic_waves.csv, elastic_waves_spectrum.csv) and the four law
+// files under `out`.
+WaveFit fit_wave_law(const std::string& scene, const std::vector<std::string>& sets, const std::string& out, int seeds,
+                     double drive_s);
 
 // The fit's part of compare.json: "laws" (wave, wave_plane, wave_arrival, wave_orthotropic,
 // each with its file name), "packings", "wave_fit_orthotropic" and the fits' own checks

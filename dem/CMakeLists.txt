@@ -28,6 +28,7 @@ add_library(granlab_dem
   run_scene.cc
   size_estimate.cc
   porosity.cc
+  trim.cc
   hdf5_io.cc
   checkpoint.cc
   frames.cc

@@ -48,12 +48,14 @@ double window_porosity(const Particles& p, const Window& w) {
   return 1.0 - solid / A;
 }
 
-double bulk_porosity(const Particles& p, double width_m) {
+Window bulk_window(const Particles& p, double width_m) {
   double top = 0.0, rmax = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) top = std::max(top, p.y[k] + p.r[k]), rmax = std::max(rmax, p.r[k]);
   const double d = 2.0 * rmax;
-  return window_porosity(p, {d, width_m - d, d, top - 2.0 * d});
+  return {d, width_m - d, d, top - 2.0 * d};
 }
+
+double bulk_porosity(const Particles& p, double width_m) { return window_porosity(p, bulk_window(p, width_m)); }
 
 std::vector<double> porosity_profile(const Particles& p, double width_m, double slab_m) {
   double top = 0.0, rmax = 0.0;

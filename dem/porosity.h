@@ -28,9 +28,12 @@ double disk_area_in_window(double xc, double yc, double r, const Window& w);
 // 1 - (disk area inside w) / |w|. Throws std::invalid_argument for an empty window.
 double window_porosity(const Particles& p, const Window& w);
 
-// The bulk porosity of a deposit in the box [0, width] x [0, ...]: the window is set in by
-// two largest radii (one diameter) from the walls and the floor and by two diameters from
-// the highest disk's top, where the free surface is rough.
+// The bulk window of a deposit in the box [0, width] x [0, ...]: set in by two largest radii
+// (one diameter) from the walls and the floor and by two diameters from the highest disk's
+// top, where the free surface is rough. The trimmed samples (dem/trim.h) are cut to it.
+Window bulk_window(const Particles& p, double width_m);
+
+// The bulk porosity of a deposit: window_porosity inside its bulk_window.
 double bulk_porosity(const Particles& p, double width_m);
 
 // The window porosity of horizontal slabs slab_m high from the floor (y = 0) up to the

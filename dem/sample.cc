@@ -7,6 +7,7 @@
 #include "dem/deposit.h"
 #include "dem/deposit_cache.h"
 #include "dem/reorder.h"
+#include "dem/trim.h"
 
 namespace granlab::dem {
 
@@ -39,6 +40,7 @@ void deposited_sample(World& w, const Scene& sc) {
   w.box_width_m = sc.deposit.width_m;
   measure_packing(w.p, w.box_width_m, w.height_m, w.porosity);
   bond_pairs_within(w, sc.bonding_gap_m);
+  trim_deposit(w, sc.deposit.trim);  // after the cache, which holds the whole deposit
 }
 
 // The scene names severed bonds by their particle pair, in the generator's indices.

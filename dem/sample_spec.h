@@ -23,6 +23,7 @@ struct DepositSpec {
   double inflate_m = 0;         // contact radius = R + inflate/2: no two disks come closer
   double friction = 0.3;
   double settle_time_s = 0;     // 0: chosen from the drop height
+  std::string trim = "none";    // none | top | bulk: the part of the bonded deposit kept (dem/trim.h)
 };
 
 struct GroupSpec {

@@ -44,6 +44,7 @@ void read_deposit(TableReader& r, Scene& sc) {
     sc.deposit.inflate_m = d.real("inflate_m", 0.05e-3, 0, sc.radius_m);
     sc.deposit.friction = d.real("friction", 0.3, 0, 10);
     sc.deposit.settle_time_s = d.real("settle_time_s", 0.0, 0, 1e3);
+    sc.deposit.trim = d.choice("trim", "none", {"none", "top", "bulk"});
     d.finish();
   } else if (sc.source == "deposit") {
     r.fail("deposit", "source = \"deposit\" needs a [sample.deposit] table (count, width_m, seed, ...)");

@@ -1,0 +1,103 @@
+#include "dem/trim.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "dem/deposit.h"
+#include "dem/porosity.h"
+
+namespace granlab::dem {
+
+namespace {
+
+template <class T>
+void compact(std::vector<T>& v, const std::vector<char>& keep) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (keep[k]) v[n++] = v[k];
+  v.resize(n);
+}
+
+void compact_particles(Particles& p, const std::vector<char>& keep) {
+  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.phi, &p.w, &p.fx, &p.fy, &p.t, &p.r, &p.m, &p.I, &p.inv_m, &p.inv_I})
+    compact(*v, keep);
+  compact(p.group, keep);
+}
+
+void compact_bonds(Bonds& b, const std::vector<char>& keep) {
+  compact(b.i, keep), compact(b.j, keep), compact(b.broken, keep);
+  for (auto* v : {&b.d0, &b.theta0, &b.theta, &b.ux, &b.uy, &b.b, &b.c, &b.kn, &b.ks, &b.kr}) compact(*v, keep);
+}
+
+int find_root(std::vector<int>& parent, int k) {
+  while (parent[k] != k) k = parent[k] = parent[parent[k]];
+  return k;
+}
+
+}  // namespace
+
+std::size_t keep_particles(World& w, const std::vector<char>& keep) {
+  if (!w.groups.empty()) throw std::invalid_argument("keep_particles: the groups are chosen already");
+  std::vector<std::int32_t> index(w.p.size(), -1);
+  std::int32_t n = 0;
+  for (std::size_t k = 0; k < w.p.size(); ++k)
+    if (keep[k]) index[k] = n++;
+  std::vector<char> keep_bond(w.bonds.size());
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) keep_bond[b] = keep[w.bonds.i[b]] && keep[w.bonds.j[b]];
+  compact_particles(w.p, keep);
+  compact_bonds(w.bonds, keep_bond);
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) w.bonds.i[b] = index[w.bonds.i[b]], w.bonds.j[b] = index[w.bonds.j[b]];
+  return keep_bond.size() - w.bonds.size();
+}
+
+std::vector<char> largest_bonded_cluster(const World& w) {
+  const int n = int(w.p.size());
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) {
+    if (w.bonds.broken[b]) continue;
+    const int a = find_root(parent, w.bonds.i[b]), c = find_root(parent, w.bonds.j[b]);
+    if (a != c) parent[std::max(a, c)] = std::min(a, c);
+  }
+  std::vector<int> size(n, 0);
+  for (int k = 0; k < n; ++k) ++size[find_root(parent, k)];
+  const int best = int(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<char> keep(n);
+  for (int k = 0; k < n; ++k) keep[k] = find_root(parent, k) == best;
+  return keep;
+}
+
+TrimReport trim_deposit(World& w, const std::string& mode) {
+  if (mode != "none" && mode != "top" && mode != "bulk")
+    throw std::invalid_argument("trim_deposit: mode '" + mode + "' (allowed: none, top, bulk)");
+  TrimReport rep;
+  if (mode == "none") return rep;
+  const Window win = bulk_window(w.p, w.box_width_m);
+  std::vector<char> keep(w.p.size());
+  for (std::size_t k = 0; k < w.p.size(); ++k) {
+    const double x = w.p.x[k], y = w.p.y[k];
+    keep[k] = mode == "top" ? y <= win.y1 : (x >= win.x0 && x <= win.x1 && y >= win.y0 && y <= win.y1);
+    rep.outside += !keep[k];
+  }
+  rep.bonds = keep_particles(w, keep);
+  const std::vector<char> cluster = largest_bonded_cluster(w);
+  rep.loose = std::size_t(std::count(cluster.begin(), cluster.end(), 0));
+  rep.bonds += keep_particles(w, cluster);
+  if (mode == "bulk") {
+    // The window becomes the box; a rigid shift leaves every bond as it was made.
+    for (std::size_t k = 0; k < w.p.size(); ++k) w.p.x[k] -= win.x0, w.p.y[k] -= win.y0;
+    w.box_width_m = win.x1 - win.x0;
+    w.box_height_m = win.y1 - win.y0;
+    double area = 0;
+    for (std::size_t k = 0; k < w.p.size(); ++k) area += M_PI * w.p.r[k] * w.p.r[k];
+    w.height_m = w.box_height_m;
+    w.porosity = 1.0 - area / (w.box_width_m * w.box_height_m);
+  } else {
+    measure_packing(w.p, w.box_width_m, w.height_m, w.porosity);
+  }
+  return rep;
+}
+
+}  // namespace granlab::dem

@@ -1,0 +1,235 @@
+// The trimmed deposits (dem/trim.h, sample.deposit.trim): the disks kept are those the bulk
+// window (dem/porosity.h) says, exactly the bonds touching a removed disk go, no loose disk or
+// cluster is left, the sample is unstressed, a bad value is named, and "none" is the deposit
+// as it always was.
+#include "dem/trim.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "core/data_dir.h"
+#include "core/errors.h"
+#include "dem/bond_kernel.h"
+#include "dem/build_world.h"
+#include "dem/porosity.h"
+#include "dem/sample.h"
+#include "dem/scene_file.h"
+#include "dem/uniaxial.h"
+#include "dem/wave_lab.h"
+
+using namespace granlab::dem;
+
+namespace {
+
+const std::string kPaper = granlab::data_path("scenes/paper_wave.toml");
+
+// The deposit's particles and bonds, groups not chosen, with sample.deposit.trim = mode.
+World sample_of(const std::string& mode, int seed = 1) {
+  World w;
+  build_sample(w, load_scene(kPaper, {"sample.deposit.trim=" + mode, "sample.deposit.seed=" + std::to_string(seed)}));
+  return w;
+}
+
+// Each bond by its particle pair.
+std::map<std::pair<int, int>, std::size_t> bonds_by_pair(const World& w) {
+  std::map<std::pair<int, int>, std::size_t> m;
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) m[{w.bonds.i[b], w.bonds.j[b]}] = b;
+  return m;
+}
+
+// The index in `whole` of each particle of `cut`, matched by position after undoing the shift.
+std::vector<int> origin_of(const World& cut, const World& whole, double dx, double dy) {
+  std::vector<int> from(cut.p.size(), -1);
+  std::size_t k = 0;
+  for (std::size_t q = 0; q < whole.p.size() && k < cut.p.size(); ++q)
+    if (std::abs(cut.p.x[k] + dx - whole.p.x[q]) < 1e-12 && std::abs(cut.p.y[k] + dy - whole.p.y[q]) < 1e-12)
+      from[k++] = int(q);
+  return from;
+}
+
+void expect_one_bonded_cluster(const World& w) {
+  std::vector<int> bonds(w.p.size(), 0);
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) ++bonds[w.bonds.i[b]], ++bonds[w.bonds.j[b]];
+  for (std::size_t k = 0; k < w.p.size(); ++k) EXPECT_GT(bonds[k], 0) << k;
+  const std::vector<char> c = largest_bonded_cluster(w);
+  EXPECT_EQ(std::count(c.begin(), c.end(), 1), std::ptrdiff_t(w.p.size()));
+}
+
+// At rest: every bond at its bonding length and angle, so every bond force is zero.
+void expect_unstressed(World w) {
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) {
+    const BondStrain e = bond_strain(w.p, w.bonds, b);
+    ASSERT_LT(std::abs(e.u_n) + std::abs(e.u_s), 1e-12 * w.p.r[0]) << b;
+    ASSERT_LT(std::abs(e.dpsi), 1e-12) << b;
+  }
+  add_bond_forces(w.p, w.bonds);
+  const double f_ref = 1e-9 * w.bonds.kn[0] * w.p.r[0];  // a bond stretched by 1e-9 R
+  for (std::size_t k = 0; k < w.p.size(); ++k) ASSERT_LT(std::hypot(w.p.fx[k], w.p.fy[k]), f_ref) << k;
+}
+
+}  // namespace
+
+TEST(Trim, BulkKeepsTheDisksInsideTheWindowAndTheBondsBetweenThem) {
+  for (int seed : {1, 2, 3}) {
+    const World whole = sample_of("none", seed), cut = sample_of("bulk", seed);
+    const Window win = bulk_window(whole.p, whole.box_width_m);
+    const std::vector<int> from = origin_of(cut, whole, win.x0, win.y0);
+    std::size_t inside = 0;
+    for (std::size_t q = 0; q < whole.p.size(); ++q)
+      inside += whole.p.x[q] >= win.x0 && whole.p.x[q] <= win.x1 && whole.p.y[q] >= win.y0 && whole.p.y[q] <= win.y1;
+    for (std::size_t k = 0; k < cut.p.size(); ++k) {
+      ASSERT_GE(from[k], 0) << "seed " << seed << ": disk " << k << " is not a disk of the deposit";
+      EXPECT_GE(cut.p.x[k], 0.0);
+      EXPECT_LE(cut.p.x[k], cut.box_width_m);
+      EXPECT_GE(cut.p.y[k], 0.0);
+      EXPECT_LE(cut.p.y[k], cut.box_height_m);
+    }
+    EXPECT_LE(cut.p.size(), inside);
+    EXPECT_GE(cut.p.size(), inside - 3) << "seed " << seed << ": more than a few loose disks";
+    // Exactly the bonds whose both disks stay, with their bonding geometry.
+    const auto pairs = bonds_by_pair(whole);
+    std::size_t both_kept = 0;
+    std::vector<char> kept(whole.p.size(), 0);
+    for (int q : from) kept[q] = 1;
+    for (std::size_t b = 0; b < whole.bonds.size(); ++b) both_kept += kept[whole.bonds.i[b]] && kept[whole.bonds.j[b]];
+    EXPECT_EQ(cut.bonds.size(), both_kept);
+    for (std::size_t b = 0; b < cut.bonds.size(); ++b) {
+      const auto at = pairs.find({from[cut.bonds.i[b]], from[cut.bonds.j[b]]});
+      ASSERT_NE(at, pairs.end()) << b;
+      EXPECT_EQ(cut.bonds.d0[b], whole.bonds.d0[at->second]);
+      EXPECT_EQ(cut.bonds.theta0[b], whole.bonds.theta0[at->second]);
+    }
+    EXPECT_NEAR(cut.box_width_m, win.x1 - win.x0, 1e-15);
+    EXPECT_NEAR(cut.box_height_m, win.y1 - win.y0, 1e-15);
+    expect_one_bonded_cluster(cut);
+    expect_unstressed(cut);
+  }
+}
+
+TEST(Trim, TopRemovesOnlyTheRoughSurfaceAndMovesNothing) {
+  const World whole = sample_of("none"), cut = sample_of("top");
+  const Window win = bulk_window(whole.p, whole.box_width_m);
+  const std::vector<int> from = origin_of(cut, whole, 0.0, 0.0);
+  std::size_t below = 0;
+  for (std::size_t q = 0; q < whole.p.size(); ++q) below += whole.p.y[q] <= win.y1;
+  EXPECT_LE(cut.p.size(), below);
+  EXPECT_GE(cut.p.size(), below - 3);
+  EXPECT_LT(cut.p.size(), whole.p.size());
+  for (std::size_t k = 0; k < cut.p.size(); ++k) {
+    ASSERT_GE(from[k], 0) << k;
+    EXPECT_EQ(cut.p.x[k], whole.p.x[from[k]]);  // not moved at all
+    EXPECT_EQ(cut.p.y[k], whole.p.y[from[k]]);
+    EXPECT_LE(cut.p.y[k], win.y1);
+  }
+  EXPECT_EQ(cut.box_width_m, whole.box_width_m);
+  EXPECT_EQ(cut.box_height_m, 0.0);  // the box is the deposit's: the turned sample uses the extent
+  double top = 0;
+  for (std::size_t k = 0; k < cut.p.size(); ++k) top = std::max(top, cut.p.y[k] + cut.p.r[k]);
+  EXPECT_EQ(cut.height_m, top);
+  expect_one_bonded_cluster(cut);
+  expect_unstressed(cut);
+}
+
+TEST(Trim, LooseClustersGoWithTheirBonds) {
+  // Two square patches joined by nothing: 3 x 4 and 2 x 2, then one lone disk.
+  World w;
+  build_lattice(w, {"square", 3, 4, 0.1e-3}, 1e-3, 2650.0);
+  for (double x : {20e-3, 22.1e-3})
+    for (double y : {1e-3, 3.1e-3}) w.p.add(x, y, 1e-3, 2650.0);
+  w.p.add(40e-3, 1e-3, 1e-3, 2650.0);
+  bond_pairs_within(w, 0.15e-3);
+  ASSERT_EQ(w.bonds.size(), 17u + 4u);
+  const std::vector<char> c = largest_bonded_cluster(w);
+  for (std::size_t k = 0; k < w.p.size(); ++k) EXPECT_EQ(c[k], k < 12 ? 1 : 0) << k;
+  EXPECT_EQ(keep_particles(w, c), 4u);
+  EXPECT_EQ(w.p.size(), 12u);
+  EXPECT_EQ(w.bonds.size(), 17u);
+  for (std::size_t b = 0; b < w.bonds.size(); ++b) EXPECT_LT(std::max(w.bonds.i[b], w.bonds.j[b]), 12);
+}
+
+TEST(Trim, TheTrimmedSamplesAreGrippedWithoutASingularNetwork) {
+  for (const char* mode : {"top", "bulk"}) {
+    const Scene sc = load_scene(kPaper, {std::string("sample.deposit.trim=") + mode});
+    const World w = build_world(sc);
+    const auto& bottom = w.groups.at(w.drives.at(0).group).members;
+    EXPECT_EQ(bottom.size(), 20u);
+    const UniaxialResult u = uniaxial_stiffness(w, bottom, top_layer(w.p, 0.0, w.box_width_m, 20, bottom), w.box_width_m);
+    EXPECT_TRUE(u.ok) << mode;
+    const World t = turned_sample(w);
+    const double rw = t.box_width_m;
+    const auto& tb = t.groups.at(t.drives.at(0).group).members;
+    const UniaxialResult ut = uniaxial_stiffness(t, tb, top_layer(t.p, 0.0, rw, int(std::lround(rw / 2e-3)), tb), rw);
+    EXPECT_TRUE(ut.ok) << mode;
+    expect_unstressed(t);
+  }
+}
+
+// The bulk sample turns with its box: the turned width is the window's height, and the
+// window's right edge is the turned floor.
+TEST(Trim, TheBulkSampleTurnsWithItsWindow) {
+  const World w = build_world(load_scene(kPaper, {"sample.deposit.trim=bulk"}));
+  const World t = turned_sample(w);
+  EXPECT_EQ(t.box_width_m, w.box_height_m);
+  EXPECT_EQ(t.box_height_m, w.box_width_m);
+  for (std::size_t k = 0; k < w.p.size(); ++k) {
+    EXPECT_DOUBLE_EQ(t.p.x[k], w.p.y[k]);
+    EXPECT_NEAR(t.p.y[k], w.box_width_m - w.p.x[k], 1e-15);
+  }
+}
+
+TEST(Trim, TheWaveLabReportsTheTrimmedSample) {
+  const Scene sc = load_scene(kPaper, {"sample.deposit.trim=bulk"});
+  const World w = build_world(sc);
+  const WaveLabResult r = run_wave_lab(sc);
+  EXPECT_EQ(r.n_particles, w.p.size());
+  EXPECT_EQ(r.n_bonds, w.bonds.count_intact());
+  EXPECT_EQ(r.porosity, w.porosity);
+  EXPECT_EQ(r.width_m, w.box_width_m);
+  double area = 0;
+  for (std::size_t k = 0; k < w.p.size(); ++k) area += M_PI * w.p.r[k] * w.p.r[k];
+  EXPECT_DOUBLE_EQ(r.porosity, 1.0 - area / (w.box_width_m * w.box_height_m));
+  EXPECT_LT(r.n_particles, 270u);
+}
+
+TEST(Trim, NoneIsTheUntrimmedDepositBitForBit) {
+  World absent;
+  build_sample(absent, load_scene(kPaper));
+  const World none = sample_of("none");
+  ASSERT_EQ(absent.p.size(), none.p.size());
+  ASSERT_EQ(absent.bonds.size(), none.bonds.size());
+  for (std::size_t k = 0; k < none.p.size(); ++k) {
+    EXPECT_EQ(absent.p.x[k], none.p.x[k]);
+    EXPECT_EQ(absent.p.y[k], none.p.y[k]);
+  }
+  for (std::size_t b = 0; b < none.bonds.size(); ++b) EXPECT_EQ(absent.bonds.d0[b], none.bonds.d0[b]);
+  EXPECT_EQ(absent.porosity, none.porosity);
+  EXPECT_EQ(absent.box_height_m, 0.0);
+  EXPECT_EQ(absent.p.size(), 270u);
+}
+
+TEST(Trim, ABadValueIsNamedWithWhatIsAllowed) {
+  try {
+    load_scene(kPaper, {"sample.deposit.trim=walls"});
+    ADD_FAILURE() << "no InputError";
+  } catch (const granlab::InputError& e) {
+    const std::string msg = e.what();
+    for (const char* part : {"paper_wave.toml", "sample.deposit.trim", "\"walls\"", "allowed", "none", "top", "bulk"})
+      EXPECT_NE(msg.find(part), std::string::npos) << part << " in: " << msg;
+  }
+  EXPECT_THROW(trim_deposit(*std::make_unique<World>(), "walls"), std::invalid_argument);
+  const std::string cmd = std::string(GRANLAB_BINARY) + " wave " + kPaper + " --set sample.deposit.trim=walls >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);
+  const std::string cmp = std::string(GRANLAB_BINARY) + " compare --no-griffith --out /tmp/granlab_trim_test_never " +
+                          "--set sample.deposit.trim=walls >/dev/null 2>&1";
+  const int cstatus = std::system(cmp.c_str());
+  EXPECT_TRUE(WIFEXITED(cstatus) && WEXITSTATUS(cstatus) == 2);
+  EXPECT_FALSE(std::filesystem::exists("/tmp/granlab_trim_test_never"));  // stopped before writing
+}
