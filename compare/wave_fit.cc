@@ -64,11 +64,15 @@ Packings run_packings(const std::string& scene, const std::vector<std::string>& 
     // The same reading as the continuum's (calibrate::read_record, FrontSign::kDrive).
     const analysis::WaveSpeeds p = calibrate::read_record(r.p.record, -1.0, calibrate::FrontSign::kDrive);
     const analysis::WaveSpeeds s = calibrate::read_record(r.s.record, +1.0, calibrate::FrontSign::kDrive);
+    const analysis::WaveSpeeds tp = calibrate::read_record(t.p.record, -1.0, calibrate::FrontSign::kDrive);
+    const analysis::WaveSpeeds ts = calibrate::read_record(t.s.record, +1.0, calibrate::FrontSign::kDrive);
     std::fprintf(stderr,
                  "  seed %d: arrival c_l %.0f, c_s %.0f m/s; spectrum c_l %.0f, c_s %.0f m/s; across (spectrum) c_l %.0f, "
-                 "c_s %.0f m/s; %zu bonds\n",
+                 "c_s %.0f m/s, (arrival) c_l %.0f, c_s %.0f m/s; %zu disks, %zu bonds, porosity %.3f; blocks W x L along "
+                 "%.1f x %.1f, across %.1f x %.1f mm\n",
                  seed, p.arrival_m_s, s.arrival_m_s, p.spectrum_m_s, s.spectrum_m_s, t.p.speeds.spectrum_m_s,
-                 t.s.speeds.spectrum_m_s, r.n_bonds);
+                 t.s.speeds.spectrum_m_s, tp.arrival_m_s, ts.arrival_m_s, r.n_particles, r.n_bonds, r.porosity,
+                 1e3 * r.width_m, 1e3 * r.length_m, 1e3 * t.width_m, 1e3 * t.length_m);
     char line[160];
     std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%d\n", p.arrival_m_s, s.arrival_m_s, r.rho_bulk_kg_m3, seed);
     k.csv += line;
