@@ -1,7 +1,6 @@
 #include "dem/trim.h"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -75,28 +74,23 @@ TrimReport trim_deposit(World& w, const std::string& mode) {
   TrimReport rep;
   if (mode == "none") return rep;
   const Window win = bulk_window(w.p, w.box_width_m);
+  const bool sides = mode == "bulk";
   std::vector<char> keep(w.p.size());
   for (std::size_t k = 0; k < w.p.size(); ++k) {
     const double x = w.p.x[k], y = w.p.y[k];
-    keep[k] = mode == "top" ? y <= win.y1 : (x >= win.x0 && x <= win.x1 && y >= win.y0 && y <= win.y1);
+    keep[k] = y <= win.y1 && (!sides || (x >= win.x0 && x <= win.x1));
     rep.outside += !keep[k];
   }
   rep.bonds = keep_particles(w, keep);
   const std::vector<char> cluster = largest_bonded_cluster(w);
   rep.loose = std::size_t(std::count(cluster.begin(), cluster.end(), 0));
   rep.bonds += keep_particles(w, cluster);
-  if (mode == "bulk") {
-    // The window becomes the box; a rigid shift leaves every bond as it was made.
-    for (std::size_t k = 0; k < w.p.size(); ++k) w.p.x[k] -= win.x0, w.p.y[k] -= win.y0;
+  if (sides) {
+    // The window's sides become the box's; a rigid shift leaves every bond as it was made.
+    for (std::size_t k = 0; k < w.p.size(); ++k) w.p.x[k] -= win.x0;
     w.box_width_m = win.x1 - win.x0;
-    w.box_height_m = win.y1 - win.y0;
-    double area = 0;
-    for (std::size_t k = 0; k < w.p.size(); ++k) area += M_PI * w.p.r[k] * w.p.r[k];
-    w.height_m = w.box_height_m;
-    w.porosity = 1.0 - area / (w.box_width_m * w.box_height_m);
-  } else {
-    measure_packing(w.p, w.box_width_m, w.height_m, w.porosity);
   }
+  measure_packing(w.p, w.box_width_m, w.height_m, w.porosity);
   return rep;
 }
 

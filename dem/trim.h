@@ -5,12 +5,16 @@
 //   top   the disks whose centre lies above the bulk window's top (two diameters below the
 //         highest top, dem/porosity.h) removed: the rough free surface goes, the walls, the
 //         floor and the box stay;
-//   bulk  only the disks whose centre lies inside the bulk window kept: the surface, the wall
-//         layers and the floor layer all go, so the along test's base and the turned
-//         sample's base and top grip are cut faces of the bulk alike. The sample is shifted
-//         so the window is the box [0, width] x [0, height] (World::box_height_m): the
-//         centres lie in it and the disks overhang its edges by up to a radius, as they
-//         straddle a porosity window's, so the box holds the bulk's mass per unit area.
+//   bulk  the rough surface as for top, and the wall layers: only the disks whose centre lies
+//         inside the bulk window's sides are kept. The floor layer stays: the along test
+//         drives the lowest 20 disks (the scene's group), the floor row and a few disks of
+//         the layer above; on a cut face they would be scattered over the cut's two or three
+//         uneven layers and the drive would not be a plane source. So the bulk sample
+//         differs from the top one by the walls alone, and across, where
+//         the walls were base and top grip, base and grip are cut faces. The sample is
+//         shifted so the window's sides are the box [0, width]: the centres lie in it and
+//         the disks overhang its edges by up to a radius, as they straddle a porosity
+//         window's, so the box holds the bulk's mass per unit width.
 //
 // Every bond touching a removed disk goes with it, and so does every disk left without a
 // bond path to the largest bonded cluster (a loose cluster makes the static network

@@ -207,10 +207,6 @@ World turned_sample(const World& in) {
     x1 = std::max(x1, w.p.x[k] + w.p.r[k]);
     rmax = std::max(rmax, w.p.r[k]);
   }
-  // A sample cut to a window (dem/trim.h) turns with its box: the window's floor becomes the
-  // left edge and its right edge the base, so the turned width is the window's height.
-  const bool boxed = in.box_height_m > 0;
-  if (boxed) x0 = 0.0, y0 = -in.box_width_m, x1 = in.box_height_m;
   for (std::size_t k = 0; k < w.p.size(); ++k) w.p.x[k] -= x0, w.p.y[k] -= y0;
   for (std::size_t b = 0; b < w.bonds.size(); ++b) {
     w.bonds.theta0[b] -= M_PI / 2;
@@ -233,7 +229,6 @@ World turned_sample(const World& in) {
   w.drives.resize(1);
   apply_kinematics(w);
   w.box_width_m = width;
-  w.box_height_m = boxed ? in.box_width_m : 0.0;
   return w;
 }
 

@@ -65,8 +65,7 @@ WaveLabResult run_wave_tests(World w, const Scene& scene, bool progress = false,
 // probe the fabric across the deposition. The bonds turn with it (bond-line angles by
 // -pi/2, directions likewise), so the turned sample is at rest and unstressed. The first
 // drive's group becomes the lowest disk of each column of width 2 r_max (the turned wall's
-// row); the other groups are dropped. box_width_m is the turned width: the sample's extent,
-// or for a sample cut to a window (World::box_height_m > 0) the window's height.
+// row); the other groups are dropped. box_width_m is the turned width.
 World turned_sample(const World& w);
 
 }  // namespace granlab::dem

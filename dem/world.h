@@ -46,8 +46,6 @@ struct World {
   ContactParams contact;
   // Packing measures of a deposited sample (0 for lattices unless set by the builder).
   double box_width_m = 0, height_m = 0, porosity = 0;
-  // The box's height where a sample was cut to a window (dem/trim.h); 0: the sample's extent.
-  double box_height_m = 0;
   // How particles and bonds are ordered in memory (dem/reorder.h).
   std::string memory_order = "as generated";
 

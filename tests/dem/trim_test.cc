@@ -76,21 +76,31 @@ void expect_unstressed(World w) {
 
 }  // namespace
 
+// The bulk sample: the disks whose centre lies inside the bulk window's sides and below its
+// top, the floor layer kept.
 TEST(Trim, BulkKeepsTheDisksInsideTheWindowAndTheBondsBetweenThem) {
   for (int seed : {1, 2, 3}) {
     const World whole = sample_of("none", seed), cut = sample_of("bulk", seed);
     const Window win = bulk_window(whole.p, whole.box_width_m);
-    const std::vector<int> from = origin_of(cut, whole, win.x0, win.y0);
+    const std::vector<int> from = origin_of(cut, whole, win.x0, 0.0);
     std::size_t inside = 0;
     for (std::size_t q = 0; q < whole.p.size(); ++q)
-      inside += whole.p.x[q] >= win.x0 && whole.p.x[q] <= win.x1 && whole.p.y[q] >= win.y0 && whole.p.y[q] <= win.y1;
+      inside += whole.p.x[q] >= win.x0 && whole.p.x[q] <= win.x1 && whole.p.y[q] <= win.y1;
     for (std::size_t k = 0; k < cut.p.size(); ++k) {
       ASSERT_GE(from[k], 0) << "seed " << seed << ": disk " << k << " is not a disk of the deposit";
       EXPECT_GE(cut.p.x[k], 0.0);
       EXPECT_LE(cut.p.x[k], cut.box_width_m);
-      EXPECT_GE(cut.p.y[k], 0.0);
-      EXPECT_LE(cut.p.y[k], cut.box_height_m);
+      EXPECT_EQ(cut.p.y[k], whole.p.y[from[k]]);  // not moved up or down
+      EXPECT_LE(cut.p.y[k], win.y1);
     }
+    // The floor layer stays: every disk resting on the floor inside the window's sides.
+    auto on_floor = [](const World& w, std::size_t k) { return w.p.y[k] - w.p.r[k] < 0.25e-3; };
+    std::size_t floor_whole = 0, floor_cut = 0;
+    for (std::size_t q = 0; q < whole.p.size(); ++q)
+      floor_whole += on_floor(whole, q) && whole.p.x[q] >= win.x0 && whole.p.x[q] <= win.x1;
+    for (std::size_t k = 0; k < cut.p.size(); ++k) floor_cut += on_floor(cut, k);
+    EXPECT_EQ(floor_cut, floor_whole) << "seed " << seed;
+    EXPECT_GE(floor_cut, 14u) << "seed " << seed;
     EXPECT_LE(cut.p.size(), inside);
     EXPECT_GE(cut.p.size(), inside - 3) << "seed " << seed << ": more than a few loose disks";
     // Exactly the bonds whose both disks stay, with their bonding geometry.
@@ -107,7 +117,6 @@ TEST(Trim, BulkKeepsTheDisksInsideTheWindowAndTheBondsBetweenThem) {
       EXPECT_EQ(cut.bonds.theta0[b], whole.bonds.theta0[at->second]);
     }
     EXPECT_NEAR(cut.box_width_m, win.x1 - win.x0, 1e-15);
-    EXPECT_NEAR(cut.box_height_m, win.y1 - win.y0, 1e-15);
     expect_one_bonded_cluster(cut);
     expect_unstressed(cut);
   }
@@ -129,7 +138,6 @@ TEST(Trim, TopRemovesOnlyTheRoughSurfaceAndMovesNothing) {
     EXPECT_LE(cut.p.y[k], win.y1);
   }
   EXPECT_EQ(cut.box_width_m, whole.box_width_m);
-  EXPECT_EQ(cut.box_height_m, 0.0);  // the box is the deposit's: the turned sample uses the extent
   double top = 0;
   for (std::size_t k = 0; k < cut.p.size(); ++k) top = std::max(top, cut.p.y[k] + cut.p.r[k]);
   EXPECT_EQ(cut.height_m, top);
@@ -171,19 +179,6 @@ TEST(Trim, TheTrimmedSamplesAreGrippedWithoutASingularNetwork) {
   }
 }
 
-// The bulk sample turns with its box: the turned width is the window's height, and the
-// window's right edge is the turned floor.
-TEST(Trim, TheBulkSampleTurnsWithItsWindow) {
-  const World w = build_world(load_scene(kPaper, {"sample.deposit.trim=bulk"}));
-  const World t = turned_sample(w);
-  EXPECT_EQ(t.box_width_m, w.box_height_m);
-  EXPECT_EQ(t.box_height_m, w.box_width_m);
-  for (std::size_t k = 0; k < w.p.size(); ++k) {
-    EXPECT_DOUBLE_EQ(t.p.x[k], w.p.y[k]);
-    EXPECT_NEAR(t.p.y[k], w.box_width_m - w.p.x[k], 1e-15);
-  }
-}
-
 TEST(Trim, TheWaveLabReportsTheTrimmedSample) {
   const Scene sc = load_scene(kPaper, {"sample.deposit.trim=bulk"});
   const World w = build_world(sc);
@@ -192,9 +187,10 @@ TEST(Trim, TheWaveLabReportsTheTrimmedSample) {
   EXPECT_EQ(r.n_bonds, w.bonds.count_intact());
   EXPECT_EQ(r.porosity, w.porosity);
   EXPECT_EQ(r.width_m, w.box_width_m);
-  double area = 0;
-  for (std::size_t k = 0; k < w.p.size(); ++k) area += M_PI * w.p.r[k] * w.p.r[k];
-  EXPECT_DOUBLE_EQ(r.porosity, 1.0 - area / (w.box_width_m * w.box_height_m));
+  EXPECT_EQ(r.height_m, w.height_m);
+  double area = 0, top = 0;
+  for (std::size_t k = 0; k < w.p.size(); ++k) area += M_PI * w.p.r[k] * w.p.r[k], top = std::max(top, w.p.y[k] + w.p.r[k]);
+  EXPECT_DOUBLE_EQ(r.porosity, 1.0 - area / (w.box_width_m * top));
   EXPECT_LT(r.n_particles, 270u);
 }
 
@@ -210,7 +206,6 @@ TEST(Trim, NoneIsTheUntrimmedDepositBitForBit) {
   }
   for (std::size_t b = 0; b < none.bonds.size(); ++b) EXPECT_EQ(absent.bonds.d0[b], none.bonds.d0[b]);
   EXPECT_EQ(absent.porosity, none.porosity);
-  EXPECT_EQ(absent.box_height_m, 0.0);
   EXPECT_EQ(absent.p.size(), 270u);
 }
 
