@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -227,4 +228,78 @@ TEST(Trim, ABadValueIsNamedWithWhatIsAllowed) {
   const int cstatus = std::system(cmp.c_str());
   EXPECT_TRUE(WIFEXITED(cstatus) && WEXITSTATUS(cstatus) == 2);
   EXPECT_FALSE(std::filesystem::exists("/tmp/granlab_trim_test_never"));  // stopped before writing
+}
+
+namespace {
+
+struct Statics {
+  double along = 0, across = 0, gauge_along = 0, gauge_across = 0;
+  double reach = 0;  // farthest a turned base or grip disk's edge sits from its grip line
+};
+
+// The static tests of granlab compare (compare/static_check.cc) along and across, with
+// `limit` > 0 keeping only the turned grip disks whose edge lies within `limit` of the line.
+Statics statics_of(const Scene& sc, double limit = 0) {
+  const World w = build_world(sc);
+  const auto& bottom = w.groups.at(w.drives.at(0).group).members;
+  double x0 = HUGE_VAL;
+  for (std::size_t k = 0; k < w.p.size(); ++k) x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
+  const UniaxialResult u =
+      uniaxial_stiffness(w, bottom, top_layer(w.p, x0, w.box_width_m, int(bottom.size()), bottom), w.box_width_m);
+  const World t = turned_sample(w);
+  const double rw = t.box_width_m;
+  std::vector<std::int32_t> base = t.groups.at(t.drives.at(0).group).members;
+  std::vector<std::int32_t> top = top_layer(t.p, 0.0, rw, int(std::lround(rw / (2.0 * t.p.r[0]))), base);
+  double top_line = 0;
+  for (int k : top) top_line = std::max(top_line, t.p.y[k] + t.p.r[k]);
+  Statics s;
+  auto reach = [&](int k, bool low) { return low ? t.p.y[k] - t.p.r[k] : top_line - t.p.y[k] - t.p.r[k]; };
+  for (int k : base) s.reach = std::max(s.reach, reach(k, true));
+  for (int k : top) s.reach = std::max(s.reach, reach(k, false));
+  if (limit > 0) {
+    base.erase(std::remove_if(base.begin(), base.end(), [&](int k) { return reach(k, true) > limit; }), base.end());
+    top.erase(std::remove_if(top.begin(), top.end(), [&](int k) { return reach(k, false) > limit; }), top.end());
+  }
+  const UniaxialResult ut = uniaxial_stiffness(t, base, top, rw);  // the base held as a grip, not as a drive
+  s.along = u.stiffness_Pa, s.across = ut.stiffness_Pa;
+  s.gauge_along = u.gauge_stiffness_Pa, s.gauge_across = ut.gauge_stiffness_Pa;
+  return s;
+}
+
+}  // namespace
+
+// Why the untrimmed deposit read stiffer across than along statically: the turned sample's
+// last 2 r column lies in the rough surface, whose few disks are scattered along it, so its
+// lowest and highest disk, the base and top grip there, sit deep inside the column and
+// close together (6.5 mm apart in seed 1); rigidly held, they short-circuit the sample.
+// Without the surface the grips reach in far less (the cut top's last column is sparse too)
+// and across reads softer than along, as the waves say. Prints the static table of the three
+// samples, seeds 1-3.
+TEST(Trim, TheTurnedGripsReachIntoTheRoughSurface) {
+  for (int seed : {1, 2, 3}) {
+    double whole_reach = 0;
+    for (const char* mode : {"none", "top", "bulk"}) {
+      const Scene sc = load_scene(kPaper, {std::string("sample.deposit.trim=") + mode, "sample.deposit.seed=" + std::to_string(seed)});
+      const Statics s = statics_of(sc);
+      if (std::string(mode) == "none") whole_reach = s.reach;
+      std::printf("seed %d %-4s  grip along %.2f across %.2f GPa (%.3f)  gauge along %.2f across %.2f GPa (%.3f)  "
+                  "deepest grip disk %.1f mm\n",
+                  seed, mode, s.along / 1e9, s.across / 1e9, s.across / s.along, s.gauge_along / 1e9,
+                  s.gauge_across / 1e9, s.gauge_across / s.gauge_along, s.reach * 1e3);
+      if (std::string(mode) != "none") {
+        EXPECT_LT(s.reach, std::min(0.7 * whole_reach, 5 * 2e-3)) << seed << " " << mode;
+        EXPECT_LT(s.across, s.along) << seed << " " << mode;
+      }
+    }
+  }
+  const Scene sc = load_scene(kPaper);
+  const Statics whole = statics_of(sc), rows = statics_of(sc, 3e-3);
+  const Statics top = statics_of(load_scene(kPaper, {"sample.deposit.trim=top"}));
+  EXPECT_GT(whole.reach, 5 * 2e-3);
+  EXPECT_GT(whole.across, whole.along);  // the contradiction as the check found it
+  // Dropping the grip disks more than 3 mm from their line does what the trim does.
+  EXPECT_LT(rows.across, 0.8 * whole.across);
+  EXPECT_NEAR(rows.across / top.across, 1.0, 0.1);
+  std::printf("seed 1 none, turned grips within 3 mm of their lines: across %.2f GPa (gauge %.2f)\n", rows.across / 1e9,
+              rows.gauge_across / 1e9);
 }
