@@ -303,3 +303,35 @@ TEST(Trim, TheTurnedGripsReachIntoTheRoughSurface) {
   std::printf("seed 1 none, turned grips within 3 mm of their lines: across %.2f GPa (gauge %.2f)\n", rows.across / 1e9,
               rows.gauge_across / 1e9);
 }
+
+// The same disks drive and then hold the turned column in the wave tests: the untrimmed
+// seed 1's base disk 12.5 mm inside the rough surface's column pins the column's side and
+// speeds the ringing across. Without the base disks more than 3 mm from the wall line, the
+// untrimmed sample rings across as the top-trimmed one does, so the waves across were not
+// slowed by the surface's mass but sped by the base.
+TEST(Trim, TheTurnedBaseInTheRoughSurfaceSpeedsTheWavesAcross) {
+  const Scene sc = load_scene(kPaper);
+  const World t = turned_sample(build_world(sc));
+  World rows = t;
+  Group& base = rows.groups.at(rows.drives.at(0).group);
+  std::vector<std::int32_t> kept;
+  for (int k : base.members) {
+    if (rows.p.y[k] - rows.p.r[k] <= 3e-3) {
+      kept.push_back(k);
+      continue;
+    }
+    rows.p.inv_m[k] = 1.0 / rows.p.m[k], rows.p.inv_I[k] = 1.0 / rows.p.I[k], rows.p.group[k] = -1;
+  }
+  ASSERT_LT(kept.size(), base.members.size());
+  base.members = kept;
+  const Scene top_sc = load_scene(kPaper, {"sample.deposit.trim=top"});
+  const WaveLabResult whole = run_wave_tests(t, sc), limited = run_wave_tests(rows, sc),
+                      top = run_wave_tests(turned_sample(build_world(top_sc)), top_sc);
+  std::printf("across, spectrum c_l, c_s: untrimmed %.0f %.0f, its base within 3 mm of the wall line %.0f %.0f, top-trimmed "
+              "%.0f %.0f m/s\n",
+              whole.p.speeds.spectrum_m_s, whole.s.speeds.spectrum_m_s, limited.p.speeds.spectrum_m_s,
+              limited.s.speeds.spectrum_m_s, top.p.speeds.spectrum_m_s, top.s.speeds.spectrum_m_s);
+  EXPECT_GT(whole.s.speeds.spectrum_m_s, 1.15 * limited.s.speeds.spectrum_m_s);
+  EXPECT_NEAR(limited.s.speeds.spectrum_m_s / top.s.speeds.spectrum_m_s, 1.0, 0.05);
+  EXPECT_NEAR(limited.p.speeds.spectrum_m_s / top.p.speeds.spectrum_m_s, 1.0, 0.05);
+}
