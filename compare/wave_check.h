@@ -26,13 +26,12 @@ struct WaveLaws {
 nlohmann::json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double drive_s, const std::string& out,
                             const std::string& tag, const std::string& what, bool plots = true);
 
-// The same comparison on twice-as-tall samples (540 disks, same box, the wave sample's scene
-// overrides `sets` besides) of seeds 1..seeds: seed
-// 1 region by region (overlays, "wave_tall") and the mean over the seeds ("wave_tall_mean"),
-// put into j. One packing scatters by the seed spread, the law is a mean.
+// The same comparison on twice-as-tall samples (540 disks, same box, with the wave sample's
+// scene overrides `sets`) of seeds 1..seeds: seed 1 region by region (overlays, "wave_tall")
+// and the mean over the seeds ("wave_tall_mean"), put into j. One packing scatters by the
+// seed spread, the law is a mean.
 void compare_tall_waves(const WaveLaws& laws, const std::string& scene, const std::vector<std::string>& sets, int seeds,
-                        double drive_s,
-                        const std::string& out, nlohmann::json& j);
+                        double drive_s, const std::string& out, nlohmann::json& j);
 
 // DEM (solid) against continuum (dashed), one panel per region, top region first.
 void overlay(const std::string& path, const std::string& title, const analysis::WaveRecord& dem,

@@ -43,7 +43,8 @@ void deposited_sample(World& w, const Scene& sc) {
   trim_deposit(w, sc.deposit.trim);  // after the cache, which holds the whole deposit
 }
 
-// The scene names severed bonds by their particle pair, in the generator's indices.
+// The scene names severed bonds by their particle pair, in the generator's indices (those of
+// the trimmed sample when sample.deposit.trim cuts it).
 void sever_pairs(World& w, const Scene& sc) {
   for (const auto& pr : sc.sever) {
     bool found = false;

@@ -115,6 +115,8 @@ const BadInputCase kScenes[] = {
      {"x.toml", "unknown key 'sample_count'", "allowed here"}, {"figs"}},
     {"wave_unknown_nested_key", {"wave", "x.toml", "--json"}, {edit("x.toml", kW, {{"friction = 0.5", "friction = 0.5\nsede = 2"}})},
      {"x.toml", "unknown key 'sample.deposit.sede'", "count", "seed"}, {}},
+    {"wave_bad_trim", {"wave", "x.toml", "--json"}, {edit("x.toml", kW, {{"friction = 0.5", "friction = 0.5\ntrim = \"walls\""}})},
+     {"x.toml", "'sample.deposit.trim'", "\"walls\"", "\"none\", \"top\", \"bulk\""}, {}},
     {"wave_friction_out_of_range", {"wave", "x.toml", "--json"}, {edit("x.toml", kW, {{"friction = 0.5", "friction = 50"}})},
      {"x.toml", "'sample.deposit.friction'", "value 50", "[0, 10]"}, {}},
     {"wave_set_without_equals", {"wave", "<data>/" + kP, "--set", "bond.nu", "--json"}, {}, {"--set 'bond.nu'", "expected key=value"}, {}},
