@@ -38,17 +38,20 @@ struct Packings {
   json packings = json::array();
 };
 
-Packings run_packings(const std::string& scene, int seeds) {
+Packings run_packings(const std::string& scene, const std::vector<std::string>& sets, int seeds) {
   Packings k;
   const std::string head = "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
-  k.csv = "# DEM wave tests of data/scenes/paper_wave.toml, physical (arrival) speeds, front moving with the drive\n" + head;
-  k.csv_spectrum = "# DEM wave tests of data/scenes/paper_wave.toml, physical speeds 4 L / T (spectrum)\n" + head;
+  // The overrides go into the readings' header, and so into the laws' provenance (its hash).
+  std::string of = "data/scenes/paper_wave.toml";
+  for (std::size_t i = 0; i < sets.size(); ++i) of += (i ? ", " : " with --set ") + sets[i];
+  k.csv = "# DEM wave tests of " + of + ", physical (arrival) speeds, front moving with the drive\n" + head;
+  k.csv_spectrum = "# DEM wave tests of " + of + ", physical speeds 4 L / T (spectrum)\n" + head;
   // The packings' runs side by side on the threads (each is small), read in seed order below.
   struct Runs {
     dem::WaveLabResult along, across;
   };
   std::vector<Runs> runs = parallel::map<Runs>(std::size_t(seeds), [&](std::size_t i) {
-    const dem::Scene sc = dem::load_scene(scene, {"sample.deposit.seed=" + std::to_string(i + 1)});
+    const dem::Scene sc = dem::load_scene(scene, with_sets(sets, {"sample.deposit.seed=" + std::to_string(i + 1)}));
     Runs u;
     u.along = dem::run_wave_lab(sc);
     // The same tests across the deposition direction: the sample turned, its wall the base.
@@ -64,11 +67,15 @@ Packings run_packings(const std::string& scene, int seeds) {
     // The same reading as the continuum's (calibrate::read_record, FrontSign::kDrive).
     const analysis::WaveSpeeds p = calibrate::read_record(r.p.record, -1.0, calibrate::FrontSign::kDrive);
     const analysis::WaveSpeeds s = calibrate::read_record(r.s.record, +1.0, calibrate::FrontSign::kDrive);
+    const analysis::WaveSpeeds tp = calibrate::read_record(t.p.record, -1.0, calibrate::FrontSign::kDrive);
+    const analysis::WaveSpeeds ts = calibrate::read_record(t.s.record, +1.0, calibrate::FrontSign::kDrive);
     std::fprintf(stderr,
                  "  seed %d: arrival c_l %.0f, c_s %.0f m/s; spectrum c_l %.0f, c_s %.0f m/s; across (spectrum) c_l %.0f, "
-                 "c_s %.0f m/s; %zu bonds\n",
+                 "c_s %.0f m/s, (arrival) c_l %.0f, c_s %.0f m/s; %zu disks, %zu bonds, porosity %.3f; blocks W x L along "
+                 "%.1f x %.1f, across %.1f x %.1f mm\n",
                  seed, p.arrival_m_s, s.arrival_m_s, p.spectrum_m_s, s.spectrum_m_s, t.p.speeds.spectrum_m_s,
-                 t.s.speeds.spectrum_m_s, r.n_bonds);
+                 t.s.speeds.spectrum_m_s, tp.arrival_m_s, ts.arrival_m_s, r.n_particles, r.n_bonds, r.porosity,
+                 1e3 * r.width_m, 1e3 * r.length_m, 1e3 * t.width_m, 1e3 * t.length_m);
     char line[160];
     std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%d\n", p.arrival_m_s, s.arrival_m_s, r.rho_bulk_kg_m3, seed);
     k.csv += line;
@@ -130,9 +137,10 @@ void fit_orthotropic(WaveFit& f, const Packings& k, const calibrate::ElasticData
 
 }  // namespace
 
-WaveFit fit_wave_law(const std::string& scene, const std::string& out, int seeds, double drive_s) {
+WaveFit fit_wave_law(const std::string& scene, const std::vector<std::string>& sets, const std::string& out, int seeds,
+                     double drive_s) {
   WaveFit f;
-  Packings k = run_packings(scene, seeds);
+  Packings k = run_packings(scene, sets, seeds);
   f.packings = std::move(k.packings);
   const std::string csv_path = out + "/elastic_waves.csv", csv_spectrum_path = out + "/elastic_waves_spectrum.csv";
   output::write_text(csv_path, k.csv);
