@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "calibrate/continuum_wave_residual.h"
+#include "calibrate/simulation_cache.h"
 #include "continuum/elastic_operator.h"
 #include "continuum/experiments.h"
 #include "continuum/material.h"
@@ -151,27 +152,29 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
   fit.dt_s = options.dt_s > 0 ? options.dt_s : setup.p.dt_fraction * wave_stable_step(start, rho, setup);
 
   // The continuum as a function of (nu, E/rho), remembered: Ceres asks for the same points
-  // again (the Jacobian at the solution, then the covariance).
-  auto cache = std::make_shared<std::map<std::pair<double, double>, std::optional<WaveSpeeds>>>();
-  int* runs = &fit.continuum_runs;
+  // again (the Jacobian at the solution, then the covariance); its central differences run
+  // side by side (calibrate/simulation_cache.h).
   const double dt = fit.dt_s, max_fraction = options.max_dt_fraction;
-  ContinuumSpeedModel model = [cache, runs, rho, dt, max_fraction, &setup](const IsotropicConstants& k)
-      -> std::optional<WaveSpeeds> {
-    const auto key = std::make_pair(k.nu, k.E_over_rho_m2_s2);
-    if (auto it = cache->find(key); it != cache->end()) return it->second;
-    std::optional<WaveSpeeds> out;
-    if (k.nu > -1.0 && k.nu < 0.5 && k.E_over_rho_m2_s2 > 0.0 && dt <= max_fraction * wave_stable_step(k, rho, setup)) {
-      try {
-        const ContinuumReading r = continuum_reading(k, rho, setup, dt);
-        *runs += 2;
-        const WaveSpeeds& c = r.speeds(setup.reading);
-        if (std::isfinite(c.c_l_m_s) && std::isfinite(c.c_s_m_s)) out = c;
-      } catch (const UnstableError&) {
-        *runs += 2;
-      }
-    }
-    (*cache)[key] = out;
-    return out;
+  using Cache = SimulationCache<std::pair<double, double>, WaveSpeeds>;
+  auto cache = std::make_shared<Cache>(
+      [rho, dt, max_fraction, &setup](const std::pair<double, double>& key) {
+        const IsotropicConstants k{key.first, key.second};
+        Cache::Outcome out;
+        if (k.nu > -1.0 && k.nu < 0.5 && k.E_over_rho_m2_s2 > 0.0 &&
+            dt <= max_fraction * wave_stable_step(k, rho, setup)) {
+          out.runs = 2;
+          try {
+            const ContinuumReading r = continuum_reading(k, rho, setup, dt);
+            const WaveSpeeds& c = r.speeds(setup.reading);
+            if (std::isfinite(c.c_l_m_s) && std::isfinite(c.c_s_m_s)) out.value = c;
+          } catch (const UnstableError&) {
+          }
+        }
+        return out;
+      },
+      &fit.continuum_runs);
+  ContinuumSpeedModel model = [cache](const IsotropicConstants& k) {
+    return (*cache)({k.nu, k.E_over_rho_m2_s2});
   };
   const std::optional<WaveSpeeds> at_start = model(start);
   if (!at_start) {
@@ -204,8 +207,17 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
   ceres::Problem problem;
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = options.relative_step;
+  // The residual's parameters (nu, x) as the simulation's inputs (nu, x ref), the same products
+  // the residual forms, so prefetched points are found again bit for bit.
+  auto prefetch = std::make_shared<CentralDifferencePrefetch>(
+      [cache, ref](const std::vector<std::vector<double>>& points) {
+        std::vector<std::pair<double, double>> keys;
+        for (const auto& q : points) keys.push_back({q[0], q[1] * ref});
+        cache->prefetch(keys);
+      },
+      options.relative_step);
   problem.AddResidualBlock(new ceres::NumericDiffCostFunction<ContinuumWaveResidual, ceres::CENTRAL, 2, 1, 1>(
-                               new ContinuumWaveResidual(model, {pw.c_l_m_s.value, pw.c_s_m_s.value}, S, ref),
+                               new ContinuumWaveResidual(model, {pw.c_l_m_s.value, pw.c_s_m_s.value}, S, ref, prefetch),
                                ceres::TAKE_OWNERSHIP, 2, nd),
                            nullptr, &nu, &x);
   problem.SetParameterLowerBound(&nu, 0, -1.0 + 1e-9);

@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 
 #include "calibrate/orthotropic_wave_residual.h"
+#include "calibrate/simulation_cache.h"
 #include "calibrate/solve.h"
 #include "calibrate/stats.h"
 #include "core/elastic.h"
@@ -83,31 +84,31 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
   fit.dt_s = options.dt_s > 0 ? options.dt_s
                               : along_setup.p.dt_fraction * std::min(wave_stable_step(law(C0), along_setup), wave_stable_step(turned(law(C0)), across_setup));
 
-  auto cache = std::make_shared<std::map<std::array<double, 4>, std::optional<std::array<double, 4>>>>();
-  int* runs = &fit.continuum_runs;
+  // The continuum as a function of C / rho, remembered, its central differences side by side
+  // (calibrate/simulation_cache.h).
   const double dt = fit.dt_s, max_fraction = options.max_dt_fraction;
   const WaveReading reading = along_setup.reading;
-  OrthotropicSpeedModel model = [=, &along_setup, &across_setup](const std::array<double, 4>& C)
-      -> std::optional<std::array<double, 4>> {
-    if (auto it = cache->find(C); it != cache->end()) return it->second;
-    std::optional<std::array<double, 4>> out;
-    if (positive_definite(C)) {
-      const Law v = law(C), h = turned(v);
-      if (dt <= max_fraction * wave_stable_step(v, along_setup) && dt <= max_fraction * wave_stable_step(h, across_setup)) {
+  using Cache = SimulationCache<std::array<double, 4>, std::array<double, 4>>;
+  auto cache = std::make_shared<Cache>(
+      [=, &along_setup, &across_setup](const std::array<double, 4>& C) {
+        Cache::Outcome out;
+        if (!positive_definite(C)) return out;
+        const Law v = law(C), h = turned(v);
+        if (dt > max_fraction * wave_stable_step(v, along_setup) || dt > max_fraction * wave_stable_step(h, across_setup))
+          return out;
         try {
           const WaveSpeeds a = continuum_reading(v, along_setup, dt).speeds(reading);
           const WaveSpeeds c = continuum_reading(h, across_setup, dt).speeds(reading);
-          *runs += 4;
+          out.runs = 4;
           const std::array<double, 4> y = {a.c_l_m_s, a.c_s_m_s, c.c_l_m_s, c.c_s_m_s};
-          if (std::isfinite(y[0]) && std::isfinite(y[1]) && std::isfinite(y[2]) && std::isfinite(y[3])) out = y;
+          if (std::isfinite(y[0]) && std::isfinite(y[1]) && std::isfinite(y[2]) && std::isfinite(y[3])) out.value = y;
         } catch (const UnstableError&) {
-          *runs += 4;
+          out.runs = 4;
         }
-      }
-    }
-    (*cache)[C] = out;
-    return out;
-  };
+        return out;
+      },
+      &fit.continuum_runs);
+  OrthotropicSpeedModel model = [cache](const std::array<double, 4>& C) { return (*cache)(C); };
   std::optional<std::array<double, 4>> at = model(C0);
   if (!at) {
     fs.diagnostics.push_back("orthotropic_continuum: the continuum gives no readings with the start law; nothing is determined");
@@ -131,11 +132,19 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
 
   const std::array<double, 4> C_ref = C0;
   double x[4] = {1, 1, 1, 1};
+  const bool tied = !options.free_c12;
+  auto prefetch = std::make_shared<CentralDifferencePrefetch>(
+      [cache, C_ref, tied](const std::vector<std::vector<double>>& points) {
+        std::vector<std::array<double, 4>> keys;
+        for (const auto& q : points) keys.push_back(OrthotropicWaveResidual::stiffness(q.data(), C_ref, tied));
+        cache->prefetch(keys);
+      },
+      options.relative_step);
   ceres::Problem problem;
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = options.relative_step;
   problem.AddResidualBlock(new ceres::NumericDiffCostFunction<OrthotropicWaveResidual, ceres::CENTRAL, 4, 4>(
-                               new OrthotropicWaveResidual(model, fit.dem, fit.dem_se, C_ref, !options.free_c12),
+                               new OrthotropicWaveResidual(model, fit.dem, fit.dem_se, C_ref, !options.free_c12, prefetch),
                                ceres::TAKE_OWNERSHIP, 4, nd),
                            nullptr, x);
   if (!options.free_c12) problem.SetManifold(x, new ceres::SubsetManifold(4, {2}));
