@@ -7,6 +7,7 @@ add_executable(test_calibrate
   griffith_test.cc
   lattice_test.cc
   orthotropic_fit_test.cc
+  simulation_cache_test.cc
   law_test.cc)
 target_link_libraries(test_calibrate PRIVATE granlab_calibrate GTest::gtest_main)
 target_compile_definitions(test_calibrate PRIVATE
