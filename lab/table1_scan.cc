@@ -175,6 +175,23 @@ void pareto_png(const std::string& path, const std::vector<RecipeReading>& r) {
   plot::panels_plot(path, "Table 1 recipes against the paper", panels, 900, 300);
 }
 
+// The trade-off itself: c_s / c_l against the gap gain, the paper's point in its corner.
+void tradeoff_png(const std::string& path, const std::vector<RecipeReading>& r) {
+  using plot::Series;
+  Series all{{}, {}, "recipes", Series::Style::Markers, 0}, front{{}, {}, "Pareto front", Series::Style::Markers, 3};
+  for (const auto& x : r) {
+    Series& s = x.pareto ? front : all;
+    s.x.push_back(x.gap_gain.mean);
+    s.y.push_back(x.ratio.mean);
+  }
+  Series paper{{kPaperGapGain}, {kPaperRatio}, "paper", Series::Style::Markers, 2};
+  plot::Axes ax;
+  ax.title = "c_s / c_l of test 1 against the gap gain (means over the packings)";
+  ax.xlabel = "gap gain c_l(test 3) / c_l(test 2)";
+  ax.ylabel = "c_s / c_l";
+  plot::line_plot(path, ax, {all, front, paper});
+}
+
 }  // namespace
 
 nlohmann::json run_table1_scan(const Table1Scan& s, const std::string& out_dir, bool progress) {
@@ -208,6 +225,7 @@ nlohmann::json run_table1_scan(const Table1Scan& s, const std::string& out_dir, 
     output::write_text(out_dir + "/table1_scan.csv", scan_csv(s, readings));
     output::write_text(out_dir + "/table1_scan.json", out.dump(2) + "\n");
     pareto_png(out_dir + "/table1_pareto.png", readings);
+    tradeoff_png(out_dir + "/table1_tradeoff.png", readings);
   }
   return out;
 }

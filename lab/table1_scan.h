@@ -54,8 +54,8 @@ struct RecipeReading {
 // Marks the non-dominated readings (minimising the three misses).
 void mark_pareto(std::vector<RecipeReading>& r);
 
-// Tests 1-4 of every recipe; the JSON per recipe, and table1_scan.csv, table1_scan.json and
-// table1_pareto.png in out_dir (written once every recipe has run).
+// Tests 1-4 of every recipe; the JSON per recipe, and table1_scan.csv, table1_scan.json,
+// table1_pareto.png and table1_tradeoff.png in out_dir (written once every recipe has run).
 nlohmann::json run_table1_scan(const Table1Scan& s, const std::string& out_dir, bool progress);
 
 }  // namespace granlab::lab
