@@ -1,4 +1,5 @@
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -115,6 +116,27 @@ TEST(Table1Scan, BadScanFilesAreRefusedNamingTheKey) {
   EXPECT_TRUE(refused(write_scan("empty.toml", "[grid]\n\"sample.deposit.friction\" = []\n"), "non-empty array"));
   EXPECT_TRUE(refused(write_scan("key.toml", "[[recipe]]\nset = [\"sample.deposit.frictio=1\"]\n"), "frictio"));
   EXPECT_TRUE(refused(write_scan("range.toml", "[grid]\n\"sample.deposit.friction\" = [-2]\n"), "friction"));
+}
+
+TEST(Table1Scan, WritesItsTableAndFiguresOnceEveryRecipeHasRun) {
+  const std::string dir = std::string(GRANLAB_TEST_TMP) + "/scan_out";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const Table1Scan s = load_table1_scan(write_scan("one.toml", "packings = 1\n[[recipe]]\nname = \"r\"\nset = []\n"));
+  const nlohmann::json j = run_table1_scan(s, dir, false);
+  ASSERT_EQ(j["recipes"].size(), 1u);
+  EXPECT_TRUE(j["recipes"][0]["pareto"].get<bool>());  // alone, nothing beats it
+  // Test 3 adds bonds to test 1's packing, and the paper's convention reads a gain.
+  EXPECT_GT(j["recipes"][0]["bonds_test3"]["mean"].get<double>(), j["recipes"][0]["bonds_test1"]["mean"].get<double>());
+  EXPECT_GT(j["recipes"][0]["gap_gain"]["mean"].get<double>(), 1.0);
+  for (const char* f : {"table1_scan.csv", "table1_scan.json", "table1_pareto.png", "table1_tradeoff.png"})
+    EXPECT_GT(std::filesystem::file_size(dir + "/" + f), 100u) << f;
+  std::ifstream csv(dir + "/table1_scan.csv");
+  std::string header, row, extra;
+  std::getline(csv, header), std::getline(csv, row);
+  EXPECT_EQ(header.rfind("recipe,sets,ratio,", 0), 0u);
+  EXPECT_EQ(row.rfind("\"r\",\"\",", 0), 0u) << row;
+  EXPECT_FALSE(std::getline(csv, extra));
 }
 
 // At an interior optimum of F = ln^2(c_l / p_l) + ln^2(c_s / p_s) over ln E_b, with both speeds
