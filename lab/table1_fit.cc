@@ -79,7 +79,7 @@ Table1Fit fit_table1(const Table1Recipe& recipe, const Table1FitOptions& opt, bo
     if (key == "bond.E_Pa" || key == "bond.alpha")
       throw InputError("table1 --fit: --set " + s + ": the fit chooses " + key + "; allowed: any other key");
   }
-  // Every scene of the search box's corners is read before the first run.
+  // Every test's scene on every seed is read before the first run: a bad recipe stops here.
   check_table1_recipe(with_bond(recipe, opt.E_start_Pa, opt.alpha_start));
   nlopt::srand(1);
   nlopt::opt nl(nlopt::LN_SBPLX, 2);
@@ -117,6 +117,7 @@ nlohmann::json table1_fit_json(const Table1Fit& f, const Table1FitOptions& opt) 
           {"alpha", f.alpha},
           {"objective_value", f.objective},
           {"evaluations", f.evaluations},
+          {"stopped", f.evaluations >= opt.max_evaluations ? "evaluation budget reached" : "parameter tolerance reached"},
           {"cases", table1_cases_json(f.cases, opt.tolerance, false)}};
 }
 
