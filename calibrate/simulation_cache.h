@@ -98,26 +98,21 @@ class CentralDifferencePrefetch {
 
   void before(const std::vector<double>& x) {
     if (x == centre_) return;
-    if (!fetched_) {
-      const std::vector<std::vector<double>> points = central_difference_points(centre_, relative_step_);
-      if (std::find(points.begin(), points.end(), x) != points.end()) {
-        fetch_(points);
-        fetched_ = true;
-        return;
-      }
-    } else {
-      const std::vector<std::vector<double>> points = central_difference_points(centre_, relative_step_);
-      if (std::find(points.begin(), points.end(), x) != points.end()) return;
+    const std::vector<std::vector<double>> points = central_difference_points(centre_, relative_step_);
+    if (std::find(points.begin(), points.end(), x) == points.end()) {
+      centre_ = x;  // a new centre: computed alone
+      fetched_ = false;
+    } else if (!fetched_) {
+      fetch_(points);
+      fetched_ = true;
     }
-    centre_ = x;
-    fetched_ = false;
   }
 
  private:
   Fetch fetch_;
   double relative_step_;
   std::vector<double> centre_;
-  bool fetched_ = true;  // no centre yet
+  bool fetched_ = false;
 };
 
 }  // namespace granlab::calibrate
