@@ -23,53 +23,10 @@ Vec solve_static(const ElasticOperator& elastic, const std::vector<std::pair<int
     if (free_index[d] == 0) free_index[d] = nf++;
     else free_index[d] = -1;
   const Eigen::SparseMatrix<double> K = elastic.stiffness();  // column-major, rows sorted
-  Vec rhs = Vec::Zero(nf);
-  for (int d = 0; d < n; ++d)
-    if (free_index[d] >= 0) rhs[free_index[d]] = f_ext[d];
-  // K_FF's upper triangle; free columns in order, so the free rows of each come out sorted.
-  std::vector<cholmod::Index> colp, rowi;
-  std::vector<double> vals;
-  colp.reserve(std::size_t(nf) + 1);
-  for (int col = 0; col < K.outerSize(); ++col) {
-    const int j = free_index[col];
-    if (j >= 0) colp.push_back(cholmod::Index(vals.size()));
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it) {
-      const int i = free_index[it.row()];
-      if (i >= 0 && j >= 0 && i <= j) rowi.push_back(i), vals.push_back(it.value());
-      else if (i >= 0 && j < 0) rhs[i] -= it.value() * u[col];
-    }
-  }
-  colp.push_back(cholmod::Index(vals.size()));
-  if (nf == 0) return u;
-  cholmod::Common cm;
-  cholmod_sparse As = cholmod::upper_triangle(std::size_t(nf), colp, rowi, vals.data());
-  cholmod_factor* L = cholmod_l_analyze(&As, &cm.c);
-  cm.check(L != nullptr, "analysis");
-  {
-    const cholmod::SerialRegions serial;
-    cholmod_l_factorize(&As, L, &cm.c);
-  }
-  // As on the DEM's static path: singular when the pivots' ratio is at round-off.
-  const bool singular = L->minor < L->n || cholmod_l_rcond(L, &cm.c) <= 1e-12;
-  if (singular) {
-    cholmod_l_free_factor(&L, &cm.c);
+  Eigen::MatrixXd U = u;
+  if (!cholmod::solve_dirichlet(K, free_index, nf, f_ext, U))
     throw InputError("static solve: stiffness singular; the boundary conditions do not restrain rigid motion");
-  }
-  cholmod_dense B{};
-  B.nrow = B.d = std::size_t(nf);
-  B.ncol = 1;
-  B.nzmax = std::size_t(nf);
-  B.x = rhs.data();
-  B.xtype = CHOLMOD_REAL;
-  B.dtype = CHOLMOD_DOUBLE;
-  cholmod_dense* X = cholmod_l_solve(CHOLMOD_A, L, &B, &cm.c);
-  cholmod_l_free_factor(&L, &cm.c);
-  cm.check(X != nullptr, "solve");
-  const double* x = static_cast<const double*>(X->x);
-  for (int d = 0; d < n; ++d)
-    if (free_index[d] >= 0) u[d] = x[free_index[d]];
-  cholmod_l_free_dense(&X, &cm.c);
-  return u;
+  return U.col(0);
 }
 
 void add_edge_traction(const Mesh& mesh, const std::vector<int>& nodes, const Eigen::Vector2d& t, Vec& f) {

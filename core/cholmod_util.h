@@ -1,12 +1,15 @@
 // What granlab's sparse Cholesky factorisations (the DEM's static path, dem/static_factor.h,
-// and the continuum's static solves, continuum/fracture.h) need around CHOLMOD: its
-// workspace with the settings granlab uses, OpenMP and BLAS kept from oversubscribing the
-// cores, and low-rank modifications given as plain columns.
+// the continuum's static solves, continuum/fracture.h, the network model's exact estimate,
+// network/effective_elastic.h) need around CHOLMOD: its workspace with the settings granlab
+// uses, OpenMP and BLAS kept from oversubscribing the cores, low-rank modifications given as
+// plain columns, and the one Dirichlet solve.
 #pragma once
 #include <cstddef>
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <cholmod.h>
 
 namespace granlab::cholmod {
@@ -50,5 +53,15 @@ using Column = std::vector<std::pair<Index, double>>;
 // L D L^T +- C C^T in place (update when `update`, downdate otherwise); the columns' rows are
 // sorted here. L becomes simplicial LDL^T if it was not.
 void modify(bool update, std::vector<Column>& columns, cholmod_factor* L, Common& cm);
+
+// K u = f with the dofs whose free_index is -1 held at u's values (Dirichlet),
+//     K_ff x = f_f - K_fp u_p,
+// for every column of u and f at once, on one supernodal factor of K_ff. K is column-major with
+// sorted rows; free_index numbers the free dofs 0 .. nf - 1 in order. On return u's free rows
+// hold x. false, u unchanged, when K_ff is singular (pivot ratio at or below 1e-12, the DEM
+// static path's criterion). `residual`, when given, gets max over the columns of
+// |K_ff x - rhs| / |rhs| (0 for a zero right-hand side).
+bool solve_dirichlet(const Eigen::SparseMatrix<double>& K, const std::vector<int>& free_index, int nf,
+                     const Eigen::MatrixXd& f, Eigen::MatrixXd& u, double* residual = nullptr);
 
 }  // namespace granlab::cholmod

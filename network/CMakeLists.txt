@@ -3,7 +3,6 @@
 # own linearised bond blocks (granlab_dem), the exact one through CHOLMOD (granlab_core's
 # workspace); and the scene-level report the command prints.
 add_library(granlab_network
-  dirichlet_solve.cc
   effective_elastic.cc
   report.cc)
 target_include_directories(granlab_network PUBLIC ${CMAKE_SOURCE_DIR})

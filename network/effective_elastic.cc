@@ -9,7 +9,7 @@
 
 #include "core/errors.h"
 #include "dem/linear_stiffness.h"
-#include "network/dirichlet_solve.h"
+#include "core/cholmod_util.h"
 
 namespace granlab::network {
 
@@ -92,6 +92,28 @@ Eigen::Matrix3d energy_form(const Eigen::SparseMatrix<double>& K, const Eigen::M
 
 void check_finite(const Eigen::Matrix3d& C, const char* what) {
   if (!C.allFinite()) throw ResultError(std::string("network model: the ") + what + " stiffness is not finite");
+}
+
+// The exact estimate's fields (docs/physics.md section 10.3): the boundary layer on the affine
+// field, every free particle in equilibrium, K_ff x = -K_fp u_p, with one CHOLMOD factor for
+// the three fields (core/cholmod_util.h); floating clusters held at u = 0 (they carry nothing).
+Eigen::MatrixXd exact_fields(const Eigen::SparseMatrix<double>& K, const Eigen::MatrixXd& U, const WindowNetwork& net,
+                             double& residual) {
+  std::vector<int> free_index(std::size_t(U.rows()), -1);
+  int nf = 0;
+  Eigen::MatrixXd X = U;
+  for (std::size_t q = 0; q < net.free.size(); ++q) {
+    for (std::size_t c = 0; c < 3; ++c)
+      if (net.free[q] && !net.floating[q]) free_index[3 * q + c] = nf++;
+    if (net.floating[q]) X.middleRows(Eigen::Index(3 * q), 3).setZero();
+  }
+  if (!cholmod::solve_dirichlet(K, free_index, nf, Eigen::MatrixXd::Zero(U.rows(), U.cols()), X, &residual))
+    throw ResultError("network model: the stiffness of the window's free particles is singular (a cluster that "
+                      "no bond ties to the boundary layer and that was not recognised as floating)");
+  if (!X.allFinite() || !std::isfinite(residual))
+    throw ResultError("network model: the exact solve gave a non-finite field (residual " + std::to_string(residual) +
+                      ")");
+  return X;
 }
 
 }  // namespace
@@ -240,18 +262,8 @@ ElasticEstimates effective_elastic(const dem::Particles& p, const dem::Bonds& b,
   e.ritz = 0.5 * (e.ritz + e.ritz.transpose());
   e.local = energy_form(K, U + D, A);
 
-  // Exact: every free dof solved for, floating clusters held at u = 0 (they carry nothing).
-  const std::vector<std::uint8_t>& floating = net.floating;
-  std::vector<std::uint8_t> free_dof(std::size_t(U.rows()), 0);
-  Eigen::MatrixXd prescribed = U;
-  for (std::size_t q = 0; q < p.size(); ++q) {
-    for (int c = 0; c < 3; ++c) free_dof[3 * q + std::size_t(c)] = net.free[q] && !floating[q];
-    if (floating[q]) prescribed.middleRows(Eigen::Index(3 * q), 3).setZero();
-  }
-  const DirichletSolution s = solve_dirichlet(K, free_dof, prescribed);
-  e.exact_fields = s.x;
-  e.exact_residual = s.residual;
-  e.exact = energy_form(K, s.x, A);
+  e.exact_fields = exact_fields(K, U, net, e.exact_residual);
+  e.exact = energy_form(K, e.exact_fields, A);
   check_finite(e.affine, "affine");
   check_finite(e.ritz, "Rayleigh-Ritz");
   check_finite(e.local, "locally relaxed");
