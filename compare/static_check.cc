@@ -56,11 +56,9 @@ void compare_across(const WaveLaws& laws, const Law& ortho_law, const dem::World
                     double co, json& j) {
   const dem::World r = dem::turned_sample(w);
   const double rw = r.box_width_m;
-  const int bins = int(std::lround(rw / (2.0 * r.p.r[0])));
   // Base grip: the turned sample's base (the lowest disk of each column); top grip: the highest.
-  const std::vector<std::int32_t>& rbottom = r.groups.at(r.drives.front().group).members;
-  const std::vector<std::int32_t> rtop = dem::top_layer(r.p, 0.0, rw, bins, rbottom);
-  const dem::UniaxialResult uh = dem::uniaxial_stiffness(r, rbottom, rtop, rw);
+  const dem::Grips grips = dem::across_grips(r);
+  const dem::UniaxialResult uh = dem::uniaxial_stiffness(r, grips.bottom, grips.top, rw);
   if (!uh.ok) {
     std::fprintf(stderr, "  across the deposition direction: the turned network is singular under its side grips; skipped\n");
     return;
@@ -95,12 +93,9 @@ void compare_across(const WaveLaws& laws, const Law& ortho_law, const dem::World
 
 json compare_static(const WaveLaws& laws, const Law& ortho_law, const dem::WaveLabResult& d) {
   const dem::World& w = d.world;
-  const std::vector<std::int32_t>& bottom = w.groups.at(w.drives.front().group).members;
-  double x0 = HUGE_VAL;
-  for (std::size_t k = 0; k < w.p.size(); ++k) x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
   // Top grip: the highest disk of each of as many columns as the bottom grip has disks.
-  const std::vector<std::int32_t> top = dem::top_layer(w.p, x0, d.width_m, int(bottom.size()), bottom);
-  const dem::UniaxialResult u = dem::uniaxial_stiffness(w, bottom, top, d.width_m);
+  const dem::Grips g = dem::along_grips(w, d.width_m);
+  const dem::UniaxialResult u = dem::uniaxial_stiffness(w, g.bottom, g.top, d.width_m);
   if (!u.ok) throw std::runtime_error("compare: the wave sample's network is singular under grip loading");
   const continuum::StaticRun run = grip_run(laws.main, d.width_m, u.grip_height_m);
   const continuum::StaticRun run_o = grip_run(ortho_law, d.width_m, u.grip_height_m);

@@ -67,4 +67,21 @@ std::vector<std::int32_t> top_layer(const Particles& p, double x0_m, double widt
   return out;
 }
 
+Grips along_grips(const World& w, double width_m) {
+  Grips g;
+  g.bottom = w.groups.at(w.drives.front().group).members;
+  double x0 = HUGE_VAL;
+  for (std::size_t k = 0; k < w.p.size(); ++k) x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
+  g.top = top_layer(w.p, x0, width_m, int(g.bottom.size()), g.bottom);
+  return g;
+}
+
+Grips across_grips(const World& turned) {
+  Grips g;
+  g.bottom = turned.groups.at(turned.drives.front().group).members;
+  const double rw = turned.box_width_m;
+  g.top = top_layer(turned.p, 0.0, rw, int(std::lround(rw / (2.0 * turned.p.r[0]))), g.bottom);
+  return g;
+}
+
 }  // namespace granlab::dem

@@ -47,4 +47,17 @@ UniaxialResult uniaxial_stiffness(const World& w, const std::vector<std::int32_t
 std::vector<std::int32_t> top_layer(const Particles& p, double x0_m, double width_m, int bins,
                                     const std::vector<std::int32_t>& exclude = {});
 
+// The grips of a sample driven at its base, as the wave laboratory's samples are tested
+// statically (docs/physics.md section 7.6): the bottom grip is the first drive's group (along:
+// the deposit's lowest disks; across: the turned sample's base).
+struct Grips {
+  std::vector<std::int32_t> bottom, top;
+};
+// Along: the top grip is the highest disk of each of as many equal columns across the sample's
+// extent [min(x - r), + width_m) as the bottom grip has disks.
+Grips along_grips(const World& w, double width_m);
+// Across, on dem::turned_sample's world: the highest disk of each column 2 r wide across
+// [0, box_width_m), as its base has one lowest disk per such column.
+Grips across_grips(const World& turned);
+
 }  // namespace granlab::dem

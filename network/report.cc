@@ -37,16 +37,11 @@ json gauge_json(const dem::UniaxialResult& u) {
 // check grips it), on the whole sample.
 json dem_uniaxial(const dem::World& w) {
   if (w.drives.empty()) return nullptr;
-  const std::vector<std::int32_t>& bottom = w.groups.at(w.drives.front().group).members;
-  double x0 = HUGE_VAL;
-  for (std::size_t k = 0; k < w.p.size(); ++k) x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
-  const std::vector<std::int32_t> top = dem::top_layer(w.p, x0, w.box_width_m, int(bottom.size()), bottom);
-  const dem::UniaxialResult along = dem::uniaxial_stiffness(w, bottom, top, w.box_width_m);
+  const dem::Grips g = dem::along_grips(w, w.box_width_m);
+  const dem::UniaxialResult along = dem::uniaxial_stiffness(w, g.bottom, g.top, w.box_width_m);
   const dem::World r = dem::turned_sample(w);
-  const int bins = int(std::lround(r.box_width_m / (2.0 * r.p.r[0])));
-  const std::vector<std::int32_t>& rbottom = r.groups.at(r.drives.front().group).members;
-  const std::vector<std::int32_t> rtop = dem::top_layer(r.p, 0.0, r.box_width_m, bins, rbottom);
-  const dem::UniaxialResult across = dem::uniaxial_stiffness(r, rbottom, rtop, r.box_width_m);
+  const dem::Grips gr = dem::across_grips(r);
+  const dem::UniaxialResult across = dem::uniaxial_stiffness(r, gr.bottom, gr.top, r.box_width_m);
   return json{{"along_y", gauge_json(along)}, {"across_x", gauge_json(across)}};
 }
 

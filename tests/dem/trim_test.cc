@@ -169,12 +169,12 @@ TEST(Trim, TheTrimmedSamplesAreGrippedWithoutASingularNetwork) {
     const World w = build_world(sc);
     const auto& bottom = w.groups.at(w.drives.at(0).group).members;
     EXPECT_EQ(bottom.size(), 20u);
-    const UniaxialResult u = uniaxial_stiffness(w, bottom, top_layer(w.p, 0.0, w.box_width_m, 20, bottom), w.box_width_m);
+    const Grips g = along_grips(w, w.box_width_m);
+    const UniaxialResult u = uniaxial_stiffness(w, g.bottom, g.top, w.box_width_m);
     EXPECT_TRUE(u.ok) << mode;
     const World t = turned_sample(w);
-    const double rw = t.box_width_m;
-    const auto& tb = t.groups.at(t.drives.at(0).group).members;
-    const UniaxialResult ut = uniaxial_stiffness(t, tb, top_layer(t.p, 0.0, rw, int(std::lround(rw / 2e-3)), tb), rw);
+    const Grips gt = across_grips(t);
+    const UniaxialResult ut = uniaxial_stiffness(t, gt.bottom, gt.top, t.box_width_m);
     EXPECT_TRUE(ut.ok) << mode;
     expect_unstressed(t);
   }
@@ -241,15 +241,13 @@ struct Statics {
 // `limit` > 0 keeping only the turned grip disks whose edge lies within `limit` of the line.
 Statics statics_of(const Scene& sc, double limit = 0) {
   const World w = build_world(sc);
-  const auto& bottom = w.groups.at(w.drives.at(0).group).members;
-  double x0 = HUGE_VAL;
-  for (std::size_t k = 0; k < w.p.size(); ++k) x0 = std::min(x0, w.p.x[k] - w.p.r[k]);
-  const UniaxialResult u =
-      uniaxial_stiffness(w, bottom, top_layer(w.p, x0, w.box_width_m, int(bottom.size()), bottom), w.box_width_m);
+  const Grips g = along_grips(w, w.box_width_m);
+  const UniaxialResult u = uniaxial_stiffness(w, g.bottom, g.top, w.box_width_m);
   const World t = turned_sample(w);
   const double rw = t.box_width_m;
-  std::vector<std::int32_t> base = t.groups.at(t.drives.at(0).group).members;
-  std::vector<std::int32_t> top = top_layer(t.p, 0.0, rw, int(std::lround(rw / (2.0 * t.p.r[0]))), base);
+  Grips gt = across_grips(t);
+  std::vector<std::int32_t>& base = gt.bottom;
+  std::vector<std::int32_t>& top = gt.top;
   double top_line = 0;
   for (int k : top) top_line = std::max(top_line, t.p.y[k] + t.p.r[k]);
   Statics s;
