@@ -123,19 +123,11 @@ nlohmann::json predict_table1(const Study& s, const Evaluation& best) {
   const double scale = E_fit > 0 ? E_fit / kPaperBondModulusPa : 1.0;
   const nlohmann::json paper = lab::load_paper_table1();
   nlohmann::json cases = nlohmann::json::array();
+  std::map<std::string, std::pair<double, double>> rescale;
+  for (const auto& [key, test1] : paper_test1)
+    if (fitted.count(key)) rescale[key] = {test1, fitted[key]};
   for (const auto& pc : paper["cases"]) {
-    std::vector<std::string> changes;
-    for (const auto& set : pc["set"]) {
-      std::string e = set.get<std::string>();
-      const std::string key = e.substr(0, e.find('='));
-      if (fitted.count(key) && paper_test1.count(key)) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "%s=%.17g", key.c_str(),
-                      std::stod(e.substr(key.size() + 1)) / paper_test1.at(key) * fitted[key]);
-        e = buf;
-      }
-      changes.push_back(e);
-    }
+    const std::vector<std::string> changes = lab::scaled_changes(pc, rescale);
     Outputs y = best.y;
     if (!changes.empty()) {
       if (ensemble::is_root()) std::cerr << "inverse: predicting Table 1 test " << pc["test"].get<int>() << " ("

@@ -1,6 +1,7 @@
 #include "lab/table1.h"
 #include "core/data_dir.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <vector>
@@ -18,6 +19,23 @@ nlohmann::json load_paper_table1() {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the paper's reference values");
   return nlohmann::json::parse(in);
+}
+
+std::vector<std::string> scaled_changes(const nlohmann::json& paper_case,
+                                        const std::map<std::string, std::pair<double, double>>& rescale) {
+  std::vector<std::string> out;
+  for (const auto& set : paper_case["set"]) {
+    std::string e = set.get<std::string>();
+    const std::string key = e.substr(0, e.find('='));
+    if (const auto it = rescale.find(key); it != rescale.end()) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s=%.17g", key.c_str(),
+                    std::stod(e.substr(key.size() + 1)) / it->second.first * it->second.second);
+      e = buf;
+    }
+    out.push_back(e);
+  }
+  return out;
 }
 
 std::string paper_table1_scene() { return data_path("scenes/paper_wave.toml"); }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/parallel.h"
@@ -25,21 +27,6 @@ MeanSe mean_se(const std::vector<double>& v) {
   for (double e : x) var += (e - m.mean) * (e - m.mean) / double(x.size() - 1);
   m.se = std::sqrt(var / double(x.size()));
   return m;
-}
-
-std::vector<std::string> scaled_changes(const nlohmann::json& paper_case, double bond_modulus_ratio) {
-  std::vector<std::string> out;
-  for (const auto& s : paper_case["set"]) {
-    std::string e = s.get<std::string>();
-    const std::string key = e.substr(0, e.find('='));
-    if (key == "bond.E_Pa") {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "bond.E_Pa=%.17g", std::stod(e.substr(key.size() + 1)) * bond_modulus_ratio);
-      e = buf;
-    }
-    out.push_back(e);
-  }
-  return out;
 }
 
 namespace {
@@ -72,7 +59,8 @@ std::vector<Table1Case> prepare_cases(const Table1Recipe& r, const std::vector<i
   for (int t : tests)
     if (t < 1 || t > int(paper["cases"].size()))
       throw InputError("table1: test " + std::to_string(t) + ": allowed: 1 to " + std::to_string(paper["cases"].size()));
-  const double ratio = dem::load_scene(r.scene, r.sets).bond.E_Pa / dem::load_scene(r.scene).bond.E_Pa;
+  const std::map<std::string, std::pair<double, double>> rescale = {
+      {"bond.E_Pa", {dem::load_scene(r.scene).bond.E_Pa, dem::load_scene(r.scene, r.sets).bond.E_Pa}}};
   std::vector<Table1Case> cases;
   for (const auto& pc : paper["cases"]) {
     const int test = pc["test"];
@@ -82,7 +70,7 @@ std::vector<Table1Case> prepare_cases(const Table1Recipe& r, const std::vector<i
     Table1Case c;
     c.test = test;
     c.description = pc["description"];
-    c.changes = scaled_changes(pc, ratio);
+    c.changes = scaled_changes(pc, rescale);
     c.paper_c_l_m_s = pc["c_l_m_s"];
     c.paper_c_s_m_s = pc["c_s_m_s"];
     c.paper_n_bonds = pc["n_bonds"];

@@ -44,9 +44,6 @@ struct Table1Case {
   double paper_c_l_m_s = 0, paper_c_s_m_s = 0, paper_n_bonds = 0;
 };
 
-// The paper's changes of one test, with the bond modulus scaled by E_b(recipe) / E_b(scene).
-std::vector<std::string> scaled_changes(const nlohmann::json& paper_case, double bond_modulus_ratio);
-
 // Reads every test's scene on every seed (no run): an InputError names the test.
 void check_table1_recipe(const Table1Recipe& r);
 

@@ -1,7 +1,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -32,11 +34,12 @@ TEST(Table1Ensemble, MeanAndStandardErrorOfTheMean) {
 
 TEST(Table1Ensemble, HalfTheBondModulusIsHalfTheRecipes) {
   const nlohmann::json paper = load_paper_table1();
-  const auto c3 = scaled_changes(paper["cases"][2], 0.327);  // test 3: 1/2 E_b, gap 0.5 mm
+  const std::map<std::string, std::pair<double, double>> own = {{"bond.E_Pa", {20e9, 6.54e9}}};
+  const auto c3 = scaled_changes(paper["cases"][2], own);  // test 3: 1/2 E_b, gap 0.5 mm
   ASSERT_EQ(c3.size(), 2u);
   EXPECT_EQ(c3[0], "bond.E_Pa=3270000000");
   EXPECT_EQ(c3[1], "bond.bonding_gap_m=0.5e-3");  // the paper's gap, unscaled
-  EXPECT_TRUE(scaled_changes(paper["cases"][0], 0.327).empty());
+  EXPECT_TRUE(scaled_changes(paper["cases"][0], own).empty());
 }
 
 TEST(Table1Ensemble, ReadingsAreThoseOfEachSeedsOwnRun) {
