@@ -1,9 +1,9 @@
 #include "dem/trim.h"
 
 #include <algorithm>
-#include <numeric>
 #include <stdexcept>
 
+#include "dem/clusters.h"
 #include "dem/deposit.h"
 #include "dem/porosity.h"
 
@@ -30,11 +30,6 @@ void compact_bonds(Bonds& b, const std::vector<char>& keep) {
   for (auto* v : {&b.d0, &b.theta0, &b.theta, &b.ux, &b.uy, &b.b, &b.c, &b.kn, &b.ks, &b.kr}) compact(*v, keep);
 }
 
-int find_root(std::vector<int>& parent, int k) {
-  while (parent[k] != k) k = parent[k] = parent[parent[k]];
-  return k;
-}
-
 }  // namespace
 
 std::size_t keep_particles(World& w, const std::vector<char>& keep) {
@@ -52,19 +47,13 @@ std::size_t keep_particles(World& w, const std::vector<char>& keep) {
 }
 
 std::vector<char> largest_bonded_cluster(const World& w) {
-  const int n = int(w.p.size());
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t b = 0; b < w.bonds.size(); ++b) {
-    if (w.bonds.broken[b]) continue;
-    const int a = find_root(parent, w.bonds.i[b]), c = find_root(parent, w.bonds.j[b]);
-    if (a != c) parent[std::max(a, c)] = std::min(a, c);
-  }
+  const std::size_t n = w.p.size();
+  const std::vector<std::int32_t> label = bond_clusters(n, w.bonds, [&](std::size_t b) { return !w.bonds.broken[b]; });
   std::vector<int> size(n, 0);
-  for (int k = 0; k < n; ++k) ++size[find_root(parent, k)];
-  const int best = int(std::max_element(size.begin(), size.end()) - size.begin());
+  for (std::size_t k = 0; k < n; ++k) ++size[std::size_t(label[k])];
+  const std::int32_t best = std::int32_t(std::max_element(size.begin(), size.end()) - size.begin());
   std::vector<char> keep(n);
-  for (int k = 0; k < n; ++k) keep[k] = find_root(parent, k) == best;
+  for (std::size_t k = 0; k < n; ++k) keep[k] = label[k] == best;
   return keep;
 }
 

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 
 #include <Eigen/Dense>
 
 #include "core/errors.h"
+#include "dem/clusters.h"
 #include "dem/linear_stiffness.h"
 #include "core/cholmod_util.h"
 
@@ -15,30 +15,22 @@ namespace granlab::network {
 
 namespace {
 
-std::size_t root(std::vector<std::size_t>& parent, std::size_t k) {
-  while (parent[k] != k) k = parent[k] = parent[parent[k]];
-  return k;
-}
-
 // Free particles in a cluster that no intact bond ties to a prescribed particle: no field of
 // the boundary loads them, and K over them is singular (rigid motion of the cluster).
 void mark_floating(const dem::Bonds& b, WindowNetwork& net) {
   const std::size_t n = net.free.size();
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  for (std::size_t k = 0; k < b.size(); ++k)
-    if (!b.broken[k] && net.free[b.i[k]] && net.free[b.j[k]])
-      parent[root(parent, b.i[k])] = root(parent, b.j[k]);
+  const std::vector<std::int32_t> label =
+      dem::bond_clusters(n, b, [&](std::size_t k) { return !b.broken[k] && net.free[b.i[k]] && net.free[b.j[k]]; });
   std::vector<std::uint8_t> anchored(n, 0);
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (b.broken[k]) continue;
     const std::size_t i = b.i[k], j = b.j[k];
-    if (net.free[i] && !net.free[j]) anchored[root(parent, i)] = 1;
-    if (net.free[j] && !net.free[i]) anchored[root(parent, j)] = 1;
+    if (net.free[i] && !net.free[j]) anchored[std::size_t(label[i])] = 1;
+    if (net.free[j] && !net.free[i]) anchored[std::size_t(label[j])] = 1;
   }
   net.floating.assign(n, 0);
   for (std::size_t q = 0; q < n; ++q)
-    if (net.free[q] && !anchored[root(parent, q)]) net.floating[q] = 1, ++net.n_floating;
+    if (net.free[q] && !anchored[std::size_t(label[q])]) net.floating[q] = 1, ++net.n_floating;
 }
 
 double distance_to_edge(double x, double y, const dem::Window& w) {
