@@ -38,6 +38,18 @@ std::vector<std::string> scaled_changes(const nlohmann::json& paper_case,
   return out;
 }
 
+dem::Scene load_case_scene(const std::string& scene, const std::vector<std::string>& sets, int test,
+                           const std::vector<std::string>& changes) {
+  try {
+    return dem::load_scene(scene, sets);
+  } catch (const InputError& e) {
+    std::string list;
+    for (const auto& s : changes) list += (list.empty() ? "" : ", ") + s;
+    throw InputError(std::string(e.what()) + " (in Table 1's test " + std::to_string(test) +
+                     (list.empty() ? std::string(")") : ", which sets " + list + ")"));
+  }
+}
+
 std::string paper_table1_scene() { return data_path("scenes/paper_wave.toml"); }
 
 nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, bool progress) {
@@ -47,14 +59,7 @@ nlohmann::json run_table1(const std::string& scene, const std::string& out_dir, 
   std::vector<dem::Scene> scenes;
   for (const auto& pc : paper["cases"]) {
     const std::vector<std::string> sets = pc["set"].get<std::vector<std::string>>();
-    try {
-      scenes.push_back(dem::load_scene(scene, sets));
-    } catch (const InputError& e) {
-      std::string list;
-      for (const auto& s : sets) list += (list.empty() ? "" : ", ") + s;
-      throw InputError(std::string(e.what()) + " (in Table 1's test " + std::to_string(pc["test"].get<int>()) +
-                       ", which sets " + list + ")");
-    }
+    scenes.push_back(load_case_scene(scene, sets, pc["test"], sets));
   }
   if (progress)
     for (const auto& pc : paper["cases"])

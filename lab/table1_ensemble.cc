@@ -37,19 +37,12 @@ struct Job {
   dem::Scene scene;
 };
 
-// The scene of one test on one seed; an input error names the test and its changes.
+// The scene of one test on one seed.
 dem::Scene case_scene(const Table1Recipe& r, const Table1Case& c, int seed) {
   std::vector<std::string> sets = r.sets;
   sets.insert(sets.end(), c.changes.begin(), c.changes.end());
   sets.push_back("sample.deposit.seed=" + std::to_string(seed));
-  try {
-    return dem::load_scene(r.scene, sets);
-  } catch (const InputError& e) {
-    std::string list;
-    for (const auto& s : c.changes) list += (list.empty() ? "" : ", ") + s;
-    throw InputError(std::string(e.what()) + " (in Table 1's test " + std::to_string(c.test) +
-                     (list.empty() ? std::string(")") : ", which sets " + list + ")"));
-  }
+  return load_case_scene(r.scene, sets, c.test, c.changes);
 }
 
 // The listed tests' cases (no readings yet) and their scenes, one per test and seed.
