@@ -58,7 +58,7 @@ nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
     for (const std::string order : {"generated", "shuffled", "hilbert"}) {
       dem::World w = moving_lattice(n);
       set_order(w, order);
-      const dem::BondSchedule sched = dem::colour_bonds(w.bonds, w.p.size());
+      const dem::BondSchedule sched = dem::schedule_bonds(w.bonds, w.p.size());
       for (int threads : {1, 2}) {
         if (threads > max_threads && threads > 1) continue;
         threads::set_max_threads(threads);
@@ -84,7 +84,7 @@ nlohmann::json kernel_table(const std::vector<int>& sizes, int reps) {
         std::sort(loop.begin(), loop.end());
         const double ts = loop[loop.size() / 2] / double(o.steps);
         rows.push_back({{"particles", w.p.size()}, {"bonds", w.bonds.size()}, {"order", order}, {"threads", threads},
-                        {"colours", sched.colours()},
+                        {"colours", sched.colours()}, {"blocks", sched.blocks},
                         {"kernel", dem::bond_kernel_target(dem::BondKernel::kVector)},
                         {"ns_per_bond_update", 1e9 * tb / double(w.bonds.size())},
                         {"ns_per_bond_update_scalar", 1e9 * tb_scalar / double(w.bonds.size())},

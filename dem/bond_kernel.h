@@ -18,10 +18,10 @@
 
 namespace granlab::dem {
 
-// The kernels thread a run only above these sizes: below them a barrier per bond colour and a
-// parallel region per pass cost more than the work, so a run is one thread's work, and
-// independent runs of such a sample go side by side on the threads instead
-// (ensemble/ensemble.h; granlab run --plan says which a scene is).
+// Independent runs of a sample up to these sizes go side by side on the threads, one run per
+// thread (ensemble/ensemble.h), which gains more than threads inside a run of it; larger
+// samples run one after another, each over the whole team (granlab run --plan says which a
+// scene is). A single run uses the threads from kBlockFromParticles up (below).
 constexpr std::size_t kThreadedBonds = 20000, kThreadedParticles = 50000;
 inline bool runs_on_one_thread(std::size_t particles, std::size_t bonds) {
   return particles <= kThreadedParticles && bonds <= kThreadedBonds;
@@ -52,14 +52,36 @@ double bond_energy(const Particles& p, const Bonds& b);
 // A colouring of the bonds: no two bonds of one colour share a particle, so each colour's
 // bonds can add their forces in parallel without races, and every particle receives its
 // bond forces in the same order whatever the thread count (bit-identical results).
+//
+// The colours come in groups. A small sample has one group, all its bonds. A large one is
+// cut into particle blocks, runs of consecutive particle indices (along the Hilbert curve,
+// dem/reorder.h, a compact patch of the sample): group g < blocks holds the bonds with both
+// ends in block g, coloured among themselves, and the last group the bonds between blocks.
+// The blocks share no particle, so each is one thread's work, colour after colour while its
+// particles stay in that core's cache, with no barrier between colours; the bonds between
+// blocks follow. A particle receives its block's colours in order, then the seam's.
 struct BondSchedule {
   std::vector<std::uint32_t> order;       // bond indices, colour by colour
   std::vector<std::size_t> colour_start;  // colour c is order[colour_start[c] .. colour_start[c+1])
+  std::vector<std::size_t> group_start;   // group g is colours group_start[g] .. group_start[g+1]
+  std::size_t blocks = 1;                 // groups 0 .. blocks-1; with blocks > 1 the seam follows
   bool contiguous = false;                // order is the identity (bonds stored colour by colour)
   std::size_t colours() const { return colour_start.empty() ? 0 : colour_start.size() - 1; }
 };
-// Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice).
+// Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice),
+// one group.
 BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles);
+
+// The particle blocks of a sample of n particles, decided from n alone (so that a resumed
+// run has the schedule it had): one below kBlockFromParticles, else an even number of equal
+// blocks of at most kBlockParticles (a block's particles and bonds, about 0.8 MB, fit one
+// core's L2 cache).
+constexpr std::size_t kBlockFromParticles = 8192, kBlockParticles = 4096;
+std::size_t bond_block_count(std::size_t n_particles, std::size_t block_particles = kBlockParticles);
+
+// The run's schedule: colour_bonds for one block; otherwise each block's inner bonds and
+// then the seam, each group coloured greedily in bond order.
+BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, std::size_t block_particles = kBlockParticles);
 
 // Which code computes the coloured bond forces: the scalar loop, or the vector kernel
 // (Google Highway; AVX-512, AVX2 or SSE4 where the processor has them, 128-bit emulation on
@@ -69,8 +91,10 @@ enum class BondKernel { kScalar, kVector };
 // The instruction set a kernel runs on here: "scalar", or Highway's target name.
 const char* bond_kernel_target(BondKernel kernel);
 
-// The same forces as add_bond_forces, colour by colour, over OpenMP threads when the
-// scene is large enough to pay for them. Energy is not accumulated (bond_energy gives it).
+// The same forces as add_bond_forces, colour by colour. A blocked schedule runs its blocks
+// over the OpenMP threads (one thread inside another parallel region); one group runs over
+// the threads colour by colour above kThreadedBonds. Energy is not accumulated
+// (bond_energy gives it).
 void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule, BondKernel kernel = BondKernel::kVector);
 
 }  // namespace granlab::dem

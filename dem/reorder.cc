@@ -81,8 +81,8 @@ void reorder_world(World& w, const std::vector<std::int32_t>& perm) {
     b.i[k] = inv[std::size_t(b.i[k])];
     b.j[k] = inv[std::size_t(b.j[k])];
   }
-  // Bonds by lower particle index first, then colour that order greedily and sort by
-  // (colour, position): within a colour the lower ends increase.
+  // Bonds by lower particle index first, then colour that order greedily and sort by the
+  // run's schedule (block, colour, position): within a colour the lower ends increase.
   std::vector<std::int32_t> by_end(b.size());
   std::iota(by_end.begin(), by_end.end(), 0);
   auto lower = [&](std::int32_t k) { return std::min(b.i[k], b.j[k]); };
@@ -91,7 +91,7 @@ void reorder_world(World& w, const std::vector<std::int32_t>& perm) {
     return lower(a) != lower(c) ? lower(a) < lower(c) : upper(a) < upper(c);
   });
   permute_bonds(b, by_end);
-  const BondSchedule s = colour_bonds(b, p.size());
+  const BondSchedule s = schedule_bonds(b, p.size());
   permute_bonds(b, std::vector<std::int32_t>(s.order.begin(), s.order.end()));
 }
 

@@ -6,10 +6,11 @@
 // gathers its bonds from all over the bond arrays. Reordering once, before the run:
 //   1. particles sorted by the Hilbert index of their centre (a 2^16 x 2^16 grid over the
 //      sample's bounding box): neighbours in space are near in memory, in every direction;
-//   2. bonds renumbered to the new particle indices and sorted by (colour, lower particle
-//      index): each colour pass then streams its bonds contiguously and touches the
-//      particles in increasing order. The greedy colouring of a colour-sorted list is the
-//      same colouring, so the run's schedule is the identity (BondSchedule::contiguous).
+//   2. bonds renumbered to the new particle indices and sorted by the run's schedule
+//      (particle block, colour, lower particle index; dem/bond_kernel.h): each colour pass
+//      then streams its bonds contiguously and touches the particles in increasing order.
+//      The greedy colouring of a sorted list is the same colouring, so the run's schedule
+//      is the identity (BondSchedule::contiguous).
 // The physics does not change, only the order of floating-point sums per particle.
 #pragma once
 #include <cstdint>

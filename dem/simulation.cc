@@ -29,9 +29,15 @@ std::string RunPlan::describe() const {
   line("reaction probe", reaction_probe, reaction_probe ? "reaction group requested" : "no reaction group");
   line("energy ledger", true, "always (sampled with the probes)");
   s << "  memory order: " << memory_order << "\n";
-  s << "  kernel threads: " << (one_thread ? "one (a small sample: independent runs of it go side by side)"
-                                           : "the team (a large sample: its runs go one after another)")
-    << "\n";
+  s << "  kernel threads: ";
+  if (blocks <= 1)
+    s << (one_thread ? "one (a small sample: independent runs of it go side by side)"
+                     : "the team, colour by colour (a large sample: its runs go one after another)");
+  else
+    s << "the team over " << blocks << " particle blocks, then the bonds between them"
+      << (one_thread ? " (independent runs of the sample go side by side, one thread each)"
+                     : " (a large sample: its runs go one after another)");
+  s << "\n";
   return s.str();
 }
 
@@ -47,6 +53,7 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
   plan.reaction_probe = o.reaction_group >= 0;
   plan.memory_order = w.memory_order;
   plan.one_thread = runs_on_one_thread(w.p.size(), w.bonds.size());
+  plan.blocks = bond_block_count(w.p.size());
   return plan;
 }
 
@@ -412,7 +419,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   apply_kinematics(w);
   split_particles(L);
   if (res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
-  if (res.plan.bonds) L.schedule = colour_bonds(w.bonds, w.p.size());
+  if (res.plan.bonds) L.schedule = schedule_bonds(w.bonds, w.p.size());
   choose_stages(L, res.plan);
   reserve_samples(L);
 
@@ -433,8 +440,8 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
   }
   L.progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
-  // Per-particle loops go parallel only where threads pay (each is trivially deterministic).
-  L.big = w.p.size() > kThreadedParticles;
+  // Per-particle loops go parallel where the bond forces do (each is trivially deterministic).
+  L.big = bond_block_count(w.p.size()) > 1 || w.p.size() > kThreadedParticles;
   const auto t_loop = std::chrono::steady_clock::now();
   step_loop_for(res.plan, L.free.size() == w.p.size())(L);
 

@@ -69,6 +69,7 @@ struct RunPlan {
   bool kinematics = false, evolution = false, region_probe = false, reaction_probe = false;
   std::string memory_order;  // particles and bonds (dem/reorder.h)
   bool one_thread = true;    // runs_on_one_thread (dem/bond_kernel.h)
+  std::size_t blocks = 1;    // particle blocks of the bond schedule (bond_block_count)
   std::string describe() const;
 };
 RunPlan plan_run(const World& w, const RunOptions& o);

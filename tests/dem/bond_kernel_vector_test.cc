@@ -88,6 +88,33 @@ TEST_P(VectorKernel, OneAndTwoThreadsAreBitIdentical) {
   expect_same_bits(a, b);
 }
 
+TEST_P(VectorKernel, BlockedScheduleIsBitIdenticalAcrossKernelsAndThreads) {
+  // Particle blocks run on the threads with no barrier between their colours; the scalar
+  // loop, the vector kernel on one and on two threads, and the kernel called inside another
+  // parallel region (an ensemble's run: then on its own thread) give the same bits.
+  World base = strained_lattice(7, 100, 110, true);
+  reorder_world(base, hilbert_order(base.p));
+  const BondSchedule sched = schedule_bonds(base.bonds, base.p.size());
+  ASSERT_GT(sched.blocks, 1u);
+  ASSERT_TRUE(sched.contiguous);
+  const int saved = granlab::threads::max_threads();
+  World scalar = base, one = base, two = base, nested = base;
+  granlab::threads::set_max_threads(1);
+  add_bond_forces(scalar.p, scalar.bonds, sched, BondKernel::kScalar);
+  add_bond_forces(one.p, one.bonds, sched);
+  granlab::threads::set_max_threads(2);
+  add_bond_forces(two.p, two.bonds, sched);
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    add_bond_forces(nested.p, nested.bonds, sched);
+  }
+  granlab::threads::set_max_threads(saved);
+  expect_same_bits(scalar, one);
+  expect_same_bits(one, two);
+  expect_same_bits(one, nested);
+}
+
 TEST_P(VectorKernel, RunConservesMomentumAndBalancesTheLedger) {
   World w = random_lattice(8, 20, 24);  // 480 disks, random velocities and spins
   double px0 = 0, py0 = 0, scale = 0;
