@@ -50,4 +50,7 @@ endif()
 target_compile_options(granlab_dem PRIVATE -fno-math-errno)
 # The vector bond kernel must give the scalar loop's bits: no fused multiply-adds in either
 # (the AVX2 and AVX-512 targets have FMA, and GCC contracts vector intrinsics too).
-set_source_files_properties(bond_kernel.cc bond_kernel_vector.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(bond_kernel.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# GCC 12 still fuses an SLP-vectorised (a b - c d, a d + c b) into vfmaddsub under
+# -ffp-contract=off (seen in the scalar lanes of this file on the AVX2 target).
+set_source_files_properties(bond_kernel_vector.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-slp-vectorize")

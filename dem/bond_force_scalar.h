@@ -41,14 +41,17 @@ inline BondArrays bond_arrays(Particles& p, Bonds& b) {
           b.kn.data(), b.ks.data(), b.kr.data(),     b.theta.data(),  b.ux.data(), b.uy.data()};
 }
 
-// Bond k's forces and torques added to its particles, its angle and direction advanced.
-// With d = |x_j - x_i|, n = (x_j - x_i)/d, t = n rotated by +90 degrees, r_s = r_i + r_j:
+// Bond k's law: the force on j (on i it is minus this) and the torques on i and j; its angle
+// and direction advanced. With d = |x_j - x_i|, n = (x_j - x_i)/d, t = n rotated by +90
+// degrees, r_s = r_i + r_j:
 //     u_n = d - d0,  u_s = r_s (theta - theta0) - (r_i phi_i + r_j phi_j),  dpsi = phi_j - phi_i,
 //     F_j = -k_n u_n n - k_s u_s (r_s / d) t = -F_i,
 //     T_i = k_s u_s r_i + k_r dpsi,  T_j = k_s u_s r_j - k_r dpsi.
 // One reciprocal and one square root per bond.
-inline void bond_force(const BondArrays& a, std::size_t k) {
-  if (a.broken[k]) return;
+struct BondLoad {
+  double Fx, Fy, Ti, Tj;
+};
+inline BondLoad bond_law(const BondArrays& a, std::size_t k) {
   const int i = a.bi[k], j = a.bj[k];
   const double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i];
   const double d = std::sqrt(dx * dx + dy * dy), inv_d = 1.0 / d;
@@ -63,14 +66,50 @@ inline void bond_force(const BondArrays& a, std::size_t k) {
   const double dpsi = a.phi[j] - a.phi[i];
   const double fn = -a.kn[k] * u_n;
   const double ts = a.ks[k] * u_s, ft = -ts * rs * inv_d;
-  const double Fx = fn * nx - ft * ny, Fy = fn * ny + ft * nx;
-  a.fx[j] += Fx;
-  a.fy[j] += Fy;
-  a.fx[i] -= Fx;
-  a.fy[i] -= Fy;
   const double tr = a.kr[k] * dpsi;
-  a.tq[i] += ts * ri + tr;
-  a.tq[j] += ts * rj - tr;
+  return {fn * nx - ft * ny, fn * ny + ft * nx, ts * ri + tr, ts * rj - tr};
+}
+
+// Bond k's forces and torques added to its particles (nothing for a broken bond).
+inline void bond_force(const BondArrays& a, std::size_t k) {
+  if (a.broken[k]) return;
+  const BondLoad L = bond_law(a, k);
+  const int i = a.bi[k], j = a.bj[k];
+  a.fx[j] += L.Fx;
+  a.fy[j] += L.Fy;
+  a.fx[i] -= L.Fx;
+  a.fy[i] -= L.Fy;
+  a.tq[i] += L.Ti;
+  a.tq[j] += L.Tj;
+}
+
+// Bond k's load as two records (fx, fy, t) for its ends, to be added to the particles later:
+// rec_i = (-F_x, -F_y, T_i), rec_j = (F_x, F_y, T_j); zeros for a broken bond. Adding -F is
+// subtracting F, to the bit. The particles' sums start from +0 (the cleared forces), so the
+// zeros of a broken bond leave every sum's bits as if it had been skipped.
+inline void bond_records(const BondArrays& a, std::size_t k, double* rec_i, double* rec_j) {
+  if (a.broken[k]) {
+    rec_i[0] = rec_i[1] = rec_i[2] = rec_j[0] = rec_j[1] = rec_j[2] = 0.0;
+    return;
+  }
+  const BondLoad L = bond_law(a, k);
+  rec_i[0] = -L.Fx, rec_i[1] = -L.Fy, rec_i[2] = L.Ti;
+  rec_j[0] = L.Fx, rec_j[1] = L.Fy, rec_j[2] = L.Tj;
+}
+
+// The records of a run of `count` bonds, the bond of slot m being bonds[m] (or k0 + m when
+// bonds is null), for slots [lo, hi): its i record at rec + 3 m, its j record at
+// rec + 3 (count + m).
+struct RecordRun {
+  const std::uint32_t* bonds;
+  std::size_t k0, count;
+  double* rec;
+  std::size_t bond(std::size_t m) const { return bonds ? bonds[m] : k0 + m; }
+  double* at_i(std::size_t m) const { return rec + 3 * m; }
+  double* at_j(std::size_t m) const { return rec + 3 * (count + m); }
+};
+inline void bond_records_range(const BondArrays& a, const RecordRun& run, std::size_t lo, std::size_t hi) {
+  for (std::size_t m = lo; m < hi; ++m) bond_records(a, run.bond(m), run.at_i(m), run.at_j(m));
 }
 
 // The bonds order[lo..hi), or lo..hi themselves when order is null.

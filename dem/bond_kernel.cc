@@ -78,9 +78,109 @@ BondSchedule colour_groups(const Bonds& b, std::size_t n_particles, std::size_t 
   return s;
 }
 
+// The bonds of group g as a run of record slots: a small sample's one group in storage
+// order (slot = bond index), a block's or the seam's in schedule order (slot = position
+// within the group).
+detail::RecordRun group_run(const BondSchedule& s, std::size_t g, double* rec) {
+  if (s.blocks <= 1) return {nullptr, 0, s.order.size(), rec};
+  const std::size_t lo = s.colour_start[s.group_start[g]], hi = s.colour_start[s.group_start[g + 1]];
+  return {s.contiguous ? nullptr : s.order.data() + lo, lo, hi - lo, rec};
+}
+
+// Each particle's bond ends in the order the colours reach it (schedule position), as record
+// slots: an i end is slot m of its run, a j end slot count + m.
+void link_ends(BondSchedule& s, const Bonds& b, std::size_t n_particles) {
+  const std::size_t nb = s.blocks, groups = nb > 1 ? nb + 1 : 1;
+  s.block_particles = nb > 1 ? (n_particles + nb - 1) / nb : n_particles;
+  s.ends_start.assign(n_particles + 1, 0);
+  s.seam_start.assign(n_particles + 1, 0);
+  auto each_end = [&](auto&& f) {
+    for (std::size_t g = 0; g < groups; ++g) {
+      const detail::RecordRun run = group_run(s, g, nullptr);
+      const bool seam = nb > 1 && g == nb;
+      const std::size_t q0 = nb > 1 ? run.k0 : 0;  // one group: all positions, slot = bond
+      for (std::size_t q = q0; q < q0 + run.count; ++q) {
+        const std::size_t k = s.order[q], m = nb > 1 ? q - q0 : k;
+        f(seam, std::size_t(b.i[k]), std::uint32_t(m));
+        f(seam, std::size_t(b.j[k]), std::uint32_t(run.count + m));
+      }
+    }
+  };
+  each_end([&](bool seam, std::size_t p, std::uint32_t) { ++(seam ? s.seam_start : s.ends_start)[p + 1]; });
+  for (std::size_t p = 0; p < n_particles; ++p) s.ends_start[p + 1] += s.ends_start[p], s.seam_start[p + 1] += s.seam_start[p];
+  s.ends.resize(s.ends_start.back());
+  s.seam_ends.resize(s.seam_start.back());
+  std::vector<std::uint32_t> next(s.ends_start.begin(), s.ends_start.end() - 1), next_seam(s.seam_start.begin(), s.seam_start.end() - 1);
+  each_end([&](bool seam, std::size_t p, std::uint32_t slot) {
+    if (seam)
+      s.seam_ends[next_seam[p]++] = slot;
+    else
+      s.ends[next[p]++] = slot;
+  });
+}
+
+// Adds to particles [lo, hi) the records of their bond ends in the schedule's order: their
+// block's, then the seam's (seam null: none).
+void add_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t lo, std::size_t hi, const double* rec,
+                 const double* seam) {
+  const std::uint32_t *__restrict es = s.ends_start.data(), *__restrict e = s.ends.data();
+  const std::uint32_t *__restrict ss = s.seam_start.data(), *__restrict se = s.seam_ends.data();
+  for (std::size_t p = lo; p < hi; ++p) {
+    double fx = a.fx[p], fy = a.fy[p], t = a.tq[p];
+    for (std::uint32_t q = es[p]; q < es[p + 1]; ++q) {
+      const double* r = rec + 3 * std::size_t(e[q]);
+      fx += r[0], fy += r[1], t += r[2];
+    }
+    if (seam)
+      for (std::uint32_t q = ss[p]; q < ss[p + 1]; ++q) {
+        const double* r = seam + 3 * std::size_t(se[q]);
+        fx += r[0], fy += r[1], t += r[2];
+      }
+    a.fx[p] = fx, a.fy[p] = fy, a.tq[p] = t;
+  }
+}
+
+// The vector kernel: the records of a block's bonds (in that core's cache), then its
+// particles' sums; the seam's records first, shared by the blocks.
+void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t n_particles) {
+  thread_local std::vector<double> own, seam_records;
+  const std::size_t nb = s.blocks;
+  detail::RecordRun seam = group_run(s, nb, nullptr);
+  if (nb > 1) {
+    if (seam_records.size() < 6 * seam.count) seam_records.resize(6 * seam.count);
+    seam.rec = seam_records.data();
+  }
+  auto block = [&](std::size_t g, std::vector<double>& buffer) {
+    detail::RecordRun run = group_run(s, g, nullptr);
+    if (buffer.size() < 6 * run.count) buffer.resize(6 * run.count);
+    run.rec = buffer.data();
+    detail::bond_records_vector(a, run, 0, run.count);
+    const std::size_t lo = g * s.block_particles, hi = std::min(n_particles, lo + s.block_particles);
+    add_records(a, s, lo, hi, run.rec, nb > 1 ? seam.rec : nullptr);
+  };
+  if (nb <= 1 || threads::in_parallel() || threads::max_threads() == 1) {
+    if (nb > 1) detail::bond_records_vector(a, seam, 0, seam.count);
+    for (std::size_t g = 0; g < nb; ++g) block(g, own);
+    return;
+  }
+#pragma omp parallel
+  {
+    const std::size_t nt = std::size_t(threads::team_size()), id = std::size_t(threads::thread_id());
+    const std::size_t chunk = (seam.count + nt - 1) / nt, lo = std::min(seam.count, id * chunk);
+    detail::bond_records_vector(a, seam, lo, std::min(seam.count, lo + chunk));
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t g = 0; g < nb; ++g) block(g, own);
+  }
+}
+
 }  // namespace
 
-BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) { return colour_groups(b, n_particles, 1, {}); }
+BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) {
+  BondSchedule s = colour_groups(b, n_particles, 1, {});
+  link_ends(s, b, n_particles);
+  return s;
+}
 
 std::size_t bond_block_count(std::size_t n_particles, std::size_t block_particles) {
   if (n_particles < kBlockFromParticles || block_particles == 0) return 1;
@@ -97,7 +197,9 @@ BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, std::size_t
     const std::size_t gi = std::size_t(b.i[k]) / size, gj = std::size_t(b.j[k]) / size;
     group[k] = std::uint32_t(gi == gj ? gi : nb);
   }
-  return colour_groups(b, n_particles, nb + 1, group);
+  BondSchedule s = colour_groups(b, n_particles, nb + 1, group);
+  link_ends(s, b, n_particles);
+  return s;
 }
 
 const char* bond_kernel_target(BondKernel kernel) {
@@ -105,58 +207,29 @@ const char* bond_kernel_target(BondKernel kernel) {
 }
 
 void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule, BondKernel kernel) {
-  const std::uint32_t* order = schedule.contiguous ? nullptr : schedule.order.data();
   const detail::BondArrays a = detail::bond_arrays(p, b);
-  const auto range = kernel == BondKernel::kScalar ? detail::bond_force_range : detail::bond_force_range_vector;
+  if (kernel == BondKernel::kVector) return add_bond_forces_by_records(a, schedule, p.size());
+  // The scalar loop: colour passes, each bond adding its forces to its particles.
+  const std::uint32_t* order = schedule.contiguous ? nullptr : schedule.order.data();
   auto colour = [&](std::size_t c) {
-    range(a, order, std::ptrdiff_t(schedule.colour_start[c]), std::ptrdiff_t(schedule.colour_start[c + 1]));
+    detail::bond_force_range(a, order, std::ptrdiff_t(schedule.colour_start[c]), std::ptrdiff_t(schedule.colour_start[c + 1]));
   };
-  // One colour over the team: each thread a static chunk, in index order. Both kernels give
-  // every bond the same bits wherever a vector starts, so the sums per particle do not
-  // depend on the threads.
-  auto colour_over_team = [&](std::size_t c) {
+  const std::size_t nc = schedule.colours();
+  // Below kThreadedBonds a barrier per colour costs more than the colour's work.
+  if (threads::in_parallel() || threads::max_threads() == 1 || b.size() <= kThreadedBonds) {
+    for (std::size_t c = 0; c < nc; ++c) colour(c);
+    return;
+  }
+  // One colour over the team: each thread a static chunk, in index order; a particle meets
+  // one bond per colour, so its sum's order is the colours' on any number of threads.
+#pragma omp parallel
+  for (std::size_t c = 0; c < nc; ++c) {
     const std::ptrdiff_t lo = std::ptrdiff_t(schedule.colour_start[c]), hi = std::ptrdiff_t(schedule.colour_start[c + 1]);
     const int nt = threads::team_size(), id = threads::thread_id();
     const std::ptrdiff_t chunk = (hi - lo + nt - 1) / nt;
     const std::ptrdiff_t lo_t = std::min(hi, lo + id * chunk), hi_t = std::min(hi, lo_t + chunk);
-    range(a, order, lo_t, hi_t);
-  };
-  const std::size_t nc = schedule.colours();
-  const bool alone = threads::in_parallel() || threads::max_threads() == 1;
-  if (schedule.blocks <= 1) {
-    // Below kThreadedBonds a barrier per colour costs more than the colour's work.
-    if (alone || b.size() <= kThreadedBonds) {
-      for (std::size_t c = 0; c < nc; ++c) colour(c);
-      return;
-    }
-#pragma omp parallel
-    for (std::size_t c = 0; c < nc; ++c) {
-      colour_over_team(c);
+    detail::bond_force_range(a, order, lo_t, hi_t);
 #pragma omp barrier
-    }
-    return;
-  }
-  // Blocks, then the seam: the same order of sums per particle on any number of threads.
-  const std::size_t nb = schedule.blocks, seam_lo = schedule.group_start[nb], seam_hi = schedule.group_start[nb + 1];
-  if (alone) {
-    for (std::size_t c = 0; c < nc; ++c) colour(c);
-    return;
-  }
-  const bool seam_over_team = schedule.colour_start[seam_hi] - schedule.colour_start[seam_lo] > kThreadedBonds;
-#pragma omp parallel
-  {
-#pragma omp for schedule(static)
-    for (std::size_t g = 0; g < nb; ++g)
-      for (std::size_t c = schedule.group_start[g]; c < schedule.group_start[g + 1]; ++c) colour(c);
-    if (seam_over_team) {
-      for (std::size_t c = seam_lo; c < seam_hi; ++c) {
-        colour_over_team(c);
-#pragma omp barrier
-      }
-    } else {
-#pragma omp single
-      for (std::size_t c = seam_lo; c < seam_hi; ++c) colour(c);
-    }
   }
 }
 

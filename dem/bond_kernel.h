@@ -60,12 +60,21 @@ double bond_energy(const Particles& p, const Bonds& b);
 // The blocks share no particle, so each is one thread's work, colour after colour while its
 // particles stay in that core's cache, with no barrier between colours; the bonds between
 // blocks follow. A particle receives its block's colours in order, then the seam's.
+//
+// The vector kernel computes each bond's load once into records for its two ends and then
+// adds, particle by particle, the records of its bond ends in the order the colours reach
+// them: each particle's sum is the colour passes' sum, to the bit, with no force scattered.
 struct BondSchedule {
   std::vector<std::uint32_t> order;       // bond indices, colour by colour
   std::vector<std::size_t> colour_start;  // colour c is order[colour_start[c] .. colour_start[c+1])
   std::vector<std::size_t> group_start;   // group g is colours group_start[g] .. group_start[g+1]
   std::size_t blocks = 1;                 // groups 0 .. blocks-1; with blocks > 1 the seam follows
+  std::size_t block_particles = 0;        // block g is particles [g, g + 1) times this
   bool contiguous = false;                // order is the identity (bonds stored colour by colour)
+  // Particle p's bond ends in its sum's order, as record slots (dem/bond_force_scalar.h,
+  // RecordRun) of its block's run: ends[ends_start[p] .. ends_start[p + 1]), then those of
+  // the seam's run, seam_ends[seam_start[p] .. seam_start[p + 1]).
+  std::vector<std::uint32_t> ends_start, ends, seam_start, seam_ends;
   std::size_t colours() const { return colour_start.empty() ? 0 : colour_start.size() - 1; }
 };
 // Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice),

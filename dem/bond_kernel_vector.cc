@@ -2,9 +2,10 @@
 // and 5.6), compiled once per instruction set by Highway's foreach_target and chosen at run
 // time. Every lane does the scalar law's operations in the scalar law's order, without
 // fused multiply-adds (this file is compiled with -ffp-contract=off), and square root and
-// division are correctly rounded on every target: the forces are the scalar loop's to the
+// division are correctly rounded on every target: the records are the scalar law's to the
 // last bit. A vector whose bonds include a broken one, or a turn outside the series' range,
-// is handed to the scalar law whole.
+// is handed to the scalar law whole. The records leave the vector with contiguous stores;
+// no force is scattered here (dem/bond_kernel.cc adds them per particle).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "dem/bond_kernel_vector.cc"
 #include <hwy/foreach_target.h>  // before highway.h
@@ -31,17 +32,18 @@ V AsinSeries(D d, V s) {
   return hn::Mul(s, p);
 }
 
-// The bond indices k and particle indices i, j of bonds [q, q + N) as 64-bit lanes, and
-// whether any of them is broken. Ordered reads k from order (staged through the stack);
-// otherwise k = q.. q + N, and i, j are loaded as 32-bit vectors and widened.
-template <bool Ordered, class DI, class VI = hn::Vec<DI>>
-bool BondIndices(DI di, const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t q, VI& vk, VI& vi, VI& vj) {
+// The bond indices k and particle indices i, j of slots [m, m + N) of a run as 64-bit
+// lanes, and whether any of the bonds is broken. Listed reads k from run.bonds (staged
+// through the stack); otherwise k = k0 + m.., and i, j are loaded as 32-bit vectors and
+// widened.
+template <bool Listed, class DI, class VI = hn::Vec<DI>>
+bool BondIndices(DI di, const BondArrays& a, const RecordRun& run, std::size_t m, VI& vk, VI& vi, VI& vj) {
   const std::size_t n = hn::Lanes(di);
-  if constexpr (Ordered) {
+  if constexpr (Listed) {
     HWY_ALIGN std::int64_t kk[HWY_MAX_BYTES / 8], ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
     bool broken = false;
     for (std::size_t l = 0; l < n; ++l) {
-      const std::size_t k = order[q + std::ptrdiff_t(l)];
+      const std::size_t k = run.bonds[m + l];
       kk[l] = std::int64_t(k), ii[l] = a.bi[k], jj[l] = a.bj[k];
       broken |= a.broken[k] != 0;
     }
@@ -49,26 +51,29 @@ bool BondIndices(DI di, const BondArrays& a, const std::uint32_t* order, std::pt
     return broken;
   } else {
     const hn::Rebind<std::int32_t, DI> d32;
+    const std::size_t k = run.k0 + m;
     vk = hn::Zero(di);  // unused: the bond arrays are loaded contiguously
-    vi = hn::PromoteTo(di, hn::LoadU(d32, a.bi + q)), vj = hn::PromoteTo(di, hn::LoadU(d32, a.bj + q));
+    vi = hn::PromoteTo(di, hn::LoadU(d32, a.bi + k)), vj = hn::PromoteTo(di, hn::LoadU(d32, a.bj + k));
     std::uint64_t flags = 0;  // at most 8 lanes of doubles: the broken flags fit one word
-    std::memcpy(&flags, a.broken + q, n);
+    std::memcpy(&flags, a.broken + k, n);
     return flags != 0;
   }
 }
 
-// Bonds [q, q + N) of the range; Ordered reads their indices from order (gathers from the
-// bond arrays), otherwise they are the bonds q.. q + N themselves (contiguous loads).
-template <bool Ordered>
-void BondVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t q) {
+// Slots [m, m + N) of a run: the bond law on N bonds, their two ends' records stored
+// interleaved as (fx, fy, t) triples (bond_records' layout). Listed bonds are gathered from
+// the bond arrays, the others loaded contiguously.
+template <bool Listed>
+void RecordVector(const BondArrays& a, const RecordRun& run, std::size_t m) {
   const hn::ScalableTag<double> d;
   const hn::RebindToSigned<decltype(d)> di;
   using V = hn::Vec<decltype(d)>;
   const std::size_t n = hn::Lanes(d);
   hn::Vec<decltype(di)> vk, vi, vj;
-  if (BondIndices<Ordered>(di, a, order, q, vk, vi, vj)) return bond_force_range(a, order, q, q + std::ptrdiff_t(n));
-  auto bond = [&](const double* v) { return Ordered ? hn::GatherIndex(d, v, vk) : hn::LoadU(d, v + q); };
-  auto put = [&](V v, double* to) { Ordered ? hn::ScatterIndex(v, d, to, vk) : hn::StoreU(v, d, to + q); };
+  if (BondIndices<Listed>(di, a, run, m, vk, vi, vj)) return bond_records_range(a, run, m, m + n);
+  const std::size_t k = run.k0 + m;
+  auto bond = [&](const double* v) { return Listed ? hn::GatherIndex(d, v, vk) : hn::LoadU(d, v + k); };
+  auto put = [&](V v, double* to) { Listed ? hn::ScatterIndex(v, d, to, vk) : hn::StoreU(v, d, to + k); };
   const V dx = hn::Sub(hn::GatherIndex(d, a.x, vj), hn::GatherIndex(d, a.x, vi));
   const V dy = hn::Sub(hn::GatherIndex(d, a.y, vj), hn::GatherIndex(d, a.y, vi));
   const V dist = hn::Sqrt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)));
@@ -77,7 +82,7 @@ void BondVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t 
   const V oux = bond(a.ux), ouy = bond(a.uy);
   const V s = hn::Sub(hn::Mul(oux, ny), hn::Mul(ouy, nx)), dot = hn::Add(hn::Mul(oux, nx), hn::Mul(ouy, ny));
   const auto small = hn::And(hn::Gt(dot, hn::Zero(d)), hn::Lt(hn::Abs(s), hn::Set(d, 0.05)));
-  if (!hn::AllTrue(d, small)) return bond_force_range(a, order, q, q + std::ptrdiff_t(n));
+  if (!hn::AllTrue(d, small)) return bond_records_range(a, run, m, m + n);
   const V theta = hn::Add(bond(a.th), AsinSeries(d, s));
   put(theta, a.th), put(nx, a.ux), put(ny, a.uy);
   const V ri = hn::GatherIndex(d, a.r, vi), rj = hn::GatherIndex(d, a.r, vj), rs = hn::Add(ri, rj);
@@ -89,30 +94,15 @@ void BondVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t 
   const V ts = hn::Mul(bond(a.ks), u_s), ft = hn::Mul(hn::Mul(hn::Neg(ts), rs), inv_d);
   const V Fx = hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), Fy = hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx));
   const V tr = hn::Mul(bond(a.kr), dpsi);
-  // The forces leave the vector through the stack and are added lane by lane, in bond order
-  // as the scalar loop adds them: on x86 six gathers and six scatters of the force arrays
-  // cost more than these twelve scalar accesses.
-  HWY_ALIGN double fx[HWY_MAX_BYTES / 8], fy[HWY_MAX_BYTES / 8], ti[HWY_MAX_BYTES / 8], tj[HWY_MAX_BYTES / 8];
-  HWY_ALIGN std::int64_t ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
-  hn::Store(Fx, d, fx), hn::Store(Fy, d, fy);
-  hn::Store(hn::Add(hn::Mul(ts, ri), tr), d, ti), hn::Store(hn::Sub(hn::Mul(ts, rj), tr), d, tj);
-  hn::Store(vi, di, ii), hn::Store(vj, di, jj);
-  for (std::size_t l = 0; l < n; ++l) {
-    const std::int64_t i = ii[l], j = jj[l];
-    a.fx[j] += fx[l];
-    a.fy[j] += fy[l];
-    a.fx[i] -= fx[l];
-    a.fy[i] -= fy[l];
-    a.tq[i] += ti[l];
-    a.tq[j] += tj[l];
-  }
+  hn::StoreInterleaved3(hn::Neg(Fx), hn::Neg(Fy), hn::Add(hn::Mul(ts, ri), tr), d, run.at_i(m));
+  hn::StoreInterleaved3(Fx, Fy, hn::Sub(hn::Mul(ts, rj), tr), d, run.at_j(m));
 }
 
-void BondForceRangeVector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  const std::ptrdiff_t n = std::ptrdiff_t(hn::Lanes(hn::ScalableTag<double>()));
-  std::ptrdiff_t q = lo;
-  for (; q + n <= hi; q += n) order ? BondVector<true>(a, order, q) : BondVector<false>(a, order, q);
-  bond_force_range(a, order, q, hi);
+void BondRecordsVector(const BondArrays& a, const RecordRun& run, std::size_t lo, std::size_t hi) {
+  const std::size_t n = hn::Lanes(hn::ScalableTag<double>());
+  std::size_t m = lo;
+  for (; m + n <= hi; m += n) run.bonds ? RecordVector<true>(a, run, m) : RecordVector<false>(a, run, m);
+  bond_records_range(a, run, m, hi);
 }
 
 const char* TargetHere() { return hwy::TargetName(HWY_TARGET); }
@@ -124,11 +114,11 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace granlab::dem::detail {
 
-HWY_EXPORT(BondForceRangeVector);
+HWY_EXPORT(BondRecordsVector);
 HWY_EXPORT(TargetHere);
 
-void bond_force_range_vector(const BondArrays& a, const std::uint32_t* order, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  HWY_DYNAMIC_DISPATCH(BondForceRangeVector)(a, order, lo, hi);
+void bond_records_vector(const BondArrays& a, const RecordRun& run, std::size_t lo, std::size_t hi) {
+  HWY_DYNAMIC_DISPATCH(BondRecordsVector)(a, run, lo, hi);
 }
 
 const char* bond_vector_target() { return HWY_DYNAMIC_DISPATCH(TargetHere)(); }

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/bond_kernel.h"
 #include "dem/world.h"
 
 namespace granlab::dem {
@@ -33,8 +34,10 @@ void permute_bonds(Bonds& b, const std::vector<std::int32_t>& order);
 // the groups' member lists, then sorts the bonds by colour and lower particle index.
 void reorder_world(World& w, const std::vector<std::int32_t>& perm);
 
-// The default for scenes: Hilbert order from this many particles up (below it the whole
-// sample sits in cache and the generator's order costs nothing).
-constexpr std::size_t kReorderFromParticles = 20000;
+// The default for scenes: Hilbert order from this many particles up, where the bond
+// schedule cuts the sample into particle blocks (dem/bond_kernel.h), so that each block is
+// a compact patch whose bonds are stored together. Below it the whole sample sits in cache
+// and the generator's order costs little.
+constexpr std::size_t kReorderFromParticles = kBlockFromParticles;
 
 }  // namespace granlab::dem
