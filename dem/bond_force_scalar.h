@@ -100,10 +100,15 @@ inline void bond_records(const BondArrays& a, std::size_t k, double* rec_i, doub
 // The records of a run of `count` bonds, the bond of slot m being bonds[m] (or k0 + m when
 // bonds is null), for slots [lo, hi): its i record at rec + 3 m, its j record at
 // rec + 3 (count + m).
+// A run whose bonds all have both ends in one block of particles may also carry the
+// block's positions packed as (x, y, phi, r) per particle, particle p at
+// packed + 4 (p - base): one load per bond end instead of four gathers.
 struct RecordRun {
   const std::uint32_t* bonds;
   std::size_t k0, count;
   double* rec;
+  const double* packed = nullptr;
+  std::size_t base = 0;
   std::size_t bond(std::size_t m) const { return bonds ? bonds[m] : k0 + m; }
   double* at_i(std::size_t m) const { return rec + 3 * m; }
   double* at_j(std::size_t m) const { return rec + 3 * (count + m); }

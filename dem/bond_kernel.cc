@@ -150,12 +150,16 @@ void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule&
     if (seam_records.size() < 6 * seam.count) seam_records.resize(6 * seam.count);
     seam.rec = seam_records.data();
   }
+  // A block's particles are packed first: its bonds then read one record per end.
   auto block = [&](std::size_t g, std::vector<double>& buffer) {
     detail::RecordRun run = group_run(s, g, nullptr);
-    if (buffer.size() < 6 * run.count) buffer.resize(6 * run.count);
-    run.rec = buffer.data();
-    detail::bond_records_vector(a, run, 0, run.count);
     const std::size_t lo = g * s.block_particles, hi = std::min(n_particles, lo + s.block_particles);
+    if (buffer.size() < 6 * run.count + 4 * (hi - lo)) buffer.resize(6 * run.count + 4 * (hi - lo));
+    run.rec = buffer.data();
+    double* packed = buffer.data() + 6 * run.count;
+    detail::pack_particles_vector(a, lo, hi, packed);
+    run.packed = packed, run.base = lo;
+    detail::bond_records_vector(a, run, 0, run.count);
     add_records(a, s, lo, hi, run.rec, nb > 1 ? seam.rec : nullptr);
   };
   if (nb <= 1 || threads::in_parallel() || threads::max_threads() == 1) {

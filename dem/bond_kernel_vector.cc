@@ -60,6 +60,47 @@ bool BondIndices(DI di, const BondArrays& a, const RecordRun& run, std::size_t m
   }
 }
 
+#if HWY_TARGET != HWY_SCALAR
+// Four records of four doubles into four vectors of their fields (c0 the first fields, in
+// record order): the 4 x 4 transpose on 256-bit vectors.
+template <class D4, class V4 = hn::Vec<D4>>
+HWY_INLINE void Transpose4(D4 d4, V4 r0, V4 r1, V4 r2, V4 r3, V4& c0, V4& c1, V4& c2, V4& c3) {
+  const V4 t0 = hn::InterleaveLower(d4, r0, r1), t1 = hn::InterleaveUpper(d4, r0, r1);
+  const V4 t2 = hn::InterleaveLower(d4, r2, r3), t3 = hn::InterleaveUpper(d4, r2, r3);
+  c0 = hn::ConcatLowerLower(d4, t2, t0), c1 = hn::ConcatLowerLower(d4, t3, t1);
+  c2 = hn::ConcatUpperUpper(d4, t2, t0), c3 = hn::ConcatUpperUpper(d4, t3, t1);
+}
+#endif
+
+// The ends' (x, y, phi, r) of N bonds from a run's packed block, idx[l] the particle of lane
+// l: with 4 or 8 lanes one 256-bit load per end and 4 x 4 transposes; with fewer lanes
+// gathers from the packed records.
+template <class D, class Index, class V = hn::Vec<D>>
+HWY_INLINE void PackedEnds(D d, const RecordRun& run, const Index* idx, V& x, V& y, V& phi, V& r) {
+  const double* P = run.packed;
+  const std::int64_t base = std::int64_t(run.base);
+#if HWY_TARGET != HWY_SCALAR
+  auto at = [&](std::size_t l) { return P + 4 * (idx[l] - base); };
+  if constexpr (hn::MaxLanes(D()) == 8) {
+    const hn::Half<D> d4;
+    hn::Vec<decltype(d4)> a0, a1, a2, a3, b0, b1, b2, b3;
+    Transpose4(d4, hn::LoadU(d4, at(0)), hn::LoadU(d4, at(1)), hn::LoadU(d4, at(2)), hn::LoadU(d4, at(3)), a0, a1, a2, a3);
+    Transpose4(d4, hn::LoadU(d4, at(4)), hn::LoadU(d4, at(5)), hn::LoadU(d4, at(6)), hn::LoadU(d4, at(7)), b0, b1, b2, b3);
+    x = hn::Combine(d, b0, a0), y = hn::Combine(d, b1, a1), phi = hn::Combine(d, b2, a2), r = hn::Combine(d, b3, a3);
+  } else if constexpr (hn::MaxLanes(D()) == 4) {
+    Transpose4(d, hn::LoadU(d, at(0)), hn::LoadU(d, at(1)), hn::LoadU(d, at(2)), hn::LoadU(d, at(3)), x, y, phi, r);
+  } else
+#endif
+  {
+    const hn::RebindToSigned<D> di;
+    HWY_ALIGN std::int64_t wide[HWY_MAX_BYTES / 8];
+    for (std::size_t l = 0; l < hn::Lanes(d); ++l) wide[l] = std::int64_t(idx[l]);
+    const auto v = hn::Mul(hn::Sub(hn::Load(di, wide), hn::Set(di, base)), hn::Set(di, 4));
+    x = hn::GatherIndex(d, P, v), y = hn::GatherIndex(d, P + 1, v);
+    phi = hn::GatherIndex(d, P + 2, v), r = hn::GatherIndex(d, P + 3, v);
+  }
+}
+
 // Slots [m, m + N) of a run: the bond law on N bonds, their two ends' records stored
 // interleaved as (fx, fy, t) triples (bond_records' layout). Listed bonds are gathered from
 // the bond arrays, the others loaded contiguously.
@@ -74,8 +115,25 @@ void RecordVector(const BondArrays& a, const RecordRun& run, std::size_t m) {
   const std::size_t k = run.k0 + m;
   auto bond = [&](const double* v) { return Listed ? hn::GatherIndex(d, v, vk) : hn::LoadU(d, v + k); };
   auto put = [&](V v, double* to) { Listed ? hn::ScatterIndex(v, d, to, vk) : hn::StoreU(v, d, to + k); };
-  const V dx = hn::Sub(hn::GatherIndex(d, a.x, vj), hn::GatherIndex(d, a.x, vi));
-  const V dy = hn::Sub(hn::GatherIndex(d, a.y, vj), hn::GatherIndex(d, a.y, vi));
+  V xi, yi, phi_i, ri, xj, yj, phi_j, rj;
+  if (run.packed) {
+    // The ends' indices as scalars: the bond arrays' own (contiguous bonds) or staged ones.
+    HWY_ALIGN std::int64_t ii[HWY_MAX_BYTES / 8], jj[HWY_MAX_BYTES / 8];
+    if (Listed) {
+      hn::Store(vi, di, ii), hn::Store(vj, di, jj);
+      PackedEnds(d, run, ii, xi, yi, phi_i, ri);
+      PackedEnds(d, run, jj, xj, yj, phi_j, rj);
+    } else {
+      PackedEnds(d, run, a.bi + k, xi, yi, phi_i, ri);
+      PackedEnds(d, run, a.bj + k, xj, yj, phi_j, rj);
+    }
+  } else {
+    xi = hn::GatherIndex(d, a.x, vi), yi = hn::GatherIndex(d, a.y, vi);
+    xj = hn::GatherIndex(d, a.x, vj), yj = hn::GatherIndex(d, a.y, vj);
+    phi_i = hn::GatherIndex(d, a.phi, vi), ri = hn::GatherIndex(d, a.r, vi);
+    phi_j = hn::GatherIndex(d, a.phi, vj), rj = hn::GatherIndex(d, a.r, vj);
+  }
+  const V dx = hn::Sub(xj, xi), dy = hn::Sub(yj, yi);
   const V dist = hn::Sqrt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)));
   const V inv_d = hn::Div(hn::Set(d, 1.0), dist);
   const V nx = hn::Mul(dx, inv_d), ny = hn::Mul(dy, inv_d);
@@ -85,8 +143,7 @@ void RecordVector(const BondArrays& a, const RecordRun& run, std::size_t m) {
   if (!hn::AllTrue(d, small)) return bond_records_range(a, run, m, m + n);
   const V theta = hn::Add(bond(a.th), AsinSeries(d, s));
   put(theta, a.th), put(nx, a.ux), put(ny, a.uy);
-  const V ri = hn::GatherIndex(d, a.r, vi), rj = hn::GatherIndex(d, a.r, vj), rs = hn::Add(ri, rj);
-  const V phi_i = hn::GatherIndex(d, a.phi, vi), phi_j = hn::GatherIndex(d, a.phi, vj);
+  const V rs = hn::Add(ri, rj);
   const V u_n = hn::Sub(dist, bond(a.d0));
   const V u_s = hn::Sub(hn::Mul(rs, hn::Sub(theta, bond(a.theta0))), hn::Add(hn::Mul(ri, phi_i), hn::Mul(rj, phi_j)));
   const V dpsi = hn::Sub(phi_j, phi_i);
@@ -105,6 +162,20 @@ void BondRecordsVector(const BondArrays& a, const RecordRun& run, std::size_t lo
   bond_records_range(a, run, m, hi);
 }
 
+// Particles [lo, hi) as (x, y, phi, r) records at packed + 4 (p - lo).
+void PackParticlesVector(const BondArrays& a, std::size_t lo, std::size_t hi, double* packed) {
+  const hn::ScalableTag<double> d;
+  const std::size_t n = hn::Lanes(d);
+  std::size_t p = lo;
+  for (; p + n <= hi; p += n)
+    hn::StoreInterleaved4(hn::LoadU(d, a.x + p), hn::LoadU(d, a.y + p), hn::LoadU(d, a.phi + p), hn::LoadU(d, a.r + p), d,
+                          packed + 4 * (p - lo));
+  for (; p < hi; ++p) {
+    double* q = packed + 4 * (p - lo);
+    q[0] = a.x[p], q[1] = a.y[p], q[2] = a.phi[p], q[3] = a.r[p];
+  }
+}
+
 const char* TargetHere() { return hwy::TargetName(HWY_TARGET); }
 
 }  // namespace HWY_NAMESPACE
@@ -115,7 +186,12 @@ HWY_AFTER_NAMESPACE();
 namespace granlab::dem::detail {
 
 HWY_EXPORT(BondRecordsVector);
+HWY_EXPORT(PackParticlesVector);
 HWY_EXPORT(TargetHere);
+
+void pack_particles_vector(const BondArrays& a, std::size_t lo, std::size_t hi, double* packed) {
+  HWY_DYNAMIC_DISPATCH(PackParticlesVector)(a, lo, hi, packed);
+}
 
 void bond_records_vector(const BondArrays& a, const RecordRun& run, std::size_t lo, std::size_t hi) {
   HWY_DYNAMIC_DISPATCH(BondRecordsVector)(a, run, lo, hi);
