@@ -4,6 +4,7 @@ add_library(granlab_dem
   bond_stiffness.cc
   bond_kernel.cc
   bond_kernel_vector.cc
+  integrator_vector.cc
   contact.cc
   world.cc
   # the linearised network, the stable step and the static path
@@ -53,4 +54,4 @@ target_compile_options(granlab_dem PRIVATE -fno-math-errno)
 set_source_files_properties(bond_kernel.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # GCC 12 still fuses an SLP-vectorised (a b - c d, a d + c b) into vfmaddsub under
 # -ffp-contract=off (seen in the scalar lanes of this file on the AVX2 target).
-set_source_files_properties(bond_kernel_vector.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-slp-vectorize")
+set_source_files_properties(bond_kernel_vector.cc integrator_vector.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-slp-vectorize")

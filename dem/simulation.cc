@@ -10,6 +10,7 @@
 #include "core/interrupt.h"
 #include "core/threads.h"
 #include "dem/bond_kernel.h"
+#include "dem/integrator_vector.h"
 
 namespace granlab::dem {
 
@@ -259,9 +260,20 @@ void over(const Loop& L, std::ptrdiff_t count, Range&& range) {
   }
 }
 
+detail::VerletArrays verlet_arrays(Particles& p) {
+  return {p.x.data(),  p.y.data(),  p.phi.data(), p.vx.data(),    p.vy.data(),   p.w.data(),
+          p.fx.data(), p.fy.data(), p.t.data(),   p.inv_m.data(), p.inv_I.data()};
+}
+
 void kick(Loop& L) {
   Particles& p = L.w.p;
   const double dt = L.o.dt_s;
+  if (L.free.size() == p.size()) {  // every particle free: contiguous, on vectors
+    const detail::VerletArrays a = verlet_arrays(p);
+    return over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+      detail::kick_vector(a, dt, std::size_t(lo), std::size_t(hi));
+    });
+  }
   over(L, std::ptrdiff_t(L.free.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
     const int* fr = L.free.data();
     for (std::ptrdiff_t a = lo; a < hi; ++a) {
@@ -292,27 +304,9 @@ void kick_drift_clear(Loop& L) {
   Particles& p = L.w.p;
   const double dt = L.o.dt_s;
   L.forces_cleared = true;
+  const detail::VerletArrays a = verlet_arrays(p);
   over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
-    double* __restrict x = p.x.data();
-    double* __restrict y = p.y.data();
-    double* __restrict phi = p.phi.data();
-    double* __restrict vx = p.vx.data();
-    double* __restrict vy = p.vy.data();
-    double* __restrict w = p.w.data();
-    double* __restrict fx = p.fx.data();
-    double* __restrict fy = p.fy.data();
-    double* __restrict tq = p.t.data();
-    const double* __restrict im = p.inv_m.data();
-    const double* __restrict iI = p.inv_I.data();
-    for (std::ptrdiff_t k = lo; k < hi; ++k) {
-      vx[k] += 0.5 * dt * fx[k] * im[k];
-      vy[k] += 0.5 * dt * fy[k] * im[k];
-      w[k] += 0.5 * dt * tq[k] * iI[k];
-      fx[k] = fy[k] = tq[k] = 0.0;
-      x[k] += dt * vx[k];
-      y[k] += dt * vy[k];
-      phi[k] += dt * w[k];
-    }
+    detail::kick_drift_clear_vector(a, dt, std::size_t(lo), std::size_t(hi));
   });
 }
 

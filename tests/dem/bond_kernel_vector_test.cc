@@ -9,6 +9,7 @@
 
 #include "core/threads.h"
 #include "dem/bond_kernel.h"
+#include "dem/integrator_vector.h"
 #include "dem/reorder.h"
 #include "test_util.h"
 
@@ -113,6 +114,44 @@ TEST_P(VectorKernel, BlockedScheduleIsBitIdenticalAcrossKernelsAndThreads) {
   expect_same_bits(scalar, one);
   expect_same_bits(one, two);
   expect_same_bits(one, nested);
+}
+
+TEST_P(VectorKernel, VerletPassesAreTheScalarLoopsBitForBit) {
+  // The kick-drift-clear and the kick on vectors against the scalar Verlet loop
+  // (docs/physics.md section 5.5), over a range that leaves a remainder on every width.
+  const std::size_t n = 1003;
+  std::vector<double> in[11];
+  for (int q = 0; q < 11; ++q) {
+    in[q].resize(n);
+    for (std::size_t k = 0; k < n; ++k) in[q][k] = std::sin(0.37 * double(k) + q) * std::pow(10.0, q % 4 - 2);
+  }
+  auto arrays = [](std::vector<double>* v) {
+    return granlab::dem::detail::VerletArrays{v[0].data(), v[1].data(), v[2].data(), v[3].data(),
+                                              v[4].data(), v[5].data(), v[6].data(), v[7].data(),
+                                              v[8].data(), v[9].data(), v[10].data()};
+  };
+  const double dt = 3.7e-8;
+  for (const bool drift : {true, false}) {
+    std::vector<double> ref[11], vec[11];
+    for (int q = 0; q < 11; ++q) ref[q] = vec[q] = in[q];
+    std::vector<double>*r = ref;
+    for (std::size_t k = 3; k < n; ++k) {
+      r[3][k] += 0.5 * dt * r[6][k] * r[9][k];
+      r[4][k] += 0.5 * dt * r[7][k] * r[9][k];
+      r[5][k] += 0.5 * dt * r[8][k] * r[10][k];
+      if (!drift) continue;
+      r[6][k] = r[7][k] = r[8][k] = 0.0;
+      r[0][k] += dt * r[3][k];
+      r[1][k] += dt * r[4][k];
+      r[2][k] += dt * r[5][k];
+    }
+    if (drift)
+      granlab::dem::detail::kick_drift_clear_vector(arrays(vec), dt, 3, n);
+    else
+      granlab::dem::detail::kick_vector(arrays(vec), dt, 3, n);
+    for (int q = 0; q < 9; ++q)
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(vec[q][k], ref[q][k]) << drift << " " << q << " " << k;
+  }
 }
 
 TEST_P(VectorKernel, RunConservesMomentumAndBalancesTheLedger) {
