@@ -83,26 +83,13 @@ inline void bond_force(const BondArrays& a, std::size_t k) {
   a.tq[j] += L.Tj;
 }
 
-// Bond k's load as two records (fx, fy, t) for its ends, to be added to the particles later:
-// rec_i = (-F_x, -F_y, T_i), rec_j = (F_x, F_y, T_j); zeros for a broken bond. Adding -F is
-// subtracting F, to the bit. The particles' sums start from +0 (the cleared forces), so the
-// zeros of a broken bond leave every sum's bits as if it had been skipped.
-inline void bond_records(const BondArrays& a, std::size_t k, double* rec_i, double* rec_j) {
-  if (a.broken[k]) {
-    rec_i[0] = rec_i[1] = rec_i[2] = rec_j[0] = rec_j[1] = rec_j[2] = 0.0;
-    return;
-  }
-  const BondLoad L = bond_law(a, k);
-  rec_i[0] = -L.Fx, rec_i[1] = -L.Fy, rec_i[2] = L.Ti;
-  rec_j[0] = L.Fx, rec_j[1] = L.Fy, rec_j[2] = L.Tj;
-}
-
-// The records of a run of `count` bonds, the bond of slot m being bonds[m] (or k0 + m when
-// bonds is null), for slots [lo, hi): its i record at rec + 3 m, its j record at
-// rec + 3 (count + m).
-// A run whose bonds all have both ends in one block of particles may also carry the
-// block's positions packed as (x, y, phi, r) per particle, particle p at
-// packed + 4 (p - base): one load per bond end instead of four gathers.
+// A run of `count` bonds, the bond of slot m being bonds[m] (or k0 + m when bonds is null),
+// and the records of their loads: bond m's i end is end m, its j end end count + m, and
+// end e's record is (X[e], Y[e], T[e]) with X = rec, Y = rec + 2 count, T = rec + 4 count
+// (fields apart, so that a vector of bonds stores each field with contiguous stores).
+// A run whose bonds all have both ends in one block of particles may also carry the block's
+// positions packed as (x, y, phi, r) per particle, particle p at packed + 4 (p - base): one
+// load per bond end instead of four gathers.
 struct RecordRun {
   const std::uint32_t* bonds;
   std::size_t k0, count;
@@ -110,11 +97,29 @@ struct RecordRun {
   const double* packed = nullptr;
   std::size_t base = 0;
   std::size_t bond(std::size_t m) const { return bonds ? bonds[m] : k0 + m; }
-  double* at_i(std::size_t m) const { return rec + 3 * m; }
-  double* at_j(std::size_t m) const { return rec + 3 * (count + m); }
+  double* X() const { return rec; }
+  double* Y() const { return rec + 2 * count; }
+  double* T() const { return rec + 4 * count; }
 };
+
+// Bond k = run.bond(m)'s load as the records of its two ends, to be added to the particles
+// later: (-F_x, -F_y, T_i) for i, (F_x, F_y, T_j) for j; zeros for a broken bond. Adding -F
+// is subtracting F, to the bit. The particles' sums start from +0 (the cleared forces), and
+// a sum that starts from +0 never becomes -0, so a broken bond's zeros leave every sum's
+// bits as if it had been skipped.
+inline void bond_records(const BondArrays& a, const RecordRun& run, std::size_t m) {
+  const std::size_t k = run.bond(m), i = m, j = run.count + m;
+  double *X = run.X(), *Y = run.Y(), *T = run.T();
+  if (a.broken[k]) {
+    X[i] = Y[i] = T[i] = X[j] = Y[j] = T[j] = 0.0;
+    return;
+  }
+  const BondLoad L = bond_law(a, k);
+  X[i] = -L.Fx, Y[i] = -L.Fy, T[i] = L.Ti;
+  X[j] = L.Fx, Y[j] = L.Fy, T[j] = L.Tj;
+}
 inline void bond_records_range(const BondArrays& a, const RecordRun& run, std::size_t lo, std::size_t hi) {
-  for (std::size_t m = lo; m < hi; ++m) bond_records(a, run.bond(m), run.at_i(m), run.at_j(m));
+  for (std::size_t m = lo; m < hi; ++m) bond_records(a, run, m);
 }
 
 // The bonds order[lo..hi), or lo..hi themselves when order is null.

@@ -120,22 +120,18 @@ void link_ends(BondSchedule& s, const Bonds& b, std::size_t n_particles) {
 }
 
 // Adds to particles [lo, hi) the records of their bond ends in the schedule's order: their
-// block's, then the seam's (seam null: none).
-void add_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t lo, std::size_t hi, const double* rec,
-                 const double* seam) {
+// block's run, then the seam's (seam.rec null: none).
+void add_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t lo, std::size_t hi,
+                 const detail::RecordRun& own, const detail::RecordRun& seam) {
   const std::uint32_t *__restrict es = s.ends_start.data(), *__restrict e = s.ends.data();
   const std::uint32_t *__restrict ss = s.seam_start.data(), *__restrict se = s.seam_ends.data();
+  const double *__restrict X = own.X(), *__restrict Y = own.Y(), *__restrict T = own.T();
+  const double *__restrict sX = seam.X(), *__restrict sY = seam.Y(), *__restrict sT = seam.T();
   for (std::size_t p = lo; p < hi; ++p) {
     double fx = a.fx[p], fy = a.fy[p], t = a.tq[p];
-    for (std::uint32_t q = es[p]; q < es[p + 1]; ++q) {
-      const double* r = rec + 3 * std::size_t(e[q]);
-      fx += r[0], fy += r[1], t += r[2];
-    }
-    if (seam)
-      for (std::uint32_t q = ss[p]; q < ss[p + 1]; ++q) {
-        const double* r = seam + 3 * std::size_t(se[q]);
-        fx += r[0], fy += r[1], t += r[2];
-      }
+    for (std::uint32_t q = es[p]; q < es[p + 1]; ++q) fx += X[e[q]], fy += Y[e[q]], t += T[e[q]];
+    if (seam.rec)
+      for (std::uint32_t q = ss[p]; q < ss[p + 1]; ++q) fx += sX[se[q]], fy += sY[se[q]], t += sT[se[q]];
     a.fx[p] = fx, a.fy[p] = fy, a.tq[p] = t;
   }
 }
@@ -145,8 +141,9 @@ void add_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t
 void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t n_particles) {
   thread_local std::vector<double> own, seam_records;
   const std::size_t nb = s.blocks;
-  detail::RecordRun seam = group_run(s, nb, nullptr);
+  detail::RecordRun seam{nullptr, 0, 0, nullptr};
   if (nb > 1) {
+    seam = group_run(s, nb, nullptr);
     if (seam_records.size() < 6 * seam.count) seam_records.resize(6 * seam.count);
     seam.rec = seam_records.data();
   }
@@ -160,7 +157,7 @@ void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule&
     detail::pack_particles_vector(a, lo, hi, packed);
     run.packed = packed, run.base = lo;
     detail::bond_records_vector(a, run, 0, run.count);
-    add_records(a, s, lo, hi, run.rec, nb > 1 ? seam.rec : nullptr);
+    add_records(a, s, lo, hi, run, seam);
   };
   if (nb <= 1 || threads::in_parallel() || threads::max_threads() == 1) {
     if (nb > 1) detail::bond_records_vector(a, seam, 0, seam.count);

@@ -4,7 +4,7 @@
 // fused multiply-adds (this file is compiled with -ffp-contract=off), and square root and
 // division are correctly rounded on every target: the records are the scalar law's to the
 // last bit. A vector whose bonds include a broken one, or a turn outside the series' range,
-// is handed to the scalar law whole. The records leave the vector with contiguous stores;
+// is handed to the scalar law whole. The records leave the vector with contiguous stores, a field at a time;
 // no force is scattered here (dem/bond_kernel.cc adds them per particle).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "dem/bond_kernel_vector.cc"
@@ -82,11 +82,16 @@ HWY_INLINE void PackedEnds(D d, const RecordRun& run, const Index* idx, V& x, V&
 #if HWY_TARGET != HWY_SCALAR
   auto at = [&](std::size_t l) { return P + 4 * (idx[l] - base); };
   if constexpr (hn::MaxLanes(D()) == 8) {
+    // A_l = (record l | record l + 4); interleaving pairs within 128-bit blocks, then moving
+    // whole blocks, gives each field in lane order with 12 shuffles instead of two 4 x 4
+    // transposes and four combines (20).
     const hn::Half<D> d4;
-    hn::Vec<decltype(d4)> a0, a1, a2, a3, b0, b1, b2, b3;
-    Transpose4(d4, hn::LoadU(d4, at(0)), hn::LoadU(d4, at(1)), hn::LoadU(d4, at(2)), hn::LoadU(d4, at(3)), a0, a1, a2, a3);
-    Transpose4(d4, hn::LoadU(d4, at(4)), hn::LoadU(d4, at(5)), hn::LoadU(d4, at(6)), hn::LoadU(d4, at(7)), b0, b1, b2, b3);
-    x = hn::Combine(d, b0, a0), y = hn::Combine(d, b1, a1), phi = hn::Combine(d, b2, a2), r = hn::Combine(d, b3, a3);
+    auto pair = [&](std::size_t l) { return hn::Combine(d, hn::LoadU(d4, at(l + 4)), hn::LoadU(d4, at(l))); };
+    const V a0 = pair(0), a1 = pair(1), a2 = pair(2), a3 = pair(3);
+    const V t0 = hn::InterleaveLower(d, a0, a1), t1 = hn::InterleaveUpper(d, a0, a1);  // x p | y r of 0, 1, 4, 5
+    const V t2 = hn::InterleaveLower(d, a2, a3), t3 = hn::InterleaveUpper(d, a2, a3);  // the same of 2, 3, 6, 7
+    x = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(t2), t0), phi = hn::OddEvenBlocks(t2, hn::SwapAdjacentBlocks(t0));
+    y = hn::OddEvenBlocks(hn::SwapAdjacentBlocks(t3), t1), r = hn::OddEvenBlocks(t3, hn::SwapAdjacentBlocks(t1));
   } else if constexpr (hn::MaxLanes(D()) == 4) {
     Transpose4(d, hn::LoadU(d, at(0)), hn::LoadU(d, at(1)), hn::LoadU(d, at(2)), hn::LoadU(d, at(3)), x, y, phi, r);
   } else
@@ -101,8 +106,8 @@ HWY_INLINE void PackedEnds(D d, const RecordRun& run, const Index* idx, V& x, V&
   }
 }
 
-// Slots [m, m + N) of a run: the bond law on N bonds, their two ends' records stored
-// interleaved as (fx, fy, t) triples (bond_records' layout). Listed bonds are gathered from
+// Slots [m, m + N) of a run: the bond law on N bonds, their two ends' records stored field
+// by field (bond_records' layout). Listed bonds are gathered from
 // the bond arrays, the others loaded contiguously.
 template <bool Listed>
 void RecordVector(const BondArrays& a, const RecordRun& run, std::size_t m) {
@@ -151,8 +156,10 @@ void RecordVector(const BondArrays& a, const RecordRun& run, std::size_t m) {
   const V ts = hn::Mul(bond(a.ks), u_s), ft = hn::Mul(hn::Mul(hn::Neg(ts), rs), inv_d);
   const V Fx = hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), Fy = hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx));
   const V tr = hn::Mul(bond(a.kr), dpsi);
-  hn::StoreInterleaved3(hn::Neg(Fx), hn::Neg(Fy), hn::Add(hn::Mul(ts, ri), tr), d, run.at_i(m));
-  hn::StoreInterleaved3(Fx, Fy, hn::Sub(hn::Mul(ts, rj), tr), d, run.at_j(m));
+  const std::size_t j = run.count + m;
+  hn::StoreU(hn::Neg(Fx), d, run.X() + m), hn::StoreU(hn::Neg(Fy), d, run.Y() + m);
+  hn::StoreU(hn::Add(hn::Mul(ts, ri), tr), d, run.T() + m);
+  hn::StoreU(Fx, d, run.X() + j), hn::StoreU(Fy, d, run.Y() + j), hn::StoreU(hn::Sub(hn::Mul(ts, rj), tr), d, run.T() + j);
 }
 
 void BondRecordsVector(const BondArrays& a, const RecordRun& run, std::size_t lo, std::size_t hi) {
