@@ -16,6 +16,11 @@ struct VerletArrays {
 // Particles [lo, hi):  v += (dt/2) F / m,  F = 0,  x += dt v  (and the same for phi, w, T, I).
 void kick_drift_clear_vector(const VerletArrays& a, double dt, std::size_t lo, std::size_t hi);
 
+// Particles [lo, hi): the last kick of one step and the first of the next, then as
+// kick_drift_clear_vector: v += (dt/2) F / m twice (two roundings, as two passes would), F = 0,
+// x += dt v.
+void kick_kick_drift_clear_vector(const VerletArrays& a, double dt, std::size_t lo, std::size_t hi);
+
 // Particles [lo, hi):  v += (dt/2) F / m  (and the same for w, T, I).
 void kick_vector(const VerletArrays& a, double dt, std::size_t lo, std::size_t hi);
 

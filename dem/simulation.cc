@@ -310,6 +310,18 @@ void kick_drift_clear(Loop& L) {
   });
 }
 
+// The last kick of the step before and then kick_drift_clear, in one pass (the step before
+// was quiet: nothing read its state at the full step).
+void kick_kick_drift_clear(Loop& L) {
+  Particles& p = L.w.p;
+  const double dt = L.o.dt_s;
+  L.forces_cleared = true;
+  const detail::VerletArrays a = verlet_arrays(p);
+  over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+    detail::kick_kick_drift_clear_vector(a, dt, std::size_t(lo), std::size_t(hi));
+  });
+}
+
 // ---- the step loop ----
 
 // Crack growth and breakage after the forces of a step. Returns true when the run stops
@@ -358,15 +370,39 @@ void end_of_step(Loop& L, std::size_t step) {
     interrupt::raise_pending(("step " + std::to_string(step) + " of " + std::to_string(L.o.steps)).c_str());
 }
 
+// Whether anything reads the state at the end of this step: a sample, the energy check, a
+// frame, a checkpoint, the last step, or a signal to stop (which writes a checkpoint).
+bool needs_state(const Loop& L, std::size_t step) {
+  return step % L.o.sample_every == 0 || step % L.o.energy_check_every == 0 || step == L.o.steps ||
+         (L.o.frame && L.o.frame_every && step % L.o.frame_every == 0) ||
+         (L.o.checkpoint && L.o.checkpoint_every && step % L.o.checkpoint_every == 0) || interrupt::pending();
+}
+
+// The end of a quiet step: its progress line (a signal is taken at the next step that
+// needs the state, at most energy_check_every steps later).
+void end_of_quiet_step(Loop& L, std::size_t step) {
+  if (L.progress_every && step % L.progress_every == 0)
+    std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
+  L.res.steps_done = step;
+}
+
 // One instantiation per plan: Fused is the one-pass first half step (every particle free,
-// no damping), Kinematics sets the drives' velocities, Damping accounts its work, Evolution
-// grows cracks. The plan is chosen once (step_loop_for); the loop itself never asks.
+// no damping; without crack growth its quiet steps' last kicks join the next step's pass),
+// Kinematics sets the drives' velocities, Damping accounts its work, Evolution grows cracks.
+// The plan is chosen once (step_loop_for); the loop itself never asks.
 template <bool Fused, bool Kinematics, bool Damping, bool Evolution>
 void step_loop(Loop& L) {
   const double dt = L.o.dt_s;
+  // Fused without crack growth: a quiet step's last kick waits and joins the next step's
+  // first pass, with the same two roundings.
+  constexpr bool kDefer = Fused && !Evolution;
+  bool deferred = false;
   for (std::size_t step = L.first_step; step <= L.o.steps; ++step) {
     if constexpr (Fused) {
-      kick_drift_clear(L);
+      if (kDefer && deferred)
+        kick_kick_drift_clear(L);
+      else
+        kick_drift_clear(L);
     } else {
       // Kick (free), set (kinematic), drift (all).
       kick(L);
@@ -378,6 +414,13 @@ void step_loop(Loop& L) {
     if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
     if constexpr (Kinematics)
       add_drive_work(L.energy.drive_work, L.w.p, L.kinematic, L.kin_vx, L.kin_vy, L.kin_fx, L.kin_fy, dt);
+    if constexpr (kDefer) {
+      deferred = !needs_state(L, step);
+      if (deferred) {
+        end_of_quiet_step(L, step);
+        continue;
+      }
+    }
     kick(L);
     if constexpr (Kinematics) set_kinematic_velocity(L, double(step) * dt);
     if constexpr (Evolution)

@@ -117,7 +117,7 @@ TEST_P(VectorKernel, BlockedScheduleIsBitIdenticalAcrossKernelsAndThreads) {
 }
 
 TEST_P(VectorKernel, VerletPassesAreTheScalarLoopsBitForBit) {
-  // The kick-drift-clear and the kick on vectors against the scalar Verlet loop
+  // The kick-drift-clear, the kick and the double kick on vectors against the scalar Verlet loop
   // (docs/physics.md section 5.5), over a range that leaves a remainder on every width.
   const std::size_t n = 1003;
   std::vector<double> in[11];
@@ -131,26 +131,28 @@ TEST_P(VectorKernel, VerletPassesAreTheScalarLoopsBitForBit) {
                                               v[8].data(), v[9].data(), v[10].data()};
   };
   const double dt = 3.7e-8;
-  for (const bool drift : {true, false}) {
+  for (const int pass : {0, 1, 2}) {  // kick-drift-clear, kick, kick-kick-drift-clear
+    const bool drift = pass != 1;
     std::vector<double> ref[11], vec[11];
     for (int q = 0; q < 11; ++q) ref[q] = vec[q] = in[q];
     std::vector<double>*r = ref;
     for (std::size_t k = 3; k < n; ++k) {
-      r[3][k] += 0.5 * dt * r[6][k] * r[9][k];
-      r[4][k] += 0.5 * dt * r[7][k] * r[9][k];
-      r[5][k] += 0.5 * dt * r[8][k] * r[10][k];
+      for (int kick = 0; kick < (pass == 2 ? 2 : 1); ++kick) {
+        r[3][k] += 0.5 * dt * r[6][k] * r[9][k];
+        r[4][k] += 0.5 * dt * r[7][k] * r[9][k];
+        r[5][k] += 0.5 * dt * r[8][k] * r[10][k];
+      }
       if (!drift) continue;
       r[6][k] = r[7][k] = r[8][k] = 0.0;
       r[0][k] += dt * r[3][k];
       r[1][k] += dt * r[4][k];
       r[2][k] += dt * r[5][k];
     }
-    if (drift)
-      granlab::dem::detail::kick_drift_clear_vector(arrays(vec), dt, 3, n);
-    else
-      granlab::dem::detail::kick_vector(arrays(vec), dt, 3, n);
+    if (pass == 0) granlab::dem::detail::kick_drift_clear_vector(arrays(vec), dt, 3, n);
+    if (pass == 1) granlab::dem::detail::kick_vector(arrays(vec), dt, 3, n);
+    if (pass == 2) granlab::dem::detail::kick_kick_drift_clear_vector(arrays(vec), dt, 3, n);
     for (int q = 0; q < 9; ++q)
-      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(vec[q][k], ref[q][k]) << drift << " " << q << " " << k;
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(vec[q][k], ref[q][k]) << pass << " " << q << " " << k;
   }
 }
 

@@ -173,6 +173,34 @@ TEST(Reproducibility, OneAndTwoThreadsAreBitIdentical) {
   }
 }
 
+TEST(Reproducibility, SamplingDoesNotChangeTheTrajectoryToTheBit) {
+  // A quiet step's last kick joins the next step's first pass (dem/simulation.cc); a run
+  // sampled every step has no quiet step. Both end in the same state, to the bit, and the
+  // sparse run's samples are the dense run's at the same steps.
+  for (const bool large : {false, true}) {
+    World a = large ? square_lattice(100, 100) : random_lattice(12, 14, 16);
+    randomise_velocities(a, 1e-3, 1.0, 5);
+    World b = a;
+    const StableStep st = stable_step(a.p, a.bonds);
+    RunOptions o;
+    o.dt_s = 0.5 * st.dt_stable_s;
+    o.steps = 301;
+    o.sample_every = 1;
+    const RunResult ra = run(a, o, st);
+    o.sample_every = 100;
+    const RunResult rb = run(b, o, st);
+    for (std::size_t k = 0; k < a.p.size(); ++k) {
+      ASSERT_EQ(a.p.x[k], b.p.x[k]) << k;
+      ASSERT_EQ(a.p.phi[k], b.p.phi[k]) << k;
+      ASSERT_EQ(a.p.vx[k], b.p.vx[k]) << k;
+      ASSERT_EQ(a.p.w[k], b.p.w[k]) << k;
+    }
+    ASSERT_EQ(rb.ledger.kinetic.size(), 4u);  // steps 0, 100, 200, 300
+    for (std::size_t s = 0; s < rb.ledger.kinetic.size(); ++s)
+      EXPECT_EQ(rb.ledger.kinetic[s], ra.ledger.kinetic[100 * s]) << s;
+  }
+}
+
 TEST(Reproducibility, ColouredKernelMatchesTheSerialKernel) {
   World w = random_lattice(3, 12, 12);
   for (std::size_t k = 0; k < w.p.size(); ++k) w.p.x[k] += 1e-6 * std::sin(double(k));
