@@ -16,6 +16,7 @@ add_library(granlab_dem
   # a run: the step loop and its energy ledger
   energy_ledger.cc
   simulation.cc
+  run_plan.cc
   # the scene path: parsing, sample, world, probes, prepared run
   scene_file.cc
   sample.cc

@@ -138,7 +138,8 @@ void add_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t
 
 // The vector kernel: the records of a block's bonds (in that core's cache), then its
 // particles' sums; the seam's records first, shared by the blocks.
-void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t n_particles) {
+void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t n_particles,
+                                const BlockDone* then = nullptr) {
   thread_local std::vector<double> own, seam_records;
   const std::size_t nb = s.blocks;
   detail::RecordRun seam{nullptr, 0, 0, nullptr};
@@ -158,6 +159,7 @@ void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule&
     run.packed = packed, run.base = lo;
     detail::bond_records_vector(a, run, 0, run.count);
     add_records(a, s, lo, hi, run, seam);
+    if (then) (*then)(lo, hi);
   };
   if (nb <= 1 || threads::in_parallel() || threads::max_threads() == 1) {
     if (nb > 1) detail::bond_records_vector(a, seam, 0, seam.count);
@@ -232,6 +234,10 @@ void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule, BondK
     detail::bond_force_range(a, order, lo_t, hi_t);
 #pragma omp barrier
   }
+}
+
+void add_bond_forces_then(Particles& p, Bonds& b, const BondSchedule& schedule, const BlockDone& then) {
+  add_bond_forces_by_records(detail::bond_arrays(p, b), schedule, p.size(), &then);
 }
 
 double bond_energy(const Particles& p, const Bonds& b) {

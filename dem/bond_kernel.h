@@ -12,6 +12,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "dem/state.h"
@@ -105,5 +106,12 @@ const char* bond_kernel_target(BondKernel kernel);
 // the threads colour by colour above kThreadedBonds. Energy is not accumulated
 // (bond_energy gives it).
 void add_bond_forces(Particles& p, Bonds& b, const BondSchedule& schedule, BondKernel kernel = BondKernel::kVector);
+
+// The vector kernel's forces, then then(lo, hi) on each block's particle range [lo, hi) as
+// soon as their bond forces are complete, on the thread that computed them, while they are
+// in its cache (the step loop advances them there: dem/simulation.cc). Blocks share no
+// particle, so then() may change their state; it must not touch other particles.
+using BlockDone = std::function<void(std::size_t lo, std::size_t hi)>;
+void add_bond_forces_then(Particles& p, Bonds& b, const BondSchedule& schedule, const BlockDone& then);
 
 }  // namespace granlab::dem

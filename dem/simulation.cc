@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/interrupt.h"
@@ -13,50 +12,6 @@
 #include "dem/integrator_vector.h"
 
 namespace granlab::dem {
-
-std::string RunPlan::describe() const {
-  std::ostringstream s;
-  auto line = [&](const char* name, bool on, const char* why) {
-    s << "  " << (on ? "[run ] " : "[skip] ") << name << ": " << why << "\n";
-  };
-  s << "run plan (decided once from the scene):\n";
-  line("bond forces", bonds, bonds ? "the sample has bonds" : "no bonds");
-  line("contact search and forces", contacts, contacts ? "contacts enabled" : "contacts not enabled: no search runs");
-  line("gravity", gravity, gravity ? "gravity set" : "gravity not set");
-  line("local damping", damping, damping ? "damping set" : "damping not set");
-  line("kinematic boundaries", kinematics, kinematics ? "driven or fixed groups" : "no driven groups");
-  line("crack growth and breakage", evolution, evolution ? "crack growth on" : "crack growth off");
-  line("region velocity probe", region_probe, region_probe ? "regions requested" : "no regions");
-  line("reaction probe", reaction_probe, reaction_probe ? "reaction group requested" : "no reaction group");
-  line("energy ledger", true, "always (sampled with the probes)");
-  s << "  memory order: " << memory_order << "\n";
-  s << "  kernel threads: ";
-  if (blocks <= 1)
-    s << (one_thread ? "one (a small sample: independent runs of it go side by side)"
-                     : "the team, colour by colour (a large sample: its runs go one after another)");
-  else
-    s << "the team over " << blocks << " particle blocks, then the bonds between them"
-      << (one_thread ? " (independent runs of the sample go side by side, one thread each)"
-                     : " (a large sample: its runs go one after another)");
-  s << "\n";
-  return s.str();
-}
-
-RunPlan plan_run(const World& w, const RunOptions& o) {
-  RunPlan plan;
-  plan.bonds = w.bonds.count_intact() > 0;
-  plan.contacts = w.contacts;
-  plan.gravity = w.gravity && (w.gx_m_s2 != 0 || w.gy_m_s2 != 0);
-  plan.damping = w.local_damping > 0;
-  plan.kinematics = !w.drives.empty();
-  plan.evolution = bool(o.evolution.update);
-  plan.region_probe = !o.region_probe.regions.empty();
-  plan.reaction_probe = o.reaction_group >= 0;
-  plan.memory_order = w.memory_order;
-  plan.one_thread = runs_on_one_thread(w.p.size(), w.bonds.size());
-  plan.blocks = bond_block_count(w.p.size());
-  return plan;
-}
 
 namespace {
 
@@ -85,6 +40,8 @@ struct Loop {
   std::size_t progress_every = 0;             // 0: no progress lines
   bool big = false;                           // per-particle loops over threads
   bool forces_cleared = false;                // the fused kick-drift already zeroed the force arrays
+  bool bonds_only = false;                    // every particle free and bonds the only force
+  bool advance_in_bonds = false;              // this step's bond stage also advances each block
   std::size_t first_step = 1;                 // after a resume, the step after the checkpoint's
 };
 
@@ -131,7 +88,18 @@ void stage_clear(Loop& L) {
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.t.begin(), p.t.end(), 0.0);
 }
-void stage_bonds(Loop& L) { add_bond_forces(L.w.p, L.w.bonds, L.schedule); }
+detail::VerletArrays verlet_arrays(Particles& p);
+// On a quiet step of a bonds-only run each block, its forces complete and in cache, takes
+// the step's last kick and the next step's first kick and drift at once (the same
+// operations as the passes over all particles; blocks share no particle).
+void stage_bonds(Loop& L) {
+  if (!L.advance_in_bonds) return add_bond_forces(L.w.p, L.w.bonds, L.schedule);
+  const detail::VerletArrays a = verlet_arrays(L.w.p);
+  const double dt = L.o.dt_s;
+  add_bond_forces_then(L.w.p, L.w.bonds, L.schedule,
+                       [&](std::size_t lo, std::size_t hi) { detail::kick_kick_drift_clear_vector(a, dt, lo, hi); });
+  L.forces_cleared = true;
+}
 void stage_contacts(Loop& L) { add_contact_forces(L.w.p, L.contacts, L.w.contact, L.o.dt_s); }
 void stage_gravity(Loop& L) {
   Particles& p = L.w.p;
@@ -394,12 +362,15 @@ template <bool Fused, bool Kinematics, bool Damping, bool Evolution>
 void step_loop(Loop& L) {
   const double dt = L.o.dt_s;
   // Fused without crack growth: a quiet step's last kick waits and joins the next step's
-  // first pass, with the same two roundings.
+  // first pass, with the same two roundings; with bonds the only force, that pass runs
+  // block by block inside the bond stage (advanced: the next step's first pass is done).
   constexpr bool kDefer = Fused && !Evolution;
-  bool deferred = false;
+  bool deferred = false, advanced = false;
   for (std::size_t step = L.first_step; step <= L.o.steps; ++step) {
     if constexpr (Fused) {
-      if (kDefer && deferred)
+      if (kDefer && advanced)
+        advanced = false;
+      else if (kDefer && deferred)
         kick_kick_drift_clear(L);
       else
         kick_drift_clear(L);
@@ -410,16 +381,19 @@ void step_loop(Loop& L) {
       if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
       drift(L);
     }
+    const bool quiet = kDefer && !needs_state(L, step);
+    L.advance_in_bonds = quiet && L.bonds_only;
     forces(L);
     if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
     if constexpr (Kinematics)
       add_drive_work(L.energy.drive_work, L.w.p, L.kinematic, L.kin_vx, L.kin_vy, L.kin_fx, L.kin_fy, dt);
     if constexpr (kDefer) {
-      deferred = !needs_state(L, step);
-      if (deferred) {
+      if (quiet) {
+        (L.advance_in_bonds ? advanced : deferred) = true;
         end_of_quiet_step(L, step);
         continue;
       }
+      deferred = false;
     }
     kick(L);
     if constexpr (Kinematics) set_kinematic_velocity(L, double(step) * dt);
@@ -477,6 +451,8 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
   }
   L.progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
+  L.bonds_only = res.plan.bonds && !res.plan.contacts && !res.plan.gravity && !res.plan.damping &&
+                 !res.plan.kinematics && !res.plan.evolution && L.free.size() == w.p.size();
   // Per-particle loops go parallel where the bond forces do (each is trivially deterministic).
   L.big = bond_block_count(w.p.size()) > 1 || w.p.size() > kThreadedParticles;
   const auto t_loop = std::chrono::steady_clock::now();
