@@ -32,6 +32,8 @@ std::string RunPlan::describe() const {
       << (one_thread ? " (independent runs of the sample go side by side, one thread each)"
                      : " (a large sample: its runs go one after another)");
   s << "\n";
+  s << "  integrator: " << (bonds_only ? "a step nothing samples advances each block inside the bond stage (bonds only)"
+                                      : "passes over all particles") << "\n";
   return s.str();
 }
 
@@ -48,6 +50,7 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
   plan.memory_order = w.memory_order;
   plan.one_thread = runs_on_one_thread(w.p.size(), w.bonds.size());
   plan.blocks = bond_block_count(w.p.size());
+  plan.bonds_only = plan.bonds && !plan.contacts && !plan.gravity && !plan.damping && !plan.kinematics && !plan.evolution;
   return plan;
 }
 

@@ -451,8 +451,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
   }
   L.progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
-  L.bonds_only = res.plan.bonds && !res.plan.contacts && !res.plan.gravity && !res.plan.damping &&
-                 !res.plan.kinematics && !res.plan.evolution && L.free.size() == w.p.size();
+  L.bonds_only = res.plan.bonds_only && L.free.size() == w.p.size();
   // Per-particle loops go parallel where the bond forces do (each is trivially deterministic).
   L.big = bond_block_count(w.p.size()) > 1 || w.p.size() > kThreadedParticles;
   const auto t_loop = std::chrono::steady_clock::now();

@@ -70,6 +70,7 @@ struct RunPlan {
   std::string memory_order;  // particles and bonds (dem/reorder.h)
   bool one_thread = true;    // runs_on_one_thread (dem/bond_kernel.h)
   std::size_t blocks = 1;    // particle blocks of the bond schedule (bond_block_count)
+  bool bonds_only = false;   // bonds the only force and every particle free: quiet steps advance in the bond stage
   std::string describe() const;
 };
 RunPlan plan_run(const World& w, const RunOptions& o);
