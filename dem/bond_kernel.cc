@@ -129,7 +129,17 @@ void add_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t
   const double *__restrict sX = seam.X(), *__restrict sY = seam.Y(), *__restrict sT = seam.T();
   for (std::size_t p = lo; p < hi; ++p) {
     double fx = a.fx[p], fy = a.fy[p], t = a.tq[p];
-    for (std::uint32_t q = es[p]; q < es[p + 1]; ++q) fx += X[e[q]], fy += Y[e[q]], t += T[e[q]];
+    std::uint32_t q = es[p];
+    const std::uint32_t end = es[p + 1];
+    // Four ends (a lattice disk's, most of a deposit's) without a loop branch per end.
+    if (end - q == 4) {
+      const std::uint32_t e0 = e[q], e1 = e[q + 1], e2 = e[q + 2], e3 = e[q + 3];
+      fx = fx + X[e0] + X[e1] + X[e2] + X[e3];
+      fy = fy + Y[e0] + Y[e1] + Y[e2] + Y[e3];
+      t = t + T[e0] + T[e1] + T[e2] + T[e3];
+      q = end;
+    }
+    for (; q < end; ++q) fx += X[e[q]], fy += Y[e[q]], t += T[e[q]];
     if (seam.rec)
       for (std::uint32_t q = ss[p]; q < ss[p + 1]; ++q) fx += sX[se[q]], fy += sY[se[q]], t += sT[se[q]];
     a.fx[p] = fx, a.fy[p] = fy, a.tq[p] = t;
