@@ -62,12 +62,23 @@ void ElasticOperator::colour_elements(int num_nodes) {
     num_colours = std::max(num_colours, c + 1);
     for (int i = 0; i < 3; ++i) used[n[i]] |= std::uint64_t{1} << c;
   }
-  colour_begin_.assign(num_colours + 1, 0);
-  for (int c : colour) ++colour_begin_[c + 1];
-  for (int c = 0; c < num_colours; ++c) colour_begin_[c + 1] += colour_begin_[c];
-  std::vector<int> next(colour_begin_.begin(), colour_begin_.end() - 1);
-  by_colour_.resize(elements_.size());
-  for (std::size_t e = 0; e < elements_.size(); ++e) by_colour_[next[colour[e]]++] = elements_[e];
+  std::vector<int>& begin = by_colour_.colour_begin;
+  begin.assign(num_colours + 1, 0);
+  for (int c : colour) ++begin[c + 1];
+  for (int c = 0; c < num_colours; ++c) begin[c + 1] += begin[c];
+  std::vector<int> next(begin.begin(), begin.end() - 1);
+  ElementArrays& a = by_colour_;
+  const std::size_t n = elements_.size();
+  for (auto* v : {&a.dof0, &a.dof1, &a.dof2}) v->resize(n);
+  for (auto* v : {&a.area, &a.b0, &a.b1, &a.b2, &a.c0, &a.c1, &a.c2}) v->resize(n);
+  for (std::size_t e = 0; e < n; ++e) {
+    const Element& el = elements_[e];
+    const int k = next[colour[e]]++;
+    a.dof0[k] = 2 * el.node[0], a.dof1[k] = 2 * el.node[1], a.dof2[k] = 2 * el.node[2];
+    a.area[k] = el.area_m2;
+    a.b0[k] = el.b[0], a.b1[k] = el.b[1], a.b2[k] = el.b[2];
+    a.c0[k] = el.c[0], a.c1[k] = el.c[1], a.c2[k] = el.c[2];
+  }
 }
 
 Eigen::Vector3d ElasticOperator::strain(int e, const Vec& u) const {
@@ -84,59 +95,38 @@ Eigen::Vector3d ElasticOperator::strain(int e, const Vec& u) const {
 
 namespace {
 
-constexpr std::size_t kParallelElements = 32768;
-
-// f_e = -A B^T C B u_e for the elements [begin, end) of the coloured list.
-inline void scatter_elements(const Element* els, int begin, int end, const Eigen::Matrix3d& C, const double* ud, double* fd) {
-  const double c00 = C(0, 0), c01 = C(0, 1), c02 = C(0, 2), c10 = C(1, 0), c11 = C(1, 1), c12 = C(1, 2), c20 = C(2, 0),
-               c21 = C(2, 1), c22 = C(2, 2);
-  for (int k = begin; k < end; ++k) {
-    const Element& el = els[k];
-    double exx = 0.0, eyy = 0.0, gxy = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double ux = ud[2 * el.node[i]], uy = ud[2 * el.node[i] + 1];
-      exx += el.b[i] * ux;
-      eyy += el.c[i] * uy;
-      gxy += el.c[i] * ux + el.b[i] * uy;
-    }
-    const double sxx = el.area_m2 * (c00 * exx + c01 * eyy + c02 * gxy);
-    const double syy = el.area_m2 * (c10 * exx + c11 * eyy + c12 * gxy);
-    const double sxy = el.area_m2 * (c20 * exx + c21 * eyy + c22 * gxy);
-    for (int i = 0; i < 3; ++i) {
-      fd[2 * el.node[i]] -= el.b[i] * sxx + el.c[i] * sxy;
-      fd[2 * el.node[i] + 1] -= el.c[i] * syy + el.b[i] * sxy;
-    }
-  }
-}
+constexpr int kParallelElements = 32768;
 
 }  // namespace
 
-// f_e = -A B^T sigma:  f_x,i = -A (b_i s_xx + c_i s_xy),  f_y,i = -A (c_i s_yy + b_i s_xy).
-// Serial and parallel paths visit the same coloured order, so they agree bit for bit.
+// f_e = -A B^T sigma:  f_x,i = -A (b_i s_xx + c_i s_xy),  f_y,i = -A (c_i s_yy + b_i s_xy),
+// colour by colour (continuum/element_kernel.h). Serial and parallel paths visit the same
+// coloured order, so they agree bit for bit.
 void ElasticOperator::internal_force(const Vec& u, Vec& f) const {
   f.setZero(u.size());
-  const Element* els = by_colour_.data();
+  const ElementArrays& els = by_colour_;
   const double* ud = u.data();
   double* fd = f.data();
-  [[maybe_unused]] const int num_colours = this->num_colours();
-  const Eigen::Matrix3d& C = material_.C;
+  const int num_colours = this->num_colours();
+  const Eigen::Matrix3d& M = material_.C;
+  const PlaneC C{M(0, 0), M(0, 1), M(0, 2), M(1, 0), M(1, 1), M(1, 2), M(2, 0), M(2, 1), M(2, 2)};
 #ifdef _OPENMP
-  // Parallel only for meshes out of L2 cache: below that the serial pass is ~9 ns per element
-  // and the fork plus one barrier per colour cost more than they save (and far more when a
-  // core is shared with another process).
-  if (by_colour_.size() > kParallelElements && threads::max_threads() > 1) {
+  // Parallel only for meshes out of L2 cache: below that the serial pass is a few ns per
+  // element and the fork plus one barrier per colour cost more than they save (and far more
+  // when a core is shared with another process).
+  if (els.size() > kParallelElements && threads::max_threads() > 1) {
 #pragma omp parallel
     for (int c = 0; c < num_colours; ++c) {
-      const int begin = colour_begin_[c], end = colour_begin_[c + 1];
+      const int begin = els.colour_begin[c], end = els.colour_begin[c + 1];
       const int threads = threads::team_size(), t = threads::thread_id();
       const int chunk = (end - begin + threads - 1) / threads;
-      scatter_elements(els, std::min(end, begin + t * chunk), std::min(end, begin + (t + 1) * chunk), C, ud, fd);
+      element_forces(els, std::min(end, begin + t * chunk), std::min(end, begin + (t + 1) * chunk), C, ud, fd);
 #pragma omp barrier
     }
     return;
   }
 #endif
-  scatter_elements(els, 0, static_cast<int>(by_colour_.size()), C, ud, fd);
+  for (int c = 0; c < num_colours; ++c) element_forces(els, els.colour_begin[c], els.colour_begin[c + 1], C, ud, fd);
 }
 
 double ElasticOperator::strain_energy(const Vec& u) const {

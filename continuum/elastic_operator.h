@@ -12,6 +12,7 @@
 #include <array>
 #include <vector>
 
+#include "continuum/element_kernel.h"
 #include "continuum/material.h"
 #include "continuum/mesh.h"
 
@@ -42,7 +43,8 @@ class ElasticOperator {
   // same order (one per colour, colours in sequence) whatever the thread count: the result is
   // bit-identical for 1, 2, ... threads. Allocates nothing when f already has the right size.
   void internal_force(const Vec& u, Vec& f) const;
-  int num_colours() const { return static_cast<int>(colour_begin_.size()) - 1; }
+  int num_colours() const { return by_colour_.num_colours(); }
+  const ElementArrays& coloured_elements() const { return by_colour_; }  // the kernel's arrays
   // U = 1/2 u^T K u = sum_e 1/2 A_e eps_e^T C eps_e
   double strain_energy(const Vec& u) const;
   // Lumped (row-sum) mass per dof: each node gets rho A_e / 3 from every element it touches.
@@ -66,8 +68,7 @@ class ElasticOperator {
 
   PlaneElasticity material_;
   std::vector<Element> elements_;
-  std::vector<Element> by_colour_;   // elements_ regrouped by colour (the kernel's order)
-  std::vector<int> colour_begin_;    // colour c is by_colour_[colour_begin_[c], colour_begin_[c+1])
+  ElementArrays by_colour_;          // elements_ regrouped by colour, flat (the kernel's order)
   Vec mass_;
 };
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 
 #include "continuum/elastic_operator.h"
@@ -56,6 +57,34 @@ TEST(ForceKernel, BitIdenticalAcrossThreadCounts) {
 #else
   GTEST_SKIP() << "built without OpenMP";
 #endif
+}
+
+// The vector kernel (Highway, the processor's widest target) gives the scalar kernel's bits,
+// colour by colour, on a distorted mesh of both patterns with an orthotropic law and a
+// displacement that has exact and signed zeros among random values.
+TEST(ForceKernel, VectorMatchesScalarBitForBit) {
+  std::printf("element kernel target: %s\n", element_kernel_target());
+  const std::vector<Eigen::Vector2d> top = {{0.0, 0.8}, {0.3, 1.1}, {0.7, 0.9}, {1.0, 1.2}};
+  for (Pattern pattern : {Pattern::kUnionJack, Pattern::kCrossed}) {
+    const Mesh mesh = block_under_outline(1.0, top, 37, 23, pattern);
+    const ElasticOperator elastic(mesh, orthotropic(4e9, 1.5e9, 0.3e9, 0.8e9, 1670));
+    const ElementArrays& els = elastic.coloured_elements();
+    const Eigen::Matrix3d& M = elastic.material().C;
+    const PlaneC C{M(0, 0), M(0, 1), M(0, 2), M(1, 0), M(1, 1), M(1, 2), M(2, 0), M(2, 1), M(2, 2)};
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> uni(-1e-6, 1e-6);
+    Vec u(mesh.num_dofs());
+    for (int d = 0; d < u.size(); ++d) u[d] = d % 7 == 0 ? 0.0 : d % 11 == 0 ? -0.0 : uni(rng);
+    Vec fs = Vec::Zero(u.size()), fv = Vec::Zero(u.size());
+    for (int c = 0; c < els.num_colours(); ++c) {
+      element_forces_scalar(els, els.colour_begin[c], els.colour_begin[c + 1], C, u.data(), fs.data());
+      element_forces(els, els.colour_begin[c], els.colour_begin[c + 1], C, u.data(), fv.data());
+    }
+    EXPECT_EQ(std::memcmp(fs.data(), fv.data(), sizeof(double) * fs.size()), 0);
+    Vec f;
+    elastic.internal_force(u, f);
+    EXPECT_EQ(std::memcmp(fs.data(), f.data(), sizeof(double) * fs.size()), 0);
+  }
 }
 
 // The bench entry points return finite positive numbers (no wall-time assertion: the values
