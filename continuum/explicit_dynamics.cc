@@ -11,7 +11,8 @@ namespace granlab::continuum {
 
 ElasticDynamics::ElasticDynamics(const ElasticOperator& elastic, Boundary boundary, Damping damping)
     : elastic_(elastic), boundary_(std::move(boundary)), damping_(damping),
-      constrained_(elastic.num_dofs(), 0), f_int_(Vec::Zero(elastic.num_dofs())), f_damp_(Vec::Zero(elastic.num_dofs())) {
+      constrained_(elastic.num_dofs(), 0), f_int_(Vec::Zero(elastic.num_dofs())), f_damp_(Vec::Zero(elastic.num_dofs())),
+      f_int_prev_(Vec::Zero(elastic.num_dofs())), f_damp_prev_(Vec::Zero(elastic.num_dofs())) {
   auto mark = [&](int d) {
     if (d < 0 || d >= elastic_.num_dofs()) throw InputError("boundary: dof " + std::to_string(d) + " out of range");
     constrained_[d] = 1;
@@ -24,24 +25,37 @@ ElasticDynamics::ElasticDynamics(const ElasticOperator& elastic, Boundary bounda
     }
   std::sort(driven_.begin(), driven_.end());
   driven_.erase(std::unique(driven_.begin(), driven_.end()), driven_.end());
+  for (int d = 0; d < elastic_.num_dofs(); ++d)
+    if (constrained_[d]) constrained_list_.push_back(d);
 }
 
+// One pass for a on all dofs, then the constrained ones zeroed from their list (the same
+// values as a masked pass). Without damping f_damp stays zero in both buffers, and the
+// sum f_int + 0 is still formed (it turns -0 into +0, as the general path does).
 void ElasticDynamics::mult(const Vec& u, const Vec& v, double t, Vec& a) {
+  f_int_.swap(f_int_prev_);
+  f_damp_.swap(f_damp_prev_);
   elastic_.internal_force(u, f_int_);
   const Vec& m = elastic_.lumped_mass();
-  switch (damping_.kind) {
-    case Damping::Kind::kNone: f_damp_.setZero(); break;
-    case Damping::Kind::kViscous: f_damp_ = -damping_.coefficient * m.cwiseProduct(v); break;
-    case Damping::Kind::kLocal:
-      for (int d = 0; d < f_damp_.size(); ++d)
+  const int n = static_cast<int>(m.size());
+  a.resize(n);
+  const double* fi = f_int_.data();
+  const double* md = m.data();
+  double* ad = a.data();
+  if (damping_.kind == Damping::Kind::kNone) {
+    for (int d = 0; d < n; ++d) ad[d] = (fi[d] + 0.0) / md[d];
+  } else {
+    if (damping_.kind == Damping::Kind::kViscous) {
+      f_damp_ = -damping_.coefficient * m.cwiseProduct(v);
+    } else {
+      for (int d = 0; d < n; ++d)
         f_damp_[d] = v[d] == 0.0 ? 0.0 : -damping_.coefficient * std::abs(f_int_[d]) * (v[d] > 0 ? 1.0 : -1.0);
-      break;
+    }
+    for (int d : constrained_list_) f_damp_[d] = 0.0;
+    const double* fd = f_damp_.data();
+    for (int d = 0; d < n; ++d) ad[d] = (fi[d] + fd[d]) / md[d];
   }
-  for (int d = 0; d < f_damp_.size(); ++d)
-    if (constrained_[d]) f_damp_[d] = 0.0;
-  a = (f_int_ + f_damp_).cwiseQuotient(m);
-  for (int d = 0; d < a.size(); ++d)
-    if (constrained_[d]) a[d] = 0.0;
+  for (int d : constrained_list_) ad[d] = 0.0;
 }
 
 void ElasticDynamics::impose(double t, Vec& v) const {
@@ -68,12 +82,17 @@ void CentralDifference::step(Vec& u, Vec& v, double& t, double dt) {
 
 namespace {
 
-double region_velocity(const RegionProbe& p, const Vec& m, const Vec& v) {
-  double mv = 0.0, mm = 0.0;
-  for (int n : p.nodes) {
-    mv += m[2 * n + p.component] * v[2 * n + p.component];
-    mm += m[2 * n + p.component];
-  }
+// The probe's mass sum mm, the same at every sample: computed once by region_mass, in the
+// same order as the momentum sum.
+double region_mass(const RegionProbe& p, const Vec& m) {
+  double mm = 0.0;
+  for (int n : p.nodes) mm += m[2 * n + p.component];
+  return mm;
+}
+
+double region_velocity(const RegionProbe& p, double mm, const Vec& m, const Vec& v) {
+  double mv = 0.0;
+  for (int n : p.nodes) mv += m[2 * n + p.component] * v[2 * n + p.component];
   return mm > 0 ? mv / mm : 0.0;
 }
 
@@ -101,7 +120,7 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
   double t = 0.0;
   stepper.init(op, u, v, t);
   // Start of the leapfrog ledger: v_{-1/2} = v_0 - dt/2 a_0 on free dofs, u_{-1} = u_0 - dt v_{-1/2}.
-  Vec u_prev(N), u_next(N), f_int(N), f_damp(N), tmp(N);
+  Vec u_prev(N), u_next(N), tmp(N);
   for (int d = 0; d < N; ++d)
     u_prev[d] = u[d] - dt * (v[d] - (op.constrained(d) ? 0.0 : 0.5 * dt * (op.internal_force()[d] + op.damping_force()[d]) / m[d]));
   elastic.internal_force(u_prev, tmp);
@@ -122,26 +141,32 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
   const double E_ref = h.reference_energy_J;
   double scale = 0.0;
 
+  std::vector<double> region_m(regions.size());
+  for (std::size_t r = 0; r < regions.size(); ++r) region_m[r] = region_mass(regions[r], m);
   auto sample = [&]() {
     h.t_s.push_back(t);
-    for (std::size_t r = 0; r < regions.size(); ++r) h.region[r].push_back(region_velocity(regions[r], m, v));
+    for (std::size_t r = 0; r < regions.size(); ++r) h.region[r].push_back(region_velocity(regions[r], region_m[r], m, v));
     for (std::size_t r = 0; r < reactions.size(); ++r) h.reaction[r].push_back(reaction_force(reactions[r], op.internal_force()));
     h.energy.push_back(e);
   };
   sample();
   if (opt.frame) opt.frame(0, t, u, v);
 
+  // Without damping f_damp is zero throughout, and so (while the state is finite, which the
+  // blow-up check below ensures) its dot product: D stays +0 without forming it.
+  const bool damped = op.damping().kind != Damping::Kind::kNone;
   for (long n = 1; n <= opt.steps; ++n) {
-    f_int = op.internal_force();
-    f_damp = op.damping_force();
     u_next = u;
     stepper.step(u_next, v, t, dt);  // ledger level k = n - 1: u_prev = u_{k-1}, u = u_k, u_next = u_{k+1}
+    // The forces at u_k: those of the operator's call before the step's one.
+    const Vec& f_int = op.previous_internal_force();
+    const Vec& f_damp = op.previous_damping_force();
 
     for (int d : driven) {
       const double R = m[d] * (u_next[d] - 2 * u[d] + u_prev[d]) / (dt * dt) - f_int[d];
       e.boundary_work_J += 0.5 * R * (u_next[d] - u_prev[d]);
     }
-    e.damping_J -= 0.5 * f_damp.dot(u_next - u_prev);
+    if (damped) e.damping_J -= 0.5 * f_damp.dot(u_next - u_prev);
     e.shadow_J = half_kinetic(u, u_next, false) - 0.5 * u_next.dot(f_int);
     u_prev.swap(u);
     u.swap(u_next);

@@ -47,14 +47,18 @@ class ElasticDynamics : public SecondOrderOperator {
  public:
   ElasticDynamics(const ElasticOperator& elastic, Boundary boundary, Damping damping);
   int size() const override { return elastic_.num_dofs(); }
-  // a = M^-1 (f_int(u) + f_damp(v)) on free dofs. Keeps both forces for the ledger and probes.
+  // a = M^-1 (f_int(u) + f_damp(v)) on free dofs. Keeps both forces for the ledger and probes,
+  // and those of the call before (the previous_* buffers: swapped, not copied).
   void mult(const Vec& u, const Vec& v, double t, Vec& a) override;
   void impose(double t, Vec& v) const override;
 
   const ElasticOperator& elastic() const { return elastic_; }
   const Boundary& boundary() const { return boundary_; }
+  const Damping& damping() const { return damping_; }
   const Vec& internal_force() const { return f_int_; }
   const Vec& damping_force() const { return f_damp_; }
+  const Vec& previous_internal_force() const { return f_int_prev_; }
+  const Vec& previous_damping_force() const { return f_damp_prev_; }
   const std::vector<int>& driven_dofs() const { return driven_; }
   bool constrained(int dof) const { return constrained_[dof] != 0; }
 
@@ -63,8 +67,9 @@ class ElasticDynamics : public SecondOrderOperator {
   Boundary boundary_;
   Damping damping_;
   std::vector<char> constrained_;
+  std::vector<int> constrained_list_;  // the dofs with constrained_ set, ascending
   std::vector<int> driven_;
-  Vec f_int_, f_damp_;
+  Vec f_int_, f_damp_, f_int_prev_, f_damp_prev_;
 };
 
 class TimeStepper {
