@@ -77,6 +77,11 @@ class TimeStepper {
   virtual ~TimeStepper() = default;
   virtual void init(SecondOrderOperator& op, const Vec& u, Vec& v, double t) = 0;
   virtual void step(Vec& u, Vec& v, double& t, double dt) = 0;
+  // The same step from u into u_next (u unchanged), without a copy where the stepper can.
+  virtual void step_from(const Vec& u, Vec& u_next, Vec& v, double& t, double dt) {
+    u_next = u;
+    step(u_next, v, t, dt);
+  }
 };
 
 // Central differences in velocity-Verlet form (identical trajectories, velocities at full steps):
@@ -89,6 +94,7 @@ class CentralDifference : public TimeStepper {
  public:
   void init(SecondOrderOperator& op, const Vec& u, Vec& v, double t) override;
   void step(Vec& u, Vec& v, double& t, double dt) override;
+  void step_from(const Vec& u, Vec& u_next, Vec& v, double& t, double dt) override;
 
  private:
   SecondOrderOperator* op_ = nullptr;
