@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -18,6 +19,7 @@
 #include "continuum/mesh.h"
 #include "calibrate/solve.h"
 #include "core/errors.h"
+#include "core/parallel.h"
 
 namespace granlab::calibrate {
 
@@ -26,11 +28,11 @@ using nlohmann::json;
 const char* to_string(FrontSign f) { return f == FrontSign::kDrive ? "drive" : "estimator"; }
 const char* to_string(WaveReading r) { return r == WaveReading::kSpectrum ? "spectrum" : "arrival"; }
 
-namespace {
-
 Law law_of(const IsotropicConstants& k, double rho_kg_m3) {
   return isotropic_law(k.E_over_rho_m2_s2 * rho_kg_m3, k.nu, rho_kg_m3);
 }
+
+namespace {
 
 std::string num(double v) {
   std::ostringstream out;
@@ -95,23 +97,48 @@ double wave_stable_step(const IsotropicConstants& k, double rho, const Continuum
   return wave_stable_step(law_of(k, rho), setup);
 }
 
+std::vector<ContinuumReading> continuum_readings(const std::vector<ReadingTask>& tasks) {
+  // The fraction of each law's stable step that dt_s is (the scenes' fraction when dt_s = 0),
+  // then the runs: 2 k is task k's P test, 2 k + 1 its S test.
+  const std::size_t n = tasks.size();
+  const std::vector<double> fraction = parallel::map<double>(n, [&](std::size_t k) {
+    const ReadingTask& t = tasks[k];
+    return t.dt_s > 0 ? t.dt_s / wave_stable_step(*t.law, *t.setup) : t.setup->p.dt_fraction;
+  });
+  std::vector<std::exception_ptr> failed(2 * n);
+  const std::vector<continuum::WaveRun> runs = parallel::map<continuum::WaveRun>(2 * n, [&](std::size_t i) {
+    const ReadingTask& t = tasks[i / 2];
+    continuum::Scene scene = i % 2 ? t.setup->s : t.setup->p;
+    scene.dt_fraction = fraction[i / 2];
+    try {
+      return continuum::run_wave(*t.law, scene);
+    } catch (...) {
+      failed[i] = std::current_exception();
+      return continuum::WaveRun{};
+    }
+  });
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
+  std::vector<ContinuumReading> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const ContinuumWaveSetup& setup = *tasks[k].setup;
+    const continuum::WaveRun &wp = runs[2 * k], &ws = runs[2 * k + 1];
+    ContinuumReading& r = out[k];
+    r.dt_fraction = fraction[k];
+    r.dt_s = wp.dt_s;
+    r.p = read_record(wp.record, -1.0, setup.front, setup.estimator);
+    r.s = read_record(ws.record, +1.0, setup.front, setup.estimator);
+    r.arrival = {r.p.arrival_m_s, r.s.arrival_m_s};
+    r.spectrum = {r.p.spectrum_m_s, r.s.spectrum_m_s};
+    r.plane_wave = {wp.expected_m_s, ws.expected_m_s};
+    r.p_record = wp.record;
+    r.s_record = ws.record;
+  }
+  return out;
+}
+
 ContinuumReading continuum_reading(const Law& law, const ContinuumWaveSetup& setup, double dt_s) {
-  continuum::Scene p = setup.p, s = setup.s;
-  ContinuumReading r;
-  const double stable = wave_stable_step(law, setup);
-  r.dt_fraction = dt_s > 0 ? dt_s / stable : p.dt_fraction;
-  p.dt_fraction = s.dt_fraction = r.dt_fraction;
-  const continuum::WaveRun wp = continuum::run_wave(law, p);
-  const continuum::WaveRun ws = continuum::run_wave(law, s);
-  r.dt_s = wp.dt_s;
-  r.p = read_record(wp.record, -1.0, setup.front, setup.estimator);
-  r.s = read_record(ws.record, +1.0, setup.front, setup.estimator);
-  r.arrival = {r.p.arrival_m_s, r.s.arrival_m_s};
-  r.spectrum = {r.p.spectrum_m_s, r.s.spectrum_m_s};
-  r.plane_wave = {wp.expected_m_s, ws.expected_m_s};
-  r.p_record = wp.record;
-  r.s_record = ws.record;
-  return r;
+  return continuum_readings({{&law, &setup, dt_s}})[0];
 }
 
 ContinuumReading continuum_reading(const IsotropicConstants& k, double rho, const ContinuumWaveSetup& setup,

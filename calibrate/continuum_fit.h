@@ -98,6 +98,19 @@ struct ContinuumReading {
 // dt_s > 0 fixes the step; dt_s = 0 takes the scenes' dt_fraction of the law's stable step.
 ContinuumReading continuum_reading(const IsotropicConstants& law, double rho_kg_m3, const ContinuumWaveSetup& setup,
                                    double dt_s = 0.0);
+// The law that overload runs: E = (E/rho) rho, nu, rho.
+Law law_of(const IsotropicConstants& law, double rho_kg_m3);
+
+// Several readings at once: their P and S runs side by side on the threads (core/parallel.h),
+// every run computed as it would be alone, so each reading is that of continuum_reading. A
+// failing run's exception is rethrown after all have ended, the first in task order (P
+// before S), as one reading after another would throw it.
+struct ReadingTask {
+  const Law* law = nullptr;
+  const ContinuumWaveSetup* setup = nullptr;
+  double dt_s = 0.0;
+};
+std::vector<ContinuumReading> continuum_readings(const std::vector<ReadingTask>& tasks);
 
 // The element-bound stable step of the setup's mesh for a law (the same for P and S).
 double wave_stable_step(const IsotropicConstants& law, double rho_kg_m3, const ContinuumWaveSetup& setup);

@@ -97,8 +97,9 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
         if (dt > max_fraction * wave_stable_step(v, along_setup) || dt > max_fraction * wave_stable_step(h, across_setup))
           return out;
         try {
-          const WaveSpeeds a = continuum_reading(v, along_setup, dt).speeds(reading);
-          const WaveSpeeds c = continuum_reading(h, across_setup, dt).speeds(reading);
+          // The four runs (P and S, along and across) side by side.
+          const std::vector<ContinuumReading> r = continuum_readings({{&v, &along_setup, dt}, {&h, &across_setup, dt}});
+          const WaveSpeeds a = r[0].speeds(reading), c = r[1].speeds(reading);
           out.runs = 4;
           const std::array<double, 4> y = {a.c_l_m_s, a.c_s_m_s, c.c_l_m_s, c.c_s_m_s};
           if (std::isfinite(y[0]) && std::isfinite(y[1]) && std::isfinite(y[2]) && std::isfinite(y[3])) out.value = y;
