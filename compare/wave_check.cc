@@ -18,13 +18,27 @@ namespace {
 using nlohmann::json;
 
 // The continuum wave test on the DEM sample's block: width of the box, height from the
-// driven base to the top, the same drive and duration, the same reading.
-calibrate::ContinuumReading continuum_wave(const Law& law, const dem::WaveLabResult& d, double drive_s) {
-  const calibrate::ContinuumWaveSetup setup =
-      calibrate::wave_setup(data_path("continuum/wave_p.toml"),
-                            {d.width_m, d.length_m, kElementSize_m, drive_s, d.p.run.time_s.back()}, calibrate::FrontSign::kDrive);
-  const double rho = law.rho_bulk_kg_m3->value;
-  return calibrate::continuum_reading({law.nu->value, law.E_Pa->value / rho}, rho, setup);
+// driven base to the top, the same drive and duration, the same reading; each law as the
+// continuum runs it from (nu, E/rho, rho). The tasks point into this struct: keep it alive.
+struct WaveTasks {
+  calibrate::ContinuumWaveSetup setup;
+  Law laws[3];  // main, arrival, plane
+  void append(std::vector<calibrate::ReadingTask>& tasks) const {
+    for (const Law& l : laws) tasks.push_back({&l, &setup, 0.0});
+  }
+};
+
+WaveTasks wave_tasks(const WaveLaws& laws, const dem::WaveLabResult& d, double drive_s) {
+  WaveTasks w;
+  w.setup = calibrate::wave_setup(data_path("continuum/wave_p.toml"),
+                                  {d.width_m, d.length_m, kElementSize_m, drive_s, d.p.run.time_s.back()},
+                                  calibrate::FrontSign::kDrive);
+  const Law* each[3] = {&laws.main, &laws.arrival, &laws.plane};
+  for (int k = 0; k < 3; ++k) {
+    const double rho = each[k]->rho_bulk_kg_m3->value;
+    w.laws[k] = calibrate::law_of({each[k]->nu->value, each[k]->E_Pa->value / rho}, rho);
+  }
+  return w;
 }
 
 // The continuum's arrival speeds by the shared estimator unchanged (a front of either sign).
@@ -98,14 +112,12 @@ void overlay(const std::string& path, const std::string& title, const analysis::
   plot::panels_plot(path, title, panels);
 }
 
+namespace {
+
 // Every law is judged by the reading it was fitted to; the main law's arrival reading shows
-// the dispersion.
-json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double drive_s, const std::string& out,
-                  const std::string& tag, const std::string& what, bool plots) {
-  // The three laws' continuum runs side by side on the threads.
-  const Law* each[3] = {&laws.main, &laws.arrival, &laws.plane};
-  const std::vector<calibrate::ContinuumReading> runs = parallel::map<calibrate::ContinuumReading>(
-      3, [&](std::size_t k) { return continuum_wave(*each[k], d, drive_s); });
+// the dispersion. runs: the main, arrival and plane laws' readings on d's block.
+json wave_comparison(const calibrate::ContinuumReading* runs, const dem::WaveLabResult& d, const std::string& out,
+                     const std::string& tag, const std::string& what, bool plots) {
   const calibrate::ContinuumReading &c = runs[0], &ca = runs[1], &c0 = runs[2];
   const analysis::WaveSpeeds dp = calibrate::read_record(d.p.record, -1.0, calibrate::FrontSign::kDrive);
   const analysis::WaveSpeeds ds = calibrate::read_record(d.s.record, +1.0, calibrate::FrontSign::kDrive);
@@ -149,17 +161,37 @@ json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double driv
   return j;
 }
 
+}  // namespace
+
+json compare_wave(const WaveLaws& laws, const dem::WaveLabResult& d, double drive_s, const std::string& out,
+                  const std::string& tag, const std::string& what, bool plots) {
+  // The three laws' P and S runs side by side on the threads.
+  const WaveTasks w = wave_tasks(laws, d, drive_s);
+  std::vector<calibrate::ReadingTask> tasks;
+  w.append(tasks);
+  const std::vector<calibrate::ContinuumReading> runs = calibrate::continuum_readings(tasks);
+  return wave_comparison(runs.data(), d, out, tag, what, plots);
+}
+
 void compare_tall_waves(const WaveLaws& laws, const std::string& scene, const std::vector<std::string>& sets, int seeds,
                         double drive_s, const std::string& out, json& j) {
   json tall_runs = json::array();
-  // The DEM runs side by side on the threads (each is small); the continuum's, in seed order.
+  // The DEM runs side by side on the threads (each is small).
   const std::vector<dem::WaveLabResult> talls = parallel::map<dem::WaveLabResult>(std::size_t(seeds), [&](std::size_t i) {
     return dem::run_wave_lab(
         dem::load_scene(scene, with_sets(sets, {"sample.deposit.count=540", "sample.deposit.seed=" + std::to_string(i + 1)})));
   });
+  // Every seed's and law's P and S runs in one list side by side on the threads (an odd
+  // count per seed would leave a thread idle at each seed's end).
+  std::vector<WaveTasks> w;
+  std::vector<calibrate::ReadingTask> tasks;
+  for (const dem::WaveLabResult& tall : talls) w.push_back(wave_tasks(laws, tall, drive_s));
+  for (const WaveTasks& t : w) t.append(tasks);
+  const std::vector<calibrate::ContinuumReading> runs = calibrate::continuum_readings(tasks);
   for (int seed = 1; seed <= seeds; ++seed) {
     const dem::WaveLabResult& tall = talls[std::size_t(seed - 1)];
-    json t = compare_wave(laws, tall, drive_s, out, "tall_", "twice as tall, seed " + std::to_string(seed), seed == 1);
+    json t = wave_comparison(runs.data() + 3 * (seed - 1), tall, out, "tall_", "twice as tall, seed " + std::to_string(seed),
+                             seed == 1);
     t["seed"] = seed;
     if (seed == 1) j["wave_tall"] = t;
     tall_runs.push_back(std::move(t));
