@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -182,25 +183,26 @@ double continuum_point_strength(const Law& law, const dem::GriffithSpec& spec, d
   return run.point_stress_Pa ? C * run.applied_stress_Pa / *run.point_stress_Pa : NAN;
 }
 
-// `with_pure`: also the continuum without a0 (the crack as cut); `n_min`: skip shorter cracks.
-json griffith_rows(const Law& law, const dem::GriffithSpec& spec, const std::vector<Strength>& dem_pts,
-                   const char* geometry, int per_spacing, int j_inner, int j_outer, bool with_pure, int n_min) {
-  json rows = json::array();
-  const double a0 = law.a0_m ? law.a0_m->value : 0.0;
+// The continuum's strengths of one geometry's cracks: with a0 and, when asked, without it
+// (the crack as cut).
+struct Continuum {
+  double with_a0 = 0, without_a0 = 0;
+};
+
+// The DEM points of n_min bonds or more.
+std::vector<Strength> cracks_from(const std::vector<Strength>& dem_pts, int n_min) {
   std::vector<Strength> pts;
   for (const auto& p : dem_pts)
     if (p.n >= n_min) pts.push_back(p);
-  // The cracks' continuum solves side by side on the threads; read in crack order.
-  struct Continuum {
-    double with_a0 = 0, without_a0 = 0;
-  };
-  const std::vector<Continuum> cs = parallel::map<Continuum>(pts.size(), [&](std::size_t k) {
-    Continuum c;
-    c.with_a0 = continuum_strength_at(law, spec, pts[k].a_m + a0, per_spacing, j_inner, j_outer);
-    c.without_a0 = with_pure && a0 > 0 ? continuum_strength_at(law, spec, pts[k].a_m, per_spacing, j_inner, j_outer)
-                                       : c.with_a0;
-    return c;
-  });
+  return pts;
+}
+
+// The rows of the cracks pts (cracks_from) and their continuum strengths cs; `with_pure`:
+// also the continuum without a0.
+json griffith_rows(const Law& law, const dem::GriffithSpec& spec, const std::vector<Strength>& pts,
+                   const std::vector<Continuum>& cs, const char* geometry, bool with_pure) {
+  json rows = json::array();
+  const double a0 = law.a0_m ? law.a0_m->value : 0.0;
   for (std::size_t k = 0; k < pts.size(); ++k) {
     const Strength& p = pts[k];
     const double c = cs[k].with_a0;
@@ -267,9 +269,9 @@ Law square_array_law(const LatticeLaw& L, const calibrate::GriffithFit& gf, cons
 
 // The 8 x 59 array by the point-stress law fitted on the large sample (C, r), for a few crack
 // lengths: the test of whether the grips, 3.5 spacings from the crack, break the K-dominance
-// the Griffith law needs. Adds the continuum's point-stress strength to those rows and
-// "point_stress_law" to j; returns the largest |relative error|.
-double point_stress_check(const Law& law, const calibrate::GriffithFit& gf, const dem::GriffithSpec& paper,
+// the Griffith law needs. Adds the continuum's point-stress strengths cs (point_stress_tasks'
+// order) to those rows and "point_stress_law" to j; returns the largest |relative error|.
+double point_stress_check(const calibrate::GriffithFit& gf, const dem::GriffithSpec& paper, const std::vector<double>& cs,
                           json& paper_rows, json& j) {
   double point_max = 0.0;
   if (!gf.point_stress.C_Pa || !gf.point_stress.r_m) return point_max;
@@ -282,10 +284,6 @@ double point_stress_check(const Law& law, const calibrate::GriffithFit& gf, cons
     if (std::find(std::begin(kPointStressCracks), std::end(kPointStressCracks), n) != std::end(kPointStressCracks))
       picked.push_back(&row);
   }
-  // The cracks' continuum solves side by side on the threads; read in crack order.
-  const std::vector<double> cs = parallel::map<double>(picked.size(), [&](std::size_t k) {
-    return continuum_point_strength(law, paper, (*picked[k])["half_length_m"].get<double>(), r, C, kPointStressPerSpacing);
-  });
   for (std::size_t k = 0; k < picked.size(); ++k) {
     json& row = *picked[k];
     const int n = row["n_bonds"].get<int>();
@@ -302,6 +300,61 @@ double point_stress_check(const Law& law, const calibrate::GriffithFit& gf, cons
                            {"law", "sigma_c = C sqrt(2 a r + r^2) / (a + r) in a wide plate; in the strip, "
                                    "C / (continuum sigma_yy(a + r) per unit applied stress)"}};
   return point_max;
+}
+
+// Every continuum solve of the strength checks in one list, side by side on the threads: the
+// point-stress meshes (the finest, 32 elements per spacing) first, then the large sample's,
+// then the 8 x 59 array's, so that the longest start first and the short ones fill in at the
+// end (three point-stress solves, or six large cracks, alone would leave a thread idle).
+// Each solve is that of its check alone.
+struct StrengthSolves {
+  std::vector<Continuum> paper, large;  // per crack of paper_pts, large_pts
+  std::vector<double> point;            // per paper crack of kPointStressCracks, in paper_pts' order
+};
+
+StrengthSolves strength_solves(const Law& law, const calibrate::GriffithFit& gf, const dem::GriffithSpec& paper,
+                               const std::vector<Strength>& paper_pts, const dem::GriffithSpec& large,
+                               const std::vector<Strength>& large_pts) {
+  const double a0 = law.a0_m ? law.a0_m->value : 0.0;
+  StrengthSolves out;
+  out.paper.resize(paper_pts.size());
+  out.large.resize(large_pts.size());
+  std::vector<std::function<void()>> tasks;
+  if (gf.point_stress.C_Pa && gf.point_stress.r_m) {
+    const double C = gf.point_stress.C_Pa->value, r = gf.point_stress.r_m->value;
+    for (const Strength& p : paper_pts)
+      if (std::find(std::begin(kPointStressCracks), std::end(kPointStressCracks), p.n) != std::end(kPointStressCracks))
+        out.point.push_back(0.0);
+    std::size_t k = 0;
+    for (const Strength& p : paper_pts)
+      if (std::find(std::begin(kPointStressCracks), std::end(kPointStressCracks), p.n) != std::end(kPointStressCracks))
+        tasks.push_back([&, k = k++, a = p.a_m, C, r] {
+          out.point[k] = continuum_point_strength(law, paper, a, r, C, kPointStressPerSpacing);
+        });
+  }
+  for (std::size_t k = 0; k < large_pts.size(); ++k)
+    tasks.push_back([&, k] {
+      out.large[k].with_a0 = out.large[k].without_a0 =
+          continuum_strength_at(law, large, large_pts[k].a_m + a0, kLargePerSpacing, kLargeJInner, kLargeJOuter);
+    });
+  for (std::size_t k = 0; k < paper_pts.size(); ++k) {
+    tasks.push_back([&, k] {
+      out.paper[k].with_a0 =
+          continuum_strength_at(law, paper, paper_pts[k].a_m + a0, kPaperPerSpacing, kPaperJInner, kPaperJOuter);
+    });
+    if (a0 > 0)
+      tasks.push_back([&, k] {
+        out.paper[k].without_a0 =
+            continuum_strength_at(law, paper, paper_pts[k].a_m, kPaperPerSpacing, kPaperJInner, kPaperJOuter);
+      });
+  }
+  parallel::map<char>(tasks.size(), [&](std::size_t i) {
+    tasks[i]();
+    return char(1);
+  });
+  if (!(a0 > 0))
+    for (Continuum& c : out.paper) c.without_a0 = c.with_a0;
+  return out;
 }
 
 }  // namespace
@@ -324,15 +377,17 @@ StrengthAgreement compare_strength(const CompareOptions& opt, const Law& wave_la
   std::vector<int> paper_cracks;
   for (int n = 1; n <= opt.paper_max_crack; ++n) paper_cracks.push_back(n);
   const std::vector<Strength> paper_pts = dem_flat_sweep(paper, paper_cracks, "8 x 59");
-  json paper_rows = griffith_rows(law, paper, paper_pts, "paper", kPaperPerSpacing, kPaperJInner, kPaperJOuter, true, 1);
+  const std::vector<Strength> large_rows_pts =
+      opt.large_continuum ? cracks_from(large_pts, kLargeMinCrack) : std::vector<Strength>{};
+  const StrengthSolves solved = strength_solves(law, gf, paper, paper_pts, large, large_rows_pts);
+  json paper_rows = griffith_rows(law, paper, paper_pts, solved.paper, "paper", true);
   StrengthAgreement a;
-  a.point_stress_max_abs = point_stress_check(law, gf, paper, paper_rows, j);
+  a.point_stress_max_abs = point_stress_check(gf, paper, solved.point, paper_rows, j);
   j["griffith"] = paper_rows;
   a.paper_flat_N_ge_6_max_abs = max_abs_error(paper_rows, kPaperTargetMinCrack);
   strength_plot(opt.out + "/strength_paper.png", "8 x 59 array, flat cracks: DEM against continuum", paper_rows);
   if (opt.large_continuum) {
-    const json large_rows = griffith_rows(law, large, large_pts, "large", kLargePerSpacing, kLargeJInner, kLargeJOuter,
-                                          false, kLargeMinCrack);
+    const json large_rows = griffith_rows(law, large, large_rows_pts, solved.large, "large", false);
     for (const auto& r : large_rows) j["griffith"].push_back(r);
     strength_plot(opt.out + "/strength_large.png", "150 x 301 array, flat cracks (the fit's data): DEM against continuum",
                   large_rows);
