@@ -150,17 +150,70 @@ Eigen::Matrix<double, 6, 6> ElasticOperator::element_stiffness(int e) const {
   return el.area_m2 * B.transpose() * material_.C * B;
 }
 
+// K straight into compressed columns, without triplets (a triplet list is 36 entries per
+// element, several hundred MB on the strength checks' finest meshes). The pattern is the
+// node adjacency (two nodes sharing an element) times the 2 x 2 dof pairs, rows ascending;
+// each entry sums its elements' K_e in element order, the first one assigned, as
+// setFromTriplets sums the duplicates of the triplets
+//   (2 n_a + i, 2 n_b + j, K_e(2 a + i, 2 b + j)),  elements in order,
+// so K is that of the triplets to the last bit (an element adds to an entry at most once).
 Eigen::SparseMatrix<double> ElasticOperator::stiffness() const {
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(36 * elements_.size());
-  for (int e = 0; e < static_cast<int>(elements_.size()); ++e) {
+  const int num_nodes = num_dofs() / 2, num_elements = static_cast<int>(elements_.size());
+  // Node -> elements, then each node's neighbours (itself included), ascending.
+  std::vector<int> first_element(num_nodes + 1, 0), node_elements(3 * std::size_t(num_elements));
+  for (const Element& el : elements_)
+    for (int n : el.node) ++first_element[n + 1];
+  for (int n = 0; n < num_nodes; ++n) first_element[n + 1] += first_element[n];
+  std::vector<int> next(first_element.begin(), first_element.end() - 1);
+  for (int e = 0; e < num_elements; ++e)
+    for (int n : elements_[e].node) node_elements[next[n]++] = e;
+  std::vector<int> first_neighbour(num_nodes + 1, 0), neighbours, around;
+  neighbours.reserve(7 * std::size_t(num_nodes));
+  for (int n = 0; n < num_nodes; ++n) {
+    around.clear();
+    for (int k = first_element[n]; k < first_element[n + 1]; ++k)
+      for (int m : elements_[node_elements[k]].node) around.push_back(m);
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    neighbours.insert(neighbours.end(), around.begin(), around.end());
+    first_neighbour[n + 1] = static_cast<int>(neighbours.size());
+  }
+  // Column 2 n + j holds the rows 2 m, 2 m + 1 of every neighbour m of n.
+  const int dofs = num_dofs();
+  const std::size_t nnz = 4 * neighbours.size();
+  Eigen::SparseMatrix<double> K(dofs, dofs);
+  K.resizeNonZeros(Eigen::Index(nnz));
+  int* outer = K.outerIndexPtr();
+  int* inner = K.innerIndexPtr();
+  double* value = K.valuePtr();
+  outer[0] = 0;
+  for (int n = 0; n < num_nodes; ++n) {
+    const int rows = 2 * (first_neighbour[n + 1] - first_neighbour[n]);
+    for (int j = 0; j < 2; ++j) {
+      int* col = inner + outer[2 * n + j];
+      for (int k = first_neighbour[n]; k < first_neighbour[n + 1]; ++k) *col++ = 2 * neighbours[k], *col++ = 2 * neighbours[k] + 1;
+      outer[2 * n + j + 1] = outer[2 * n + j] + rows;
+    }
+  }
+  std::vector<char> assigned(nnz, 0);
+  for (int e = 0; e < num_elements; ++e) {
     const auto Ke = element_stiffness(e);
     const auto& n = elements_[e].node;
-    for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b) trip.emplace_back(2 * n[a / 2] + a % 2, 2 * n[b / 2] + b % 2, Ke(a, b));
+    for (int b = 0; b < 3; ++b) {
+      const int* nb = neighbours.data() + first_neighbour[n[b]];
+      const int degree = first_neighbour[n[b] + 1] - first_neighbour[n[b]];
+      for (int a = 0; a < 3; ++a) {
+        const int pos = static_cast<int>(std::find(nb, nb + degree, n[a]) - nb);
+        for (int j = 0; j < 2; ++j)
+          for (int i = 0; i < 2; ++i) {
+            const std::size_t slot = std::size_t(outer[2 * n[b] + j]) + 2 * pos + i;
+            const double x = Ke(2 * a + i, 2 * b + j);
+            value[slot] = assigned[slot] ? value[slot] + x : x;
+            assigned[slot] = 1;
+          }
+      }
+    }
   }
-  Eigen::SparseMatrix<double> K(num_dofs(), num_dofs());
-  K.setFromTriplets(trip.begin(), trip.end());
   return K;
 }
 

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
+#include <vector>
 
 namespace granlab::continuum {
 namespace {
@@ -97,6 +99,33 @@ TEST(ElasticOperator, PatchTestOnDistortedMesh) {
 }
 
 // The element bound is an upper bound on omega_max; power iteration approaches it from below.
+// The assembled K is that of the element triplets summed by setFromTriplets, pattern and
+// values to the last bit, on a distorted crossed mesh with a crack seam (duplicated nodes)
+// and an orthotropic law with exact zeros in C (C12 = 0).
+TEST(ElasticOperator, StiffnessIsTheTripletSumBitForBit) {
+  for (Pattern pattern : {Pattern::kUnionJack, Pattern::kCrossed}) {
+    Mesh mesh = block_under_outline(1.0, {{0.0, 0.7}, {0.4, 0.9}, {1.0, 0.8}}, 16, 10, pattern);
+    if (pattern == Pattern::kUnionJack) mesh = rectangle(1.0, 0.5, 16, 10, pattern);
+    if (pattern == Pattern::kUnionJack) add_crack_seam(mesh, 0.25, 0.25, 0.75, 1e-9);
+    const ElasticOperator op(mesh, orthotropic(4e9, 1.5e9, 0.0, 0.8e9, 1670));
+    std::vector<Eigen::Triplet<double>> trip;
+    for (int e = 0; e < static_cast<int>(op.elements().size()); ++e) {
+      const auto Ke = op.element_stiffness(e);
+      const auto& n = op.elements()[e].node;
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) trip.emplace_back(2 * n[a / 2] + a % 2, 2 * n[b / 2] + b % 2, Ke(a, b));
+    }
+    Eigen::SparseMatrix<double> ref(op.num_dofs(), op.num_dofs());
+    ref.setFromTriplets(trip.begin(), trip.end());
+    const Eigen::SparseMatrix<double> K = op.stiffness();
+    ASSERT_TRUE(K.isCompressed());
+    ASSERT_EQ(K.nonZeros(), ref.nonZeros());
+    EXPECT_EQ(std::memcmp(K.outerIndexPtr(), ref.outerIndexPtr(), sizeof(int) * (K.outerSize() + 1)), 0);
+    EXPECT_EQ(std::memcmp(K.innerIndexPtr(), ref.innerIndexPtr(), sizeof(int) * K.nonZeros()), 0);
+    EXPECT_EQ(std::memcmp(K.valuePtr(), ref.valuePtr(), sizeof(double) * K.nonZeros()), 0);
+  }
+}
+
 TEST(ElasticOperator, ElementBoundIsAboveAssembledOmegaMax) {
   const Mesh m = rectangle(1.0, 0.5, 20, 10, Pattern::kUnionJack);
   const ElasticOperator op(m, isotropic(1e9, 0.3, 1000, Plane::kStrain));
