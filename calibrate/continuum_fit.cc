@@ -103,7 +103,8 @@ std::vector<ContinuumReading> continuum_readings(const std::vector<ReadingTask>&
   const std::size_t n = tasks.size();
   const std::vector<double> fraction = parallel::map<double>(n, [&](std::size_t k) {
     const ReadingTask& t = tasks[k];
-    return t.dt_s > 0 ? t.dt_s / wave_stable_step(*t.law, *t.setup) : t.setup->p.dt_fraction;
+    return t.dt_s > 0 ? t.dt_s / (t.stable_dt_s > 0 ? t.stable_dt_s : wave_stable_step(*t.law, *t.setup))
+                      : t.setup->p.dt_fraction;
   });
   std::vector<std::exception_ptr> failed(2 * n);
   const std::vector<continuum::WaveRun> runs = parallel::map<continuum::WaveRun>(2 * n, [&](std::size_t i) {
@@ -187,11 +188,14 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
       [rho, dt, max_fraction, &setup](const std::pair<double, double>& key) {
         const IsotropicConstants k{key.first, key.second};
         Cache::Outcome out;
-        if (k.nu > -1.0 && k.nu < 0.5 && k.E_over_rho_m2_s2 > 0.0 &&
-            dt <= max_fraction * wave_stable_step(k, rho, setup)) {
+        if (!(k.nu > -1.0 && k.nu < 0.5 && k.E_over_rho_m2_s2 > 0.0)) return out;
+        // The stable step found once, for the check and the reading's step fraction.
+        const Law law = law_of(k, rho);
+        const double stable = wave_stable_step(law, setup);
+        if (dt <= max_fraction * stable) {
           out.runs = 2;
           try {
-            const ContinuumReading r = continuum_reading(k, rho, setup, dt);
+            const ContinuumReading r = continuum_readings({{&law, &setup, dt, stable}})[0];
             const WaveSpeeds& c = r.speeds(setup.reading);
             if (std::isfinite(c.c_l_m_s) && std::isfinite(c.c_s_m_s)) out.value = c;
           } catch (const UnstableError&) {

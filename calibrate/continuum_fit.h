@@ -109,6 +109,7 @@ struct ReadingTask {
   const Law* law = nullptr;
   const ContinuumWaveSetup* setup = nullptr;
   double dt_s = 0.0;
+  double stable_dt_s = 0.0;  // wave_stable_step(*law, *setup) when the caller has it; 0: computed
 };
 std::vector<ContinuumReading> continuum_readings(const std::vector<ReadingTask>& tasks);
 

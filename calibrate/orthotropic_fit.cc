@@ -94,11 +94,15 @@ ContinuumOrthotropicFit fit_orthotropic_through_continuum(const std::vector<Wave
         Cache::Outcome out;
         if (!positive_definite(C)) return out;
         const Law v = law(C), h = turned(v);
-        if (dt > max_fraction * wave_stable_step(v, along_setup) || dt > max_fraction * wave_stable_step(h, across_setup))
-          return out;
+        // The stable steps found once, for the check and the readings' step fractions.
+        const double stable_v = wave_stable_step(v, along_setup);
+        if (dt > max_fraction * stable_v) return out;
+        const double stable_h = wave_stable_step(h, across_setup);
+        if (dt > max_fraction * stable_h) return out;
         try {
           // The four runs (P and S, along and across) side by side.
-          const std::vector<ContinuumReading> r = continuum_readings({{&v, &along_setup, dt}, {&h, &across_setup, dt}});
+          const std::vector<ContinuumReading> r =
+              continuum_readings({{&v, &along_setup, dt, stable_v}, {&h, &across_setup, dt, stable_h}});
           const WaveSpeeds a = r[0].speeds(reading), c = r[1].speeds(reading);
           out.runs = 4;
           const std::array<double, 4> y = {a.c_l_m_s, a.c_s_m_s, c.c_l_m_s, c.c_s_m_s};
