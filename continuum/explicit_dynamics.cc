@@ -1,8 +1,13 @@
 #include "continuum/explicit_dynamics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/errors.h"
 #include "core/interrupt.h"
@@ -11,7 +16,8 @@ namespace granlab::continuum {
 
 ElasticDynamics::ElasticDynamics(const ElasticOperator& elastic, Boundary boundary, Damping damping)
     : elastic_(elastic), boundary_(std::move(boundary)), damping_(damping),
-      constrained_(elastic.num_dofs(), 0), f_int_(Vec::Zero(elastic.num_dofs())), f_damp_(Vec::Zero(elastic.num_dofs())) {
+      constrained_(elastic.num_dofs(), 0), f_int_(Vec::Zero(elastic.num_dofs())), f_damp_(Vec::Zero(elastic.num_dofs())),
+      f_int_prev_(Vec::Zero(elastic.num_dofs())), f_damp_prev_(Vec::Zero(elastic.num_dofs())) {
   auto mark = [&](int d) {
     if (d < 0 || d >= elastic_.num_dofs()) throw InputError("boundary: dof " + std::to_string(d) + " out of range");
     constrained_[d] = 1;
@@ -24,24 +30,37 @@ ElasticDynamics::ElasticDynamics(const ElasticOperator& elastic, Boundary bounda
     }
   std::sort(driven_.begin(), driven_.end());
   driven_.erase(std::unique(driven_.begin(), driven_.end()), driven_.end());
+  for (int d = 0; d < elastic_.num_dofs(); ++d)
+    if (constrained_[d]) constrained_list_.push_back(d);
 }
 
+// One pass for a on all dofs, then the constrained ones zeroed from their list (the same
+// values as a masked pass). Without damping f_damp stays zero in both buffers, and the
+// sum f_int + 0 is still formed (it turns -0 into +0, as the general path does).
 void ElasticDynamics::mult(const Vec& u, const Vec& v, double t, Vec& a) {
+  f_int_.swap(f_int_prev_);
+  f_damp_.swap(f_damp_prev_);
   elastic_.internal_force(u, f_int_);
   const Vec& m = elastic_.lumped_mass();
-  switch (damping_.kind) {
-    case Damping::Kind::kNone: f_damp_.setZero(); break;
-    case Damping::Kind::kViscous: f_damp_ = -damping_.coefficient * m.cwiseProduct(v); break;
-    case Damping::Kind::kLocal:
-      for (int d = 0; d < f_damp_.size(); ++d)
+  const int n = static_cast<int>(m.size());
+  a.resize(n);
+  const double* fi = f_int_.data();
+  const double* md = m.data();
+  double* ad = a.data();
+  if (damping_.kind == Damping::Kind::kNone) {
+    for (int d = 0; d < n; ++d) ad[d] = (fi[d] + 0.0) / md[d];
+  } else {
+    if (damping_.kind == Damping::Kind::kViscous) {
+      f_damp_ = -damping_.coefficient * m.cwiseProduct(v);
+    } else {
+      for (int d = 0; d < n; ++d)
         f_damp_[d] = v[d] == 0.0 ? 0.0 : -damping_.coefficient * std::abs(f_int_[d]) * (v[d] > 0 ? 1.0 : -1.0);
-      break;
+    }
+    for (int d : constrained_list_) f_damp_[d] = 0.0;
+    const double* fd = f_damp_.data();
+    for (int d = 0; d < n; ++d) ad[d] = (fi[d] + fd[d]) / md[d];
   }
-  for (int d = 0; d < f_damp_.size(); ++d)
-    if (constrained_[d]) f_damp_[d] = 0.0;
-  a = (f_int_ + f_damp_).cwiseQuotient(m);
-  for (int d = 0; d < a.size(); ++d)
-    if (constrained_[d]) a[d] = 0.0;
+  for (int d : constrained_list_) ad[d] = 0.0;
 }
 
 void ElasticDynamics::impose(double t, Vec& v) const {
@@ -66,16 +85,100 @@ void CentralDifference::step(Vec& u, Vec& v, double& t, double dt) {
   op_->impose(t, v);
 }
 
+// u_next = u + dt v_{n+1/2} in one pass: the sums of step's copy-then-add, without the copy.
+void CentralDifference::step_from(const Vec& u, Vec& u_next, Vec& v, double& t, double dt) {
+  v += 0.5 * dt * a_;
+  op_->impose(t + 0.5 * dt, v);
+  u_next = u + dt * v;
+  op_->mult(u_next, v, t + dt, a_);
+  v += 0.5 * dt * a_;
+  t += dt;
+  op_->impose(t, v);
+}
+
 namespace {
 
-double region_velocity(const RegionProbe& p, const Vec& m, const Vec& v) {
-  double mv = 0.0, mm = 0.0;
-  for (int n : p.nodes) {
-    mv += m[2 * n + p.component] * v[2 * n + p.component];
-    mm += m[2 * n + p.component];
-  }
+// The probe's mass sum mm, the same at every sample: computed once by region_mass, in the
+// same order as the momentum sum.
+double region_mass(const RegionProbe& p, const Vec& m) {
+  double mm = 0.0;
+  for (int n : p.nodes) mm += m[2 * n + p.component];
+  return mm;
+}
+
+double region_velocity(const RegionProbe& p, double mm, const Vec& m, const Vec& v) {
+  double mv = 0.0;
+  for (int n : p.nodes) mv += m[2 * n + p.component] * v[2 * n + p.component];
   return mm > 0 ? mv / mm : 0.0;
 }
+
+// Whether the sums below reproduce Eigen's: its vectorised reductions on 2-double packets
+// (SSE2, the default x86-64 build). Other packet widths sum in another order; the ledger
+// then keeps Eigen's own dot products.
+#if defined(__SSE2__)
+constexpr bool kEigenPairPackets =
+    Eigen::internal::packet_traits<double>::Vectorizable && Eigen::internal::packet_traits<double>::size == 2;
+
+// The step's four ledger sums in one pass over the dofs,
+//   R[0] = m . (u_next - u)^2,  R[1] = u_next . f_prev,  R[2] = m . v^2,  R[3] = u_next . f,
+// each summed in the order Eigen 3.4 sums a dynamic-size dot product on 2-double packets
+// (Redux.h, linear vectorised traversal, no unrolling): two packets of running sums over the
+// leading multiple of 4 (started from the first four terms, not from zero), added lane by
+// lane, the next pair added, the two lanes added, then the odd last term. So each is
+// m.dot((u_next - u).cwiseAbs2()) etc. to the last bit, the four sharing their loads.
+std::array<double, 4> ledger_sums(const Vec& m, const Vec& u, const Vec& u_next, const Vec& v, const Vec& f_prev,
+                                  const Vec& f) {
+  const Eigen::Index n = m.size();
+  const double *md = m.data(), *ud = u.data(), *nd = u_next.data(), *vd = v.data(), *pd = f_prev.data(), *fd = f.data();
+  auto term = [&](Eigen::Index i, int k) {
+    const double du = nd[i] - ud[i];
+    return k == 0 ? md[i] * (du * du) : k == 1 ? nd[i] * pd[i] : k == 2 ? md[i] * (vd[i] * vd[i]) : nd[i] * fd[i];
+  };
+  // The four terms at i and i + 1, as packets.
+  auto terms = [&](Eigen::Index i, __m128d* x) {
+    const __m128d mm = _mm_loadu_pd(md + i), nn = _mm_loadu_pd(nd + i), vv = _mm_loadu_pd(vd + i);
+    const __m128d du = _mm_sub_pd(nn, _mm_loadu_pd(ud + i));
+    x[0] = _mm_mul_pd(mm, _mm_mul_pd(du, du));
+    x[1] = _mm_mul_pd(nn, _mm_loadu_pd(pd + i));
+    x[2] = _mm_mul_pd(mm, _mm_mul_pd(vv, vv));
+    x[3] = _mm_mul_pd(nn, _mm_loadu_pd(fd + i));
+  };
+  std::array<double, 4> res{};
+  if (n == 0) return res;
+  if (n < 2) {
+    for (int k = 0; k < 4; ++k) res[k] = term(0, k);
+    return res;
+  }
+  const Eigen::Index end4 = n / 4 * 4, end2 = n / 2 * 2;
+  __m128d p0[4], p1[4], x[4];
+  terms(0, p0);
+  if (end2 > 2) {
+    terms(2, p1);
+    for (Eigen::Index i = 4; i < end4; i += 4) {
+      terms(i, x);
+      for (int k = 0; k < 4; ++k) p0[k] = _mm_add_pd(p0[k], x[k]);
+      terms(i + 2, x);
+      for (int k = 0; k < 4; ++k) p1[k] = _mm_add_pd(p1[k], x[k]);
+    }
+    for (int k = 0; k < 4; ++k) p0[k] = _mm_add_pd(p0[k], p1[k]);
+    if (end2 > end4) {
+      terms(end4, x);
+      for (int k = 0; k < 4; ++k) p0[k] = _mm_add_pd(p0[k], x[k]);
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    double lanes[2];
+    _mm_storeu_pd(lanes, p0[k]);
+    res[k] = lanes[0] + lanes[1];
+  }
+  for (Eigen::Index i = end2; i < n; ++i)
+    for (int k = 0; k < 4; ++k) res[k] += term(i, k);
+  return res;
+}
+#else
+constexpr bool kEigenPairPackets = false;
+std::array<double, 4> ledger_sums(const Vec&, const Vec&, const Vec&, const Vec&, const Vec&, const Vec&) { return {}; }
+#endif
 
 double reaction_force(const ReactionProbe& p, const Vec& f_int) {
   double r = 0.0;
@@ -101,7 +204,7 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
   double t = 0.0;
   stepper.init(op, u, v, t);
   // Start of the leapfrog ledger: v_{-1/2} = v_0 - dt/2 a_0 on free dofs, u_{-1} = u_0 - dt v_{-1/2}.
-  Vec u_prev(N), u_next(N), f_int(N), f_damp(N), tmp(N);
+  Vec u_prev(N), u_next(N), tmp(N);
   for (int d = 0; d < N; ++d)
     u_prev[d] = u[d] - dt * (v[d] - (op.constrained(d) ? 0.0 : 0.5 * dt * (op.internal_force()[d] + op.damping_force()[d]) / m[d]));
   elastic.internal_force(u_prev, tmp);
@@ -122,32 +225,46 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
   const double E_ref = h.reference_energy_J;
   double scale = 0.0;
 
+  std::vector<double> region_m(regions.size());
+  for (std::size_t r = 0; r < regions.size(); ++r) region_m[r] = region_mass(regions[r], m);
   auto sample = [&]() {
     h.t_s.push_back(t);
-    for (std::size_t r = 0; r < regions.size(); ++r) h.region[r].push_back(region_velocity(regions[r], m, v));
+    for (std::size_t r = 0; r < regions.size(); ++r) h.region[r].push_back(region_velocity(regions[r], region_m[r], m, v));
     for (std::size_t r = 0; r < reactions.size(); ++r) h.reaction[r].push_back(reaction_force(reactions[r], op.internal_force()));
     h.energy.push_back(e);
   };
   sample();
   if (opt.frame) opt.frame(0, t, u, v);
 
+  // Without damping f_damp is zero throughout, and so (while the state is finite, which the
+  // blow-up check below ensures) its dot product: D stays +0 without forming it.
+  const bool damped = op.damping().kind != Damping::Kind::kNone;
   for (long n = 1; n <= opt.steps; ++n) {
-    f_int = op.internal_force();
-    f_damp = op.damping_force();
-    u_next = u;
-    stepper.step(u_next, v, t, dt);  // ledger level k = n - 1: u_prev = u_{k-1}, u = u_k, u_next = u_{k+1}
+    stepper.step_from(u, u_next, v, t, dt);  // ledger level k = n - 1: u_prev = u_{k-1}, u = u_k, u_next = u_{k+1}
+    // The forces at u_k: those of the operator's call before the step's one.
+    const Vec& f_int = op.previous_internal_force();
+    const Vec& f_damp = op.previous_damping_force();
 
     for (int d : driven) {
       const double R = m[d] * (u_next[d] - 2 * u[d] + u_prev[d]) / (dt * dt) - f_int[d];
       e.boundary_work_J += 0.5 * R * (u_next[d] - u_prev[d]);
     }
-    e.damping_J -= 0.5 * f_damp.dot(u_next - u_prev);
-    e.shadow_J = half_kinetic(u, u_next, false) - 0.5 * u_next.dot(f_int);
-    u_prev.swap(u);
-    u.swap(u_next);
+    if (damped) e.damping_J -= 0.5 * f_damp.dot(u_next - u_prev);
+    if (kEigenPairPackets) {
+      const std::array<double, 4> R = ledger_sums(m, u, u_next, v, f_int, op.internal_force());
+      e.shadow_J = 0.5 * R[0] / (dt * dt) - 0.5 * R[1];
+      e.kinetic_J = 0.5 * R[2];
+      e.strain_J = -0.5 * R[3];
+      u_prev.swap(u);
+      u.swap(u_next);
+    } else {
+      e.shadow_J = half_kinetic(u, u_next, false) - 0.5 * u_next.dot(f_int);
+      u_prev.swap(u);
+      u.swap(u_next);
+      e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
+      e.strain_J = -0.5 * u.dot(op.internal_force());
+    }
     e.t_s = t;
-    e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
-    e.strain_J = -0.5 * u.dot(op.internal_force());
 
     const double E = e.kinetic_J + e.strain_J;
     const double supplied = std::abs(E_ref) + std::abs(e.boundary_work_J) + std::abs(e.damping_J);

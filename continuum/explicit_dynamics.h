@@ -47,14 +47,18 @@ class ElasticDynamics : public SecondOrderOperator {
  public:
   ElasticDynamics(const ElasticOperator& elastic, Boundary boundary, Damping damping);
   int size() const override { return elastic_.num_dofs(); }
-  // a = M^-1 (f_int(u) + f_damp(v)) on free dofs. Keeps both forces for the ledger and probes.
+  // a = M^-1 (f_int(u) + f_damp(v)) on free dofs. Keeps both forces for the ledger and probes,
+  // and those of the call before (the previous_* buffers: swapped, not copied).
   void mult(const Vec& u, const Vec& v, double t, Vec& a) override;
   void impose(double t, Vec& v) const override;
 
   const ElasticOperator& elastic() const { return elastic_; }
   const Boundary& boundary() const { return boundary_; }
+  const Damping& damping() const { return damping_; }
   const Vec& internal_force() const { return f_int_; }
   const Vec& damping_force() const { return f_damp_; }
+  const Vec& previous_internal_force() const { return f_int_prev_; }
+  const Vec& previous_damping_force() const { return f_damp_prev_; }
   const std::vector<int>& driven_dofs() const { return driven_; }
   bool constrained(int dof) const { return constrained_[dof] != 0; }
 
@@ -63,8 +67,9 @@ class ElasticDynamics : public SecondOrderOperator {
   Boundary boundary_;
   Damping damping_;
   std::vector<char> constrained_;
+  std::vector<int> constrained_list_;  // the dofs with constrained_ set, ascending
   std::vector<int> driven_;
-  Vec f_int_, f_damp_;
+  Vec f_int_, f_damp_, f_int_prev_, f_damp_prev_;
 };
 
 class TimeStepper {
@@ -72,6 +77,11 @@ class TimeStepper {
   virtual ~TimeStepper() = default;
   virtual void init(SecondOrderOperator& op, const Vec& u, Vec& v, double t) = 0;
   virtual void step(Vec& u, Vec& v, double& t, double dt) = 0;
+  // The same step from u into u_next (u unchanged), without a copy where the stepper can.
+  virtual void step_from(const Vec& u, Vec& u_next, Vec& v, double& t, double dt) {
+    u_next = u;
+    step(u_next, v, t, dt);
+  }
 };
 
 // Central differences in velocity-Verlet form (identical trajectories, velocities at full steps):
@@ -84,6 +94,7 @@ class CentralDifference : public TimeStepper {
  public:
   void init(SecondOrderOperator& op, const Vec& u, Vec& v, double t) override;
   void step(Vec& u, Vec& v, double& t, double dt) override;
+  void step_from(const Vec& u, Vec& u_next, Vec& v, double& t, double dt) override;
 
  private:
   SecondOrderOperator* op_ = nullptr;
