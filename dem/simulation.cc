@@ -267,26 +267,16 @@ void drift(Loop& L) {
 
 // Without kinematic boundaries or damping every particle is free, and the first kick, the
 // drift and the clearing of the forces are one pass over the particles (F_n is not needed
-// after the kick: the ledger sampled it already).
-void kick_drift_clear(Loop& L) {
+// after the kick: the ledger sampled it already). With `last_kick` the pass also takes the
+// step before's last kick, deferred because that step was quiet (nothing read its state).
+void kick_drift_clear(Loop& L, bool last_kick = false) {
   Particles& p = L.w.p;
   const double dt = L.o.dt_s;
   L.forces_cleared = true;
   const detail::VerletArrays a = verlet_arrays(p);
   over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
-    detail::kick_drift_clear_vector(a, dt, std::size_t(lo), std::size_t(hi));
-  });
-}
-
-// The last kick of the step before and then kick_drift_clear, in one pass (the step before
-// was quiet: nothing read its state at the full step).
-void kick_kick_drift_clear(Loop& L) {
-  Particles& p = L.w.p;
-  const double dt = L.o.dt_s;
-  L.forces_cleared = true;
-  const detail::VerletArrays a = verlet_arrays(p);
-  over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
-    detail::kick_kick_drift_clear_vector(a, dt, std::size_t(lo), std::size_t(hi));
+    (last_kick ? detail::kick_kick_drift_clear_vector : detail::kick_drift_clear_vector)(a, dt, std::size_t(lo),
+                                                                                         std::size_t(hi));
   });
 }
 
@@ -370,10 +360,8 @@ void step_loop(Loop& L) {
     if constexpr (Fused) {
       if (kDefer && advanced)
         advanced = false;
-      else if (kDefer && deferred)
-        kick_kick_drift_clear(L);
       else
-        kick_drift_clear(L);
+        kick_drift_clear(L, kDefer && deferred);
     } else {
       // Kick (free), set (kinematic), drift (all).
       kick(L);

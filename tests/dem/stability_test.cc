@@ -181,14 +181,7 @@ TEST(Reproducibility, SamplingDoesNotChangeTheTrajectoryToTheBit) {
     World a = large ? square_lattice(100, 100) : random_lattice(12, 14, 16);
     randomise_velocities(a, 1e-3, 1.0, 5);
     World b = a;
-    const StableStep st = stable_step(a.p, a.bonds);
-    RunOptions o;
-    o.dt_s = 0.5 * st.dt_stable_s;
-    o.steps = 301;
-    o.sample_every = 1;
-    const RunResult ra = run(a, o, st);
-    o.sample_every = 100;
-    const RunResult rb = run(b, o, st);
+    const RunResult ra = run_at(a, 0.5, 301, 1), rb = run_at(b, 0.5, 301, 100);
     for (std::size_t k = 0; k < a.p.size(); ++k) {
       ASSERT_EQ(a.p.x[k], b.p.x[k]) << k;
       ASSERT_EQ(a.p.phi[k], b.p.phi[k]) << k;
