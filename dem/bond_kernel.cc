@@ -189,9 +189,9 @@ void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule&
 
 }  // namespace
 
-BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles) {
+BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles, bool ends) {
   BondSchedule s = colour_groups(b, n_particles, 1, {});
-  link_ends(s, b, n_particles);
+  if (ends) link_ends(s, b, n_particles);
   return s;
 }
 

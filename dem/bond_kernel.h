@@ -79,8 +79,9 @@ struct BondSchedule {
   std::size_t colours() const { return colour_start.empty() ? 0 : colour_start.size() - 1; }
 };
 // Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice),
-// one group.
-BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles);
+// one group. Without `ends` the particles' lists of bond ends (which only the vector kernel
+// reads) are left empty.
+BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles, bool ends = true);
 
 // The particle blocks of a sample of n particles, decided from n alone (so that a resumed
 // run has the schedule it had): one below kBlockFromParticles, else an even number of equal

@@ -93,7 +93,7 @@ BondOperator bond_operator(const Particles& p, const Bonds& b) {
     op.s[3 * k] = op.s[3 * k + 1] = std::sqrt(p.inv_m[k]);
     op.s[3 * k + 2] = std::sqrt(p.inv_I[k]);
   }
-  const BondSchedule sched = colour_bonds(b, p.size());
+  const BondSchedule sched = colour_bonds(b, p.size(), /*ends=*/false);  // its own operator, colour by colour
   op.bonds.reserve(b.count_intact());
   op.colour_start.push_back(0);
   for (std::size_t c = 0; c < sched.colours(); ++c) {
