@@ -1,13 +1,8 @@
 #include "continuum/explicit_dynamics.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <sstream>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "core/errors.h"
 #include "core/interrupt.h"
@@ -112,74 +107,6 @@ double region_velocity(const RegionProbe& p, double mm, const Vec& m, const Vec&
   return mm > 0 ? mv / mm : 0.0;
 }
 
-// Whether the sums below reproduce Eigen's: its vectorised reductions on 2-double packets
-// (SSE2, the default x86-64 build). Other packet widths sum in another order; the ledger
-// then keeps Eigen's own dot products.
-#if defined(__SSE2__)
-constexpr bool kEigenPairPackets =
-    Eigen::internal::packet_traits<double>::Vectorizable && Eigen::internal::packet_traits<double>::size == 2;
-
-// The step's four ledger sums in one pass over the dofs,
-//   R[0] = m . (u_next - u)^2,  R[1] = u_next . f_prev,  R[2] = m . v^2,  R[3] = u_next . f,
-// each summed in the order Eigen 3.4 sums a dynamic-size dot product on 2-double packets
-// (Redux.h, linear vectorised traversal, no unrolling): two packets of running sums over the
-// leading multiple of 4 (started from the first four terms, not from zero), added lane by
-// lane, the next pair added, the two lanes added, then the odd last term. So each is
-// m.dot((u_next - u).cwiseAbs2()) etc. to the last bit, the four sharing their loads.
-std::array<double, 4> ledger_sums(const Vec& m, const Vec& u, const Vec& u_next, const Vec& v, const Vec& f_prev,
-                                  const Vec& f) {
-  const Eigen::Index n = m.size();
-  const double *md = m.data(), *ud = u.data(), *nd = u_next.data(), *vd = v.data(), *pd = f_prev.data(), *fd = f.data();
-  auto term = [&](Eigen::Index i, int k) {
-    const double du = nd[i] - ud[i];
-    return k == 0 ? md[i] * (du * du) : k == 1 ? nd[i] * pd[i] : k == 2 ? md[i] * (vd[i] * vd[i]) : nd[i] * fd[i];
-  };
-  // The four terms at i and i + 1, as packets.
-  auto terms = [&](Eigen::Index i, __m128d* x) {
-    const __m128d mm = _mm_loadu_pd(md + i), nn = _mm_loadu_pd(nd + i), vv = _mm_loadu_pd(vd + i);
-    const __m128d du = _mm_sub_pd(nn, _mm_loadu_pd(ud + i));
-    x[0] = _mm_mul_pd(mm, _mm_mul_pd(du, du));
-    x[1] = _mm_mul_pd(nn, _mm_loadu_pd(pd + i));
-    x[2] = _mm_mul_pd(mm, _mm_mul_pd(vv, vv));
-    x[3] = _mm_mul_pd(nn, _mm_loadu_pd(fd + i));
-  };
-  std::array<double, 4> res{};
-  if (n == 0) return res;
-  if (n < 2) {
-    for (int k = 0; k < 4; ++k) res[k] = term(0, k);
-    return res;
-  }
-  const Eigen::Index end4 = n / 4 * 4, end2 = n / 2 * 2;
-  __m128d p0[4], p1[4], x[4];
-  terms(0, p0);
-  if (end2 > 2) {
-    terms(2, p1);
-    for (Eigen::Index i = 4; i < end4; i += 4) {
-      terms(i, x);
-      for (int k = 0; k < 4; ++k) p0[k] = _mm_add_pd(p0[k], x[k]);
-      terms(i + 2, x);
-      for (int k = 0; k < 4; ++k) p1[k] = _mm_add_pd(p1[k], x[k]);
-    }
-    for (int k = 0; k < 4; ++k) p0[k] = _mm_add_pd(p0[k], p1[k]);
-    if (end2 > end4) {
-      terms(end4, x);
-      for (int k = 0; k < 4; ++k) p0[k] = _mm_add_pd(p0[k], x[k]);
-    }
-  }
-  for (int k = 0; k < 4; ++k) {
-    double lanes[2];
-    _mm_storeu_pd(lanes, p0[k]);
-    res[k] = lanes[0] + lanes[1];
-  }
-  for (Eigen::Index i = end2; i < n; ++i)
-    for (int k = 0; k < 4; ++k) res[k] += term(i, k);
-  return res;
-}
-#else
-constexpr bool kEigenPairPackets = false;
-std::array<double, 4> ledger_sums(const Vec&, const Vec&, const Vec&, const Vec&, const Vec&, const Vec&) { return {}; }
-#endif
-
 double reaction_force(const ReactionProbe& p, const Vec& f_int) {
   double r = 0.0;
   for (int n : p.nodes) r -= f_int[2 * n + p.component];
@@ -250,20 +177,11 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
       e.boundary_work_J += 0.5 * R * (u_next[d] - u_prev[d]);
     }
     if (damped) e.damping_J -= 0.5 * f_damp.dot(u_next - u_prev);
-    if (kEigenPairPackets) {
-      const std::array<double, 4> R = ledger_sums(m, u, u_next, v, f_int, op.internal_force());
-      e.shadow_J = 0.5 * R[0] / (dt * dt) - 0.5 * R[1];
-      e.kinetic_J = 0.5 * R[2];
-      e.strain_J = -0.5 * R[3];
-      u_prev.swap(u);
-      u.swap(u_next);
-    } else {
-      e.shadow_J = half_kinetic(u, u_next, false) - 0.5 * u_next.dot(f_int);
-      u_prev.swap(u);
-      u.swap(u_next);
-      e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
-      e.strain_J = -0.5 * u.dot(op.internal_force());
-    }
+    e.shadow_J = half_kinetic(u, u_next, false) - 0.5 * u_next.dot(f_int);
+    u_prev.swap(u);
+    u.swap(u_next);
+    e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
+    e.strain_J = -0.5 * u.dot(op.internal_force());
     e.t_s = t;
 
     const double E = e.kinetic_J + e.strain_J;
