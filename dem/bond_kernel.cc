@@ -195,15 +195,14 @@ BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles, bool ends) {
   return s;
 }
 
-std::size_t bond_block_count(std::size_t n_particles, std::size_t block_particles) {
-  if (n_particles < kBlockFromParticles || block_particles == 0) return 1;
-  const std::size_t pairs = (n_particles + 2 * block_particles - 1) / (2 * block_particles);
-  return 2 * std::max<std::size_t>(1, pairs);
+std::size_t bond_block_count(std::size_t n_particles) {
+  if (n_particles < kBlockFromParticles) return 1;
+  return 2 * ((n_particles + 2 * kBlockParticles - 1) / (2 * kBlockParticles));
 }
 
-BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, std::size_t block_particles) {
-  const std::size_t nb = bond_block_count(n_particles, block_particles);
-  if (nb == 1) return colour_bonds(b, n_particles);
+BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, bool ends) {
+  const std::size_t nb = bond_block_count(n_particles);
+  if (nb == 1) return colour_bonds(b, n_particles, ends);
   const std::size_t size = (n_particles + nb - 1) / nb;
   std::vector<std::uint32_t> group(b.size());
   for (std::size_t k = 0; k < b.size(); ++k) {
@@ -211,7 +210,7 @@ BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, std::size_t
     group[k] = std::uint32_t(gi == gj ? gi : nb);
   }
   BondSchedule s = colour_groups(b, n_particles, nb + 1, group);
-  link_ends(s, b, n_particles);
+  if (ends) link_ends(s, b, n_particles);
   return s;
 }
 

@@ -88,11 +88,12 @@ BondSchedule colour_bonds(const Bonds& b, std::size_t n_particles, bool ends = t
 // blocks of at most kBlockParticles (a block's particles and bonds, about 0.8 MB, fit one
 // core's L2 cache).
 constexpr std::size_t kBlockFromParticles = 8192, kBlockParticles = 4096;
-std::size_t bond_block_count(std::size_t n_particles, std::size_t block_particles = kBlockParticles);
+std::size_t bond_block_count(std::size_t n_particles);
 
 // The run's schedule: colour_bonds for one block; otherwise each block's inner bonds and
-// then the seam, each group coloured greedily in bond order.
-BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, std::size_t block_particles = kBlockParticles);
+// then the seam, each group coloured greedily in bond order. Without `ends` as in
+// colour_bonds (the memory order only needs the order).
+BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, bool ends = true);
 
 // Which code computes the coloured bond forces: the scalar loop, or the vector kernel
 // (Google Highway; AVX-512, AVX2 or SSE4 where the processor has them, 128-bit emulation on

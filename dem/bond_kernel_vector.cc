@@ -4,8 +4,8 @@
 // fused multiply-adds (this file is compiled with -ffp-contract=off), and square root and
 // division are correctly rounded on every target: the records are the scalar law's to the
 // last bit. A vector whose bonds include a broken one, or a turn outside the series' range,
-// is handed to the scalar law whole. The records leave the vector with contiguous stores, a field at a time;
-// no force is scattered here (dem/bond_kernel.cc adds them per particle).
+// is handed to the scalar law whole. The records leave the vector with contiguous stores, a
+// field at a time; no force is scattered here (dem/bond_kernel.cc adds them per particle).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "dem/bond_kernel_vector.cc"
 #include <hwy/foreach_target.h>  // before highway.h
@@ -107,8 +107,9 @@ HWY_INLINE void PackedEnds(D d, const RecordRun& run, const Index* idx, V& x, V&
 }
 
 // Slots [m, m + N) of a run: the bond law on N bonds, their two ends' records stored field
-// by field (bond_records' layout). Listed bonds are gathered from
-// the bond arrays, the others loaded contiguously.
+// by field (bond_records' layout). Listed bonds are gathered from the bond arrays, the others
+// loaded contiguously; their ends come from the run's packed block, or (the seam) are
+// gathered from the particle arrays.
 template <bool Listed>
 void RecordVector(const BondArrays& a, const RecordRun& run, std::size_t m) {
   const hn::ScalableTag<double> d;

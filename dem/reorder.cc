@@ -91,7 +91,7 @@ void reorder_world(World& w, const std::vector<std::int32_t>& perm) {
     return lower(a) != lower(c) ? lower(a) < lower(c) : upper(a) < upper(c);
   });
   permute_bonds(b, by_end);
-  const BondSchedule s = schedule_bonds(b, p.size());
+  const BondSchedule s = schedule_bonds(b, p.size(), /*ends=*/false);
   permute_bonds(b, std::vector<std::int32_t>(s.order.begin(), s.order.end()));
 }
 

@@ -88,7 +88,13 @@ void stage_clear(Loop& L) {
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.t.begin(), p.t.end(), 0.0);
 }
-detail::VerletArrays verlet_arrays(Particles& p);
+
+// The arrays the Verlet passes read and write.
+detail::VerletArrays verlet_arrays(Particles& p) {
+  return {p.x.data(),  p.y.data(),  p.phi.data(), p.vx.data(),    p.vy.data(),   p.w.data(),
+          p.fx.data(), p.fy.data(), p.t.data(),   p.inv_m.data(), p.inv_I.data()};
+}
+
 // On a quiet step of a bonds-only run each block, its forces complete and in cache, takes
 // the step's last kick and the next step's first kick and drift at once (the same
 // operations as the passes over all particles; blocks share no particle).
@@ -226,11 +232,6 @@ void over(const Loop& L, std::ptrdiff_t count, Range&& range) {
     const std::ptrdiff_t nt = threads::team_size(), id = threads::thread_id(), chunk = (count + nt - 1) / nt;
     range(std::min(count, id * chunk), std::min(count, (id + 1) * chunk));
   }
-}
-
-detail::VerletArrays verlet_arrays(Particles& p) {
-  return {p.x.data(),  p.y.data(),  p.phi.data(), p.vx.data(),    p.vy.data(),   p.w.data(),
-          p.fx.data(), p.fy.data(), p.t.data(),   p.inv_m.data(), p.inv_I.data()};
 }
 
 void kick(Loop& L) {
@@ -441,7 +442,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   L.progress_every = o.progress ? std::max<std::size_t>(1, o.steps / 10) : 0;
   L.bonds_only = res.plan.bonds_only && L.free.size() == w.p.size();
   // Per-particle loops go parallel where the bond forces do (each is trivially deterministic).
-  L.big = bond_block_count(w.p.size()) > 1 || w.p.size() > kThreadedParticles;
+  L.big = res.plan.blocks > 1;
   const auto t_loop = std::chrono::steady_clock::now();
   step_loop_for(res.plan, L.free.size() == w.p.size())(L);
 
