@@ -20,4 +20,7 @@ if(GRANLAB_BUILD_BENCH)
   # A fixed workload for instruction counts under callgrind (the README's kernel profile).
   add_executable(kernel_count kernel_count.cc)
   target_link_libraries(kernel_count PRIVATE granlab_bench granlab_dem)
+  # Resident memory over many kernel calls in one process (docs/sanitizers.md).
+  add_executable(kernel_memory kernel_memory.cc)
+  target_link_libraries(kernel_memory PRIVATE granlab_dem)
 endif()

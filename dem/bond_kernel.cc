@@ -147,16 +147,16 @@ void add_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t
 }
 
 // The vector kernel: the records of a block's bonds (in that core's cache), then its
-// particles' sums; the seam's records first, shared by the blocks.
-void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t n_particles,
-                                const BlockDone* then = nullptr) {
-  thread_local std::vector<double> own, seam_records;
+// particles' sums; the seam's records first, shared by the blocks. The buffers are ws's: the
+// seam's, and one per thread that a block's records and packed particles reuse.
+void records_in(const detail::BondArrays& a, const BondSchedule& s, std::size_t n_particles, const BlockDone* then,
+                BondWorkspace& ws) {
   const std::size_t nb = s.blocks;
   detail::RecordRun seam{nullptr, 0, 0, nullptr};
   if (nb > 1) {
     seam = group_run(s, nb, nullptr);
-    if (seam_records.size() < 6 * seam.count) seam_records.resize(6 * seam.count);
-    seam.rec = seam_records.data();
+    if (ws.seam().size() < 6 * seam.count) ws.seam().resize(6 * seam.count);
+    seam.rec = ws.seam().data();
   }
   // A block's particles are packed first: its bonds then read one record per end.
   auto block = [&](std::size_t g, std::vector<double>& buffer) {
@@ -172,19 +172,38 @@ void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule&
     if (then) (*then)(lo, hi);
   };
   if (nb <= 1 || threads::in_parallel() || threads::max_threads() == 1) {
+    ws.reserve_threads(1);
     if (nb > 1) detail::bond_records_vector(a, seam, 0, seam.count);
-    for (std::size_t g = 0; g < nb; ++g) block(g, own);
+    for (std::size_t g = 0; g < nb; ++g) block(g, ws.thread(0));
     return;
   }
+  // A team has at most max_threads() threads; each resizes only its own buffer.
+  ws.reserve_threads(std::size_t(threads::max_threads()));
 #pragma omp parallel
   {
     const std::size_t nt = std::size_t(threads::team_size()), id = std::size_t(threads::thread_id());
     const std::size_t chunk = (seam.count + nt - 1) / nt, lo = std::min(seam.count, id * chunk);
     detail::bond_records_vector(a, seam, lo, std::min(seam.count, lo + chunk));
+    std::vector<double>& buffer = ws.thread(id);
 #pragma omp barrier
 #pragma omp for schedule(static)
-    for (std::size_t g = 0; g < nb; ++g) block(g, own);
+    for (std::size_t g = 0; g < nb; ++g) block(g, buffer);
   }
+}
+
+void add_bond_forces_by_records(const detail::BondArrays& a, const BondSchedule& s, std::size_t n_particles,
+                                const BlockDone* then = nullptr) {
+  BondWorkspace& shared = s.workspace;
+  if (!shared.claim()) {
+    BondWorkspace own;  // the schedule's workspace is in use by another thread: scratch of this call's own
+    return records_in(a, s, n_particles, then, own);
+  }
+  // Released however the call ends (then() may throw).
+  struct Release {
+    BondWorkspace& ws;
+    ~Release() { ws.release(); }
+  } release{shared};
+  records_in(a, s, n_particles, then, shared);
 }
 
 }  // namespace
@@ -212,6 +231,12 @@ BondSchedule schedule_bonds(const Bonds& b, std::size_t n_particles, bool ends) 
   BondSchedule s = colour_groups(b, n_particles, nb + 1, group);
   if (ends) link_ends(s, b, n_particles);
   return s;
+}
+
+std::size_t BondWorkspace::bytes() const {
+  std::size_t n = seam_.capacity();
+  for (const std::vector<double>& v : per_thread_) n += v.capacity();
+  return n * sizeof(double);
 }
 
 const char* bond_kernel_target(BondKernel kernel) {

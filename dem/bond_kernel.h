@@ -10,6 +10,7 @@
 //     F_j = -K_n u_n n - K_s u_s Rs / d t,   F_i = -F_j
 //     T_i =  K_s u_s R_i + K_r dpsi,         T_j = K_s u_s R_j - K_r dpsi
 #pragma once
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -65,6 +66,36 @@ double bond_energy(const Particles& p, const Bonds& b);
 // The vector kernel computes each bond's load once into records for its two ends and then
 // adds, particle by particle, the records of its bond ends in the order the colours reach
 // them: each particle's sum is the colour passes' sum, to the bit, with no force scattered.
+//
+// The vector kernel's scratch (the records of the bonds a thread is working on, its block's
+// packed particles) lives in the schedule's workspace, one buffer per thread of the team, so
+// that it is freed with the schedule: buffers kept by the OpenMP workers themselves
+// (thread_local) would live as long as the runtime's thread pool, never be freed, and grow to
+// the largest sample a process has run. Scratch is not state: a copied schedule starts with
+// an empty workspace, and the results do not depend on what the buffers held.
+class BondWorkspace {
+ public:
+  BondWorkspace() = default;
+  BondWorkspace(const BondWorkspace&) {}
+  BondWorkspace& operator=(const BondWorkspace&) { return *this; }
+  std::vector<double>& seam() { return seam_; }
+  // Thread t's buffer (t < the threads() given to reserve_threads).
+  std::vector<double>& thread(std::size_t t) { return per_thread_[t]; }
+  void reserve_threads(std::size_t n) {
+    if (per_thread_.size() < n) per_thread_.resize(n);
+  }
+  // Claimed by one kernel call at a time; a call that finds it taken (the same schedule used
+  // by two threads at once) works in a workspace of its own instead.
+  bool claim() { return !busy_.exchange(true, std::memory_order_acquire); }
+  void release() { busy_.store(false, std::memory_order_release); }
+  std::size_t bytes() const;  // the buffers' capacity
+
+ private:
+  std::vector<double> seam_;
+  std::vector<std::vector<double>> per_thread_;
+  std::atomic<bool> busy_{false};
+};
+
 struct BondSchedule {
   std::vector<std::uint32_t> order;       // bond indices, colour by colour
   std::vector<std::size_t> colour_start;  // colour c is order[colour_start[c] .. colour_start[c+1])
@@ -77,6 +108,7 @@ struct BondSchedule {
   // the seam's run, seam_ends[seam_start[p] .. seam_start[p + 1]).
   std::vector<std::uint32_t> ends_start, ends, seam_start, seam_ends;
   std::size_t colours() const { return colour_start.empty() ? 0 : colour_start.size() - 1; }
+  mutable BondWorkspace workspace;  // the vector kernel's scratch, not part of the schedule's value
 };
 // Greedy colouring in bond order (at most max degree + 1 colours: 4 for a square lattice),
 // one group. Without `ends` the particles' lists of bond ends (which only the vector kernel

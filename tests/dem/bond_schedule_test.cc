@@ -104,3 +104,36 @@ TEST(BondSchedule, BlockedForcesAreThePlainSumToRoundOff) {
   }
   for (std::size_t k = 0; k < plain.bonds.size(); ++k) ASSERT_EQ(blocked.bonds.theta[k], plain.bonds.theta[k]) << k;
 }
+
+TEST(BondSchedule, KernelScratchIsTheSchedulesAndStopsGrowing) {
+  // The vector kernel's buffers belong to the schedule's workspace (freed with it), reach
+  // their size on the first call and stay there; a copied schedule starts without them; two
+  // threads calling the kernel on one schedule at once (one of them in scratch of its own)
+  // get the bits of a call alone.
+  World base = turned_lattice(100, 110);
+  reorder_world(base, hilbert_order(base.p));
+  const BondSchedule s = schedule_bonds(base.bonds, base.p.size());
+  ASSERT_GT(s.blocks, 1u);
+  EXPECT_EQ(s.workspace.bytes(), 0u);
+  World alone = base;
+  add_bond_forces(alone.p, alone.bonds, s);
+  const std::size_t bytes = s.workspace.bytes();
+  EXPECT_GT(bytes, 6 * sizeof(double) * base.bonds.size() / s.blocks);
+  for (int call = 0; call < 20; ++call) {
+    World w = base;
+    add_bond_forces(w.p, w.bonds, s);
+  }
+  EXPECT_EQ(s.workspace.bytes(), bytes);
+  const BondSchedule copy = s;
+  EXPECT_EQ(copy.workspace.bytes(), 0u);
+  EXPECT_EQ(copy.order, s.order);
+  World both[2] = {base, base};
+#pragma omp parallel for num_threads(2)
+  for (int t = 0; t < 2; ++t) add_bond_forces(both[t].p, both[t].bonds, s);
+  for (const World& w : both)
+    for (std::size_t k = 0; k < base.p.size(); ++k) {
+      ASSERT_EQ(w.p.fx[k], alone.p.fx[k]) << k;
+      ASSERT_EQ(w.p.fy[k], alone.p.fy[k]) << k;
+      ASSERT_EQ(w.p.t[k], alone.p.t[k]) << k;
+    }
+}
