@@ -26,8 +26,15 @@ std::size_t g_bytes_sent = 0;
 // run_all calls nested inside a task: they run serially in the task's process.
 thread_local int t_depth = 0;
 
+// Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE; other launchers (srun, hydra) PMIX_RANK or
+// PMI_*. A process that initialised MPI without a launcher (an Open MPI singleton: pvbatch,
+// a Python with mpi4py) has PMIX_RANK and OMPI_MCA_ess=singleton in its own environment, and a
+// granlab it starts inherits them without being anyone's rank: it runs without MPI.
 bool launched_by_mpi() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"})
+  if (std::getenv("OMPI_COMM_WORLD_SIZE")) return true;
+  const char* ess = std::getenv("OMPI_MCA_ess");
+  if (ess && std::strcmp(ess, "singleton") == 0) return false;
+  for (const char* v : {"PMIX_RANK", "PMI_SIZE", "PMI_RANK"})
     if (std::getenv(v)) return true;
   return false;
 }

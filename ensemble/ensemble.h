@@ -9,9 +9,9 @@
 // rank, and no message but the results' gather crosses the network.
 //
 // MPI is initialised only when the process was started by a launcher (mpirun, srun: the
-// OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_SIZE variables), so the same binary runs without
-// mpirun as one rank and never touches MPI; a build without MPI (GRANLAB_MPI=OFF) is always
-// one rank.
+// OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_SIZE variables; not the variables a child inherits
+// from an Open MPI singleton parent such as pvbatch), so the same binary runs without mpirun
+// as one rank and never touches MPI; a build without MPI (GRANLAB_MPI=OFF) is always one rank.
 //
 // A task that throws is recorded (TaskResult::ok false, its kind and message) and the others
 // go on; SIGINT/SIGTERM (interrupt::Interrupted) is not a task's failure and ends the run. A
