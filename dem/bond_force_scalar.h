@@ -51,7 +51,11 @@ inline BondArrays bond_arrays(Particles& p, Bonds& b) {
 struct BondLoad {
   double Fx, Fy, Ti, Tj;
 };
-inline BondLoad bond_law(const BondArrays& a, std::size_t k) {
+// The bond's kinematics at the current positions: its direction, 1/d, and its three strains.
+struct BondPose {
+  double nx, ny, inv_d, ri, rj, rs, u_n, u_s, dpsi;
+};
+inline BondPose bond_pose(const BondArrays& a, std::size_t k) {
   const int i = a.bi[k], j = a.bj[k];
   const double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i];
   const double d = std::sqrt(dx * dx + dy * dy), inv_d = 1.0 / d;
@@ -64,10 +68,18 @@ inline BondLoad bond_law(const BondArrays& a, std::size_t k) {
   const double u_n = d - a.d0[k];
   const double u_s = rs * (theta - a.theta0[k]) - (ri * a.phi[i] + rj * a.phi[j]);
   const double dpsi = a.phi[j] - a.phi[i];
-  const double fn = -a.kn[k] * u_n;
-  const double ts = a.ks[k] * u_s, ft = -ts * rs * inv_d;
-  const double tr = a.kr[k] * dpsi;
-  return {fn * nx - ft * ny, fn * ny + ft * nx, ts * ri + tr, ts * rj - tr};
+  return {nx, ny, inv_d, ri, rj, rs, u_n, u_s, dpsi};
+}
+// The load of stiffnesses (kn, ks, kr) at that pose; linear in them, so the change of a
+// bond's load when its crack grows is the load of the stiffness change.
+inline BondLoad bond_load(const BondPose& q, double kn, double ks, double kr) {
+  const double fn = -kn * q.u_n;
+  const double ts = ks * q.u_s, ft = -ts * q.rs * q.inv_d;
+  const double tr = kr * q.dpsi;
+  return {fn * q.nx - ft * q.ny, fn * q.ny + ft * q.nx, ts * q.ri + tr, ts * q.rj - tr};
+}
+inline BondLoad bond_law(const BondArrays& a, std::size_t k) {
+  return bond_load(bond_pose(a, k), a.kn[k], a.ks[k], a.kr[k]);
 }
 
 // Bond k's forces and torques added to its particles (nothing for a broken bond).

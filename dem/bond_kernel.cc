@@ -284,4 +284,18 @@ double bond_energy(const Particles& p, const Bonds& b) {
   return energy;
 }
 
+void replace_bond_loads(Particles& p, Bonds& b, const std::vector<BondChange>& changes) {
+  const detail::BondArrays a = detail::bond_arrays(p, b);
+  for (const BondChange& c : changes) {
+    const std::size_t k = c.bond;
+    const double keep = b.broken[k] ? 0.0 : 1.0;
+    // The pose at the current positions: the bond line has not turned since the forces.
+    const detail::BondLoad d =
+        detail::bond_load(detail::bond_pose(a, k), keep * b.kn[k] - c.kn, keep * b.ks[k] - c.ks, keep * b.kr[k] - c.kr);
+    const int i = b.i[k], j = b.j[k];
+    p.fx[j] += d.Fx, p.fy[j] += d.Fy, p.t[j] += d.Tj;
+    p.fx[i] -= d.Fx, p.fy[i] -= d.Fy, p.t[i] += d.Ti;
+  }
+}
+
 }  // namespace granlab::dem

@@ -51,6 +51,17 @@ double add_bond_forces(Particles& p, Bonds& b);
 // Bond strain energy without touching forces (the angles must be current).
 double bond_energy(const Particles& p, const Bonds& b);
 
+// A bond whose stiffnesses changed (crack growth or a break), with the stiffnesses it had.
+struct BondChange {
+  std::size_t bond = 0;
+  double kn = 0, ks = 0, kr = 0;
+};
+// Replaces each changed bond's load in p's forces, at the positions they were evaluated at,
+// by its load with the stiffnesses it has now (zero for a broken one): the load is linear in
+// the stiffnesses, so the difference is the load of the stiffness change (docs/physics.md
+// section 5.5).
+void replace_bond_loads(Particles& p, Bonds& b, const std::vector<BondChange>& changes);
+
 // A colouring of the bonds: no two bonds of one colour share a particle, so each colour's
 // bonds can add their forces in parallel without races, and every particle receives its
 // bond forces in the same order whatever the thread count (bit-identical results).

@@ -12,7 +12,7 @@ namespace granlab::dem {
 
 namespace {
 
-constexpr const char* kFormat = "granlab DEM checkpoint, format 1";
+constexpr const char* kFormat = "granlab DEM checkpoint, format 2";
 
 using h5::Meaning;
 
@@ -57,15 +57,7 @@ void result_arrays(R& r, F&& f) {
   f("time_s", r.time_s, {"s", "sample times"});
   f("reaction_x_N_m", r.reaction_x_N_m, {"N/m", "reaction, x"});
   f("reaction_y_N_m", r.reaction_y_N_m, {"N/m", "reaction, y"});
-  f("kinetic", r.ledger.kinetic, {"J/m", "ledger: kinetic"});
-  f("bond", r.ledger.bond, {"J/m", "ledger: bond"});
-  f("contact", r.ledger.contact, {"J/m", "ledger: contact"});
-  f("gravity", r.ledger.gravity, {"J/m", "ledger: gravity"});
-  f("drive_work", r.ledger.drive_work, {"J/m", "ledger: drive work"});
-  f("damping", r.ledger.damping, {"J/m", "ledger: damping"});
-  f("contact_loss", r.ledger.contact_loss, {"J/m", "ledger: contact loss"});
-  f("released", r.ledger.released, {"J/m", "ledger: released"});
-  f("shadow", r.ledger.shadow, {"J/m", "ledger: shadow energy"});
+  for (const LedgerField& field : kLedgerFields) f(field.name, r.ledger.*field.series, {"J/m", field.meaning});
 }
 
 auto writer(hid_t g) {
@@ -83,6 +75,8 @@ void read_contacts(hid_t f, ContactState& c) {
   h5::Group g{h5::open_group(f, "contacts")};
   c.pair = h5::read<std::uint64_t>(g.id, "pair");
   c.xi = h5::read<double>(g.id, "xi");
+  c.fdx = h5::read<double>(g.id, "dashpot_x");
+  c.fdy = h5::read<double>(g.id, "dashpot_y");
   c.x_ref = h5::read<double>(g.id, "x_ref");
   c.y_ref = h5::read<double>(g.id, "y_ref");
   c.builds = std::uint64_t(h5::read_number_attr(g.id, "builds"));
@@ -142,7 +136,8 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
       const EnergyTerms& e = loop.energy;
       for (const auto& [k, v] : {std::pair<const char*, double>{"bond_J_m", e.bond}, {"gravity_J_m", e.gravity},
                                  {"drive_work_J_m", e.drive_work}, {"damping_J_m", e.damping},
-                                 {"released_J_m", e.released}, {"energy_scale0_J_m", loop.energy_scale0},
+                                 {"released_J_m", e.released}, {"released_shadow_J_m", e.released_shadow},
+                                 {"energy_scale0_J_m", loop.energy_scale0},
                                  {"broken", double(loop.broken)}})
         h5::write_attr(g.id, k, v);
     }
@@ -151,6 +146,8 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
       const ContactState& c = loop.contacts;
       h5::write(g.id, "pair", c.pair, {"1", "(i << 32) | j of each contact pair"});
       h5::write(g.id, "xi", c.xi, {"m", "tangential spring elongation"});
+      h5::write(g.id, "dashpot_x", c.fdx, {"N/m", "normal dashpot force on j at the last evaluation, x"});
+      h5::write(g.id, "dashpot_y", c.fdy, {"N/m", "normal dashpot force on j at the last evaluation, y"});
       h5::write(g.id, "x_ref", c.x_ref, {"m", "positions at the last neighbour build, x"});
       h5::write(g.id, "y_ref", c.y_ref, {"m", "positions at the last neighbour build, y"});
       h5::write_attr(g.id, "builds", double(c.builds));
@@ -167,6 +164,11 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
                 {"m/s", "region velocities so far (regions x samples)"});
       h5::write_attr(g.id, "bonds_broken", double(result.bonds_broken));
       h5::write_attr(g.id, "contact_builds", double(result.contact_builds));
+      ReactionPeak q = result.reaction_peak;
+      q.each([&](const char* name, const ReactionExtreme& e) {
+        h5::write_attr(g.id, "reaction_" + std::string(name) + "_N_m", e.N_m);
+        h5::write_attr(g.id, "reaction_" + std::string(name) + "_time_s", e.time_s);
+      });
     }
     if (breaks) {
       h5::Group g{h5::make_group(f, "breaks")};
@@ -226,6 +228,7 @@ Checkpoint read_checkpoint(const std::string& path) {
       e.drive_work = h5::read_number_attr(g.id, "drive_work_J_m");
       e.damping = h5::read_number_attr(g.id, "damping_J_m");
       e.released = h5::read_number_attr(g.id, "released_J_m");
+      e.released_shadow = h5::read_number_attr(g.id, "released_shadow_J_m");
       ck.loop.energy_scale0 = h5::read_number_attr(g.id, "energy_scale0_J_m");
       ck.loop.broken = std::size_t(h5::read_number_attr(g.id, "broken"));
       ck.loop.step = ck.step;
@@ -241,6 +244,10 @@ Checkpoint read_checkpoint(const std::string& path) {
         ck.result.region_velocity.emplace_back(flat.begin() + std::ptrdiff_t(r * n), flat.begin() + std::ptrdiff_t((r + 1) * n));
       ck.result.bonds_broken = std::size_t(h5::read_number_attr(g.id, "bonds_broken"));
       ck.result.contact_builds = std::size_t(h5::read_number_attr(g.id, "contact_builds"));
+      ck.result.reaction_peak.each([&](const char* name, ReactionExtreme& e) {
+        e.N_m = h5::read_number_attr(g.id, "reaction_" + std::string(name) + "_N_m");
+        e.time_s = h5::read_number_attr(g.id, "reaction_" + std::string(name) + "_time_s");
+      });
       ck.result.steps_done = ck.step;
       ck.result.dt_s = ck.dt_s;
     }

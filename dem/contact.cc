@@ -71,14 +71,22 @@ void rebuild(const Particles& p, ContactState& cs, double skin) {
   }
   std::sort(pairs.begin(), pairs.end());
   // Carry the tangential springs of surviving pairs over (both lists are sorted).
-  std::vector<double> xi(pairs.size(), 0.0);
+  // and the dashpot forces the ledger's trapezoid needs.
+  std::vector<double> xi(pairs.size(), 0.0), fdx(pairs.size(), 0.0), fdy(pairs.size(), 0.0);
   for (std::size_t a = 0, o = 0; a < pairs.size() && o < cs.pair.size();) {
-    if (pairs[a] == cs.pair[o]) xi[a++] = cs.xi[o++];
-    else if (pairs[a] < cs.pair[o]) ++a;
-    else ++o;
+    if (pairs[a] == cs.pair[o]) {
+      xi[a] = cs.xi[o], fdx[a] = cs.fdx[o], fdy[a] = cs.fdy[o];
+      ++a, ++o;
+    } else if (pairs[a] < cs.pair[o]) {
+      ++a;
+    } else {
+      ++o;
+    }
   }
   cs.pair.swap(pairs);
   cs.xi.swap(xi);
+  cs.fdx.swap(fdx);
+  cs.fdy.swap(fdy);
   cs.x_ref = p.x;
   cs.y_ref = p.y;
   cs.stale = false;
@@ -95,19 +103,30 @@ void add_contact_forces(Particles& p, ContactState& cs, const ContactParams& cp,
     const int i = int(cs.pair[k] >> 32), j = int(cs.pair[k] & 0xffffffffu);
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
     const double d2 = dx * dx + dy * dy, rs = p.r[i] + p.r[j];
+    const double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
     if (d2 >= rs * rs) {
-      cs.xi[k] = 0.0;  // separated: the tangential spring is released
+      // Separated: the last half of the dashpot's trapezoid, and the tangential spring (at
+      // most mu f_n / k_t, small as f_n fades) released as a loss.
+      cs.dissipated -= 0.5 * dt * (cs.fdx[k] * dvx + cs.fdy[k] * dvy);
+      cs.dissipated += 0.5 * cp.kt_N_m * cs.xi[k] * cs.xi[k];
+      cs.xi[k] = cs.fdx[k] = cs.fdy[k] = 0.0;
       continue;
     }
     const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
     const double delta = rs - d;
-    const double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
     const double v_n = dvx * nx + dvy * ny;
     const double v_t = dvx * tx + dvy * ty - (p.w[i] * p.r[i] + p.w[j] * p.r[j]);
     // Critical damping of the pair's normal spring: 2 sqrt(k m_eff).
     const double m_eff = p.m[i] * p.m[j] / (p.m[i] + p.m[j]);
     const double c_n = 2.0 * cp.damping_ratio * std::sqrt(cp.kn_N_m * m_eff);
-    const double f_n = std::max(0.0, cp.kn_N_m * delta - c_n * v_n);
+    // The dashpot never pulls: on a fast separation it only cancels the spring.
+    const double f_spring = cp.kn_N_m * delta, f_n = std::max(0.0, f_spring - c_n * v_n);
+    // Its loss is the trapezoid -dt/2 (F_d,n + F_d,n+1) . v_n+1/2 of the force it applied, as
+    // for the local damping: the form that keeps the ledger closed under velocity Verlet
+    // (docs/physics.md section 5.5). v here is the half-step velocity.
+    const double fd = f_n - f_spring;
+    cs.dissipated -= 0.5 * dt * ((cs.fdx[k] + fd * nx) * dvx + (cs.fdy[k] + fd * ny) * dvy);
+    cs.fdx[k] = fd * nx, cs.fdy[k] = fd * ny;
     double xi = cs.xi[k] + v_t * dt;
     double f_t = -cp.kt_N_m * xi;
     const double limit = cp.friction * f_n;
@@ -118,7 +137,6 @@ void add_contact_forces(Particles& p, ContactState& cs, const ContactParams& cp,
       xi = -f_t / cp.kt_N_m;
     }
     cs.xi[k] = xi;
-    cs.dissipated += c_n * v_n * v_n * dt * (cp.kn_N_m * delta - c_n * v_n > 0 ? 1.0 : 0.0);
     const double Fx = f_n * nx + f_t * tx, Fy = f_n * ny + f_t * ty;
     p.fx[j] += Fx;
     p.fy[j] += Fy;
@@ -128,6 +146,16 @@ void add_contact_forces(Particles& p, ContactState& cs, const ContactParams& cp,
     p.t[j] -= p.r[j] * f_t;
     cs.energy += 0.5 * cp.kn_N_m * delta * delta + 0.5 * cp.kt_N_m * xi * xi;
   }
+}
+
+double add_contact_spring(Particles& p, const ContactParams& cp, int i, int j) {
+  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+  const double d = std::sqrt(dx * dx + dy * dy), delta = p.r[i] + p.r[j] - d;
+  if (!(delta > 0)) return 0.0;
+  const double f = cp.kn_N_m * delta / d;
+  p.fx[j] += f * dx, p.fy[j] += f * dy;
+  p.fx[i] -= f * dx, p.fy[i] -= f * dy;
+  return 0.5 * cp.kn_N_m * delta * delta;
 }
 
 }  // namespace granlab::dem

@@ -28,13 +28,14 @@ struct ContactParams {
 struct ContactState {
   std::vector<std::uint64_t> pair;  // (i << 32) | j, i < j, sorted
   std::vector<double> xi;           // tangential spring elongation per pair
+  std::vector<double> fdx, fdy;     // normal dashpot force on j per pair, last evaluation
   std::vector<double> x_ref, y_ref; // positions at the last build
   std::vector<std::uint64_t> bonded;  // sorted keys of intact bonds, excluded from contact
   std::vector<std::int32_t> cell_head, cell_next;  // scratch of the cell list
   std::uint64_t builds = 0;
   bool stale = true;                // force a rebuild (after bonds break)
   double energy = 0;                // current spring energy
-  double dissipated = 0;            // cumulative dashpot and friction dissipation
+  double dissipated = 0;            // cumulative dashpot and friction dissipation (see below)
 };
 
 inline std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) {
@@ -46,5 +47,11 @@ void set_bonded_pairs(ContactState& cs, const Bonds& b);
 
 // Rebuilds the candidate list if needed, then adds contact forces and torques.
 void add_contact_forces(Particles& p, ContactState& cs, const ContactParams& cp, double dt);
+
+// A pair whose bond just broke and that overlaps: the normal spring's force k_n delta n added
+// to p at the current positions (no dashpot, the tangential spring unstretched). Returns its
+// energy k_n delta^2 / 2, 0 without overlap. The candidate list takes the pair at its next
+// build (set_bonded_pairs marks it stale).
+double add_contact_spring(Particles& p, const ContactParams& cp, int i, int j);
 
 }  // namespace granlab::dem

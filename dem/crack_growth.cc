@@ -104,16 +104,19 @@ GrowthOutcome evolve_bond(World& w, std::size_t k, const BondStrain& s, const Cr
 BondEvolution make_crack_growth(const CrackLaw& law, CrackLog* log, bool stop_on_break) {
   BondEvolution ev;
   ev.stop_on_break = stop_on_break;
-  ev.update = [law, log](World& w, double time_s, double& released_J) -> std::size_t {
-    std::size_t broke = 0;
-    const std::size_t nb = w.bonds.size();
+  ev.update = [law, log](World& w, double time_s, EvolutionStep& out) {
+    Bonds& b = w.bonds;
+    const std::size_t nb = b.size();
     for (std::size_t k = 0; k < nb; ++k) {
-      if (w.bonds.broken[k]) continue;
-      const BondStrain s = bond_strain(w.p, w.bonds, k);
+      if (b.broken[k]) continue;
+      const BondStrain s = bond_strain(w.p, b, k);
       if (s.u_n <= 0 && s.dpsi == 0) continue;  // cheap exit: no tip in tension
-      if (evolve_bond(w, k, s, law, time_s, released_J, log).kind == GrowthKind::Broke) ++broke;
+      const BondChange before{k, b.kn[k], b.ks[k], b.kr[k]};
+      const GrowthKind kind = evolve_bond(w, k, s, law, time_s, out.released_J, log).kind;
+      if (kind == GrowthKind::None) continue;
+      out.changes.push_back(before);
+      if (kind == GrowthKind::Broke) ++out.broke;
     }
-    return broke;
   };
   return ev;
 }

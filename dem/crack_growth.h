@@ -78,8 +78,8 @@ GrowthOutcome evolve_bond(World& w, std::size_t k, const BondStrain& s, const Cr
                           double& released_J, CrackLog* log);
 
 // A BondEvolution for RunOptions: after each step's forces, applies the law to every intact
-// bond. Returns the number of bonds broken; released_J the strain energy released. `log`,
-// when not null, must outlive the run.
+// bond and reports the bonds it broke, the strain energy released and every bond it changed.
+// `log`, when not null, must outlive the run.
 BondEvolution make_crack_growth(const CrackLaw& law, CrackLog* log, bool stop_on_break);
 
 }  // namespace granlab::dem

@@ -82,15 +82,7 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
     {
       h5::Group g{h5::make_group(f, "energy")};
       const Ledger& l = r.ledger;
-      h5::write(g.id, "kinetic", l.kinetic, {"J/m", "kinetic energy of the free particles"});
-      h5::write(g.id, "bond", l.bond, {"J/m", "strain energy of the intact bonds"});
-      h5::write(g.id, "contact", l.contact, {"J/m", "strain energy of the contact springs"});
-      h5::write(g.id, "gravity", l.gravity, {"J/m", "potential energy in gravity"});
-      h5::write(g.id, "drive_work", l.drive_work, {"J/m", "work done by the drives so far"});
-      h5::write(g.id, "damping", l.damping, {"J/m", "energy removed by local damping so far"});
-      h5::write(g.id, "contact_loss", l.contact_loss, {"J/m", "energy lost in contact damping and friction so far"});
-      h5::write(g.id, "released", l.released, {"J/m", "strain energy released by crack growth and breaks so far"});
-      h5::write(g.id, "shadow", l.shadow, {"J/m", "shadow (modified) energy of the integrator, for drift checks"});
+      for (const LedgerField& field : kLedgerFields) h5::write(g.id, field.name, l.*field.series, {"J/m", field.meaning});
     }
     if (breaks) {
       h5::Group g{h5::make_group(f, "breaks")};

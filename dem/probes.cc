@@ -27,4 +27,10 @@ RegionProbe horizontal_regions(const World& w, int count, int component) {
   return probe;
 }
 
+Reaction group_reaction(const Particles& p, const std::vector<std::int32_t>& members) {
+  Reaction r;
+  for (int k : members) r.x -= p.fx[k], r.y -= p.fy[k];
+  return r;
+}
+
 }  // namespace granlab::dem

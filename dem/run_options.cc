@@ -19,7 +19,10 @@ namespace {
 // dt = fraction * dt_stable; `steps` steps, or ceil(duration / dt) when steps is 0. The count
 // is held to the step limit before it is converted (1e6 s at 1e-7 s is 1e13 steps).
 void set_step(RunOptions& o, const StableStep& stable, double fraction, std::size_t steps, double duration_s,
-              const SizeLimits& limits, const std::string& what) {
+              const SizeLimits& limits, const std::string& what, bool above_stable_allowed = false) {
+  if (!(fraction > 0 && (fraction <= 1 || above_stable_allowed)))
+    throw InputError(what + ": the step fraction " + short_number(fraction) +
+                     " of the stable step is outside (0, 1], where velocity Verlet diverges");
   o.dt_s = fraction * stable.dt_stable_s;
   if (stable.omega_max == 0)
     throw InputError(what + " has no stiffness to set a time step (no bonds and no contacts)");
@@ -56,8 +59,10 @@ StableStep world_stable_step(const World& w) {
 
 RunOptions build_run_options(const Scene& sc, const World& w, const StableStep& stable) {
   RunOptions o;
-  set_step(o, stable, sc.dt_fraction, sc.steps, sc.duration_s, sc.limits, sc.path + ": the scene");
+  set_step(o, stable, sc.dt_fraction, sc.steps, sc.duration_s, sc.limits, sc.path + ": the scene",
+           !sc.above_stable_reason.empty());
   o.sample_every = sc.sample_every;
+  o.ledger_tolerance = sc.ledger_tolerance;
   o.region_probe = horizontal_regions(w, sc.regions, sc.region_component == "x" ? 0 : 1);
   require_filled_regions(o.region_probe, sc);
   check_run(estimate_run(w, o), sc.limits, sc.path + ": the scene");

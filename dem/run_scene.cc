@@ -84,6 +84,12 @@ nlohmann::json run_scene(const SceneRunRequest& a) {
               << o.steps << " steps\n";
     std::cerr << "estimate: setup " << describe(estimate_setup(sc)) << "; run "
               << describe(estimate_run(w, o)) << "\n";
+    // Measured on the shipped breaking scenes (docs/convergence.md): above this fraction the
+    // peak reaction and the released energy of a breaking run still move with the step.
+    if (sc.crack_growth && sc.dt_fraction > kConvergedBreakingFraction)
+      std::cerr << "warning: crack growth at time.dt_fraction = " << sc.dt_fraction << ": breaking runs converge in "
+                << "the step at " << kConvergedBreakingFraction << " and below (peak reaction within 1 %, released "
+                << "energy within 5 % on the shipped scenes, docs/convergence.md); check yours with a smaller step\n";
   }
   if (a.plan_only) return nullptr;
   std::unique_ptr<FrameWriter> frames;

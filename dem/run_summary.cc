@@ -1,5 +1,7 @@
 #include "dem/run_summary.h"
 
+#include <string>
+
 namespace granlab::dem {
 
 nlohmann::json run_summary(const Scene& sc, const World& w, const StableStep& st, const RunOptions& o,
@@ -19,13 +21,19 @@ nlohmann::json run_summary(const Scene& sc, const World& w, const StableStep& st
   j["loop_wall_s"] = r.loop_wall_s;  // the step loop alone, without the run's setup
   j["bonds_broken"] = r.bonds_broken;
   j["contact_builds"] = r.contact_builds;
-  const Ledger& l = r.ledger;
-  if (!l.kinetic.empty()) {
-    const std::size_t k = l.kinetic.size() - 1;
-    j["energy_J_m"] = {{"kinetic", l.kinetic[k]}, {"bond", l.bond[k]}, {"contact", l.contact[k]},
-                       {"gravity", l.gravity[k]}, {"drive_work", l.drive_work[k]}, {"damping", l.damping[k]},
-                       {"contact_loss", l.contact_loss[k]}, {"released", l.released[k]},
-                       {"balance_error", l.balance_error(k)}};
+  if (r.plan.reaction_probe) {
+    ReactionPeak q = r.reaction_peak;  // every step's, not only the samples'
+    nlohmann::json& peak = j["reaction_peak"];
+    q.each([&](const char* name, const ReactionExtreme& e) {
+      peak[std::string(name).substr(4)][std::string(name).substr(0, 3)] = {{"N_m", e.N_m}, {"time_s", e.time_s}};
+    });
+  }
+  const Ledger& l = r.final_energy;  // the state at the end, whether or not a sample fell there
+  if (!l.kinetic.empty() && !r.ledger.shadow.empty()) {
+    nlohmann::json& e = j["energy_J_m"];
+    for (const LedgerField& field : kLedgerFields)
+      if (std::string(field.name) != "shadow") e[field.name] = (l.*field.series)[0];
+    e["balance_error"] = l.balance_error(0, r.ledger.shadow[0]);
   }
   return j;
 }

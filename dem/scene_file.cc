@@ -104,6 +104,17 @@ void read_bond(TableReader& top, Scene& sc) {
 void read_time(TableReader& top, Scene& sc) {
   TableReader r(top.file(), top.table("time"), "time");
   sc.dt_fraction = r.real("dt_fraction", kDefaultDtFraction, 0, 10, true);
+  // Velocity Verlet is unstable above the stable step; a scene that wants it anyway (to show
+  // the instability) says why, and is then held to the energy check alone.
+  sc.above_stable_reason = r.string("above_stable_reason", "");
+  if (sc.dt_fraction > 1 && sc.above_stable_reason.empty()) {
+    std::ostringstream v;
+    v << "value " << sc.dt_fraction << " is above the stable step, where velocity Verlet diverges; allowed: (0, 1] "
+      << "(0.125 and below for breaking runs to converge, docs/convergence.md), or a reason in "
+         "time.above_stable_reason";
+    r.fail("dt_fraction", v.str());
+  }
+  sc.ledger_tolerance = r.real("ledger_tolerance", kDefaultLedgerTolerance, 0, 1);
   sc.duration_s = r.real("duration_s", 0.0, 0, 1e6);
   sc.steps = std::size_t(r.integer("steps", 0, 0, int64_t(1) << 40));
   sc.sample_every = std::size_t(r.integer("sample_every", 1, 1, int64_t(1) << 40));

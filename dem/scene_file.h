@@ -10,6 +10,7 @@
 
 #include "dem/sample_spec.h"
 #include "core/size_limits.h"
+#include "dem/energy_ledger.h"
 #include "dem/stable_step.h"
 #include "dem/world.h"
 
@@ -31,6 +32,8 @@ struct Scene {
   std::vector<std::array<int, 2>> sever;  // bonds severed before the run, by particle pair
   // time
   double dt_fraction = kDefaultDtFraction;
+  std::string above_stable_reason;  // why dt_fraction may exceed 1 (empty: it may not)
+  double ledger_tolerance = kDefaultLedgerTolerance;  // of the energy throughput; 0: unchecked
   double duration_s = 0;
   std::size_t steps = 0;
   std::size_t sample_every = 1;

@@ -43,6 +43,8 @@ struct Loop {
   bool bonds_only = false;                    // every particle free and bonds the only force
   bool advance_in_bonds = false;              // this step's bond stage also advances each block
   std::size_t first_step = 1;                 // after a resume, the step after the checkpoint's
+  EvolutionStep evolution_step;               // this step's bond changes (reused)
+  std::vector<std::int32_t> touched;          // particles of the changed bonds (reused)
 };
 
 LoopState snapshot(const Loop& L, std::size_t step) {
@@ -202,13 +204,9 @@ void sample(Loop& L, double t) {
     res.region_velocity[r].push_back(members.empty() ? 0.0 : s / double(members.size()));
   }
   if (res.plan.reaction_probe) {
-    double rx = 0, ry = 0;
-    for (int k : L.w.groups[L.o.reaction_group].members) {
-      rx -= p.fx[k];
-      ry -= p.fy[k];
-    }
-    res.reaction_x_N_m.push_back(rx);
-    res.reaction_y_N_m.push_back(ry);
+    const Reaction r = group_reaction(p, L.w.groups[L.o.reaction_group].members);
+    res.reaction_x_N_m.push_back(r.x);
+    res.reaction_y_N_m.push_back(r.y);
   }
   record_energy(res.ledger, p, L.free, L.o.dt_s, L.energy, L.contacts);
 }
@@ -283,21 +281,51 @@ void kick_drift_clear(Loop& L, bool last_kick = false) {
 
 // ---- the step loop ----
 
+// The forces of a step whose bonds the evolution changed, made those of the bonds as they
+// now are: each changed bond's load at the current positions is replaced by its new one (the
+// load is linear in the stiffnesses), a broken pair that overlaps gets its contact spring at
+// once, and the kinematic particles' forces follow, so that the next kick, the drive's work
+// and the ledger all see the new bonds. The shadow term jumps with the forces; that jump
+// is booked as released_shadow (docs/physics.md section 5.5).
+void apply_bond_changes(Loop& L, const EvolutionStep& ev) {
+  Particles& p = L.w.p;
+  Bonds& b = L.w.bonds;
+  std::vector<std::int32_t>& touched = L.touched;
+  touched.clear();
+  for (const BondChange& c : ev.changes) touched.insert(touched.end(), {b.i[c.bond], b.j[c.bond]});
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  const double dt = L.o.dt_s, shadow_before = shadow_correction(p, touched, dt);
+  replace_bond_loads(p, b, ev.changes);
+  double contact_energy = 0.0;
+  if (L.res.plan.contacts)
+    for (const BondChange& c : ev.changes)
+      if (b.broken[c.bond]) contact_energy += add_contact_spring(p, L.w.contact, b.i[c.bond], b.j[c.bond]);
+  L.contacts.energy += contact_energy;
+  L.energy.released -= contact_energy;  // the pair's potential moved from the bond to the contact
+  L.energy.released_shadow += shadow_before - shadow_correction(p, touched, dt);
+  for (std::size_t q = 0; q < L.kinematic.size(); ++q) {
+    L.kin_fx[q] = p.fx[L.kinematic[q]];
+    L.kin_fy[q] = p.fy[L.kinematic[q]];
+  }
+}
+
 // Crack growth and breakage after the forces of a step. Returns true when the run stops
 // on this break (the final sample is taken).
 bool evolve(Loop& L, std::size_t step) {
   World& w = L.w;
   const double t = double(step) * L.o.dt_s;
-  double released = 0.0;
-  const std::size_t nb = L.o.evolution.update(w, t, released);
-  L.energy.released += released;
-  if (released != 0.0 || nb) {
-    // Stiffnesses changed: the stored energy must follow them.
-    L.energy.bond = bond_energy(w.p, w.bonds);
+  EvolutionStep& ev = L.evolution_step;
+  ev.broke = 0, ev.released_J = 0, ev.changes.clear();  // keeps the capacity
+  L.o.evolution.update(w, t, ev);
+  L.energy.released += ev.released_J;
+  if (!ev.changes.empty()) {
     if (L.res.plan.contacts) set_bonded_pairs(L.contacts, w.bonds);
+    apply_bond_changes(L, ev);
+    L.energy.bond = bond_energy(w.p, w.bonds);  // the stored energy follows the stiffnesses
   }
-  L.broken += nb;
-  if (!(nb && L.o.evolution.stop_on_break)) return false;
+  L.broken += ev.broke;
+  if (!(ev.broke && L.o.evolution.stop_on_break)) return false;
   L.res.stopped_on_break = true;
   L.res.steps_done = step;
   sample(L, t);
@@ -309,10 +337,18 @@ void end_of_step(Loop& L, std::size_t step) {
   const double t = double(step) * L.o.dt_s;
   const bool sampled = step % L.o.sample_every == 0;
   if (sampled) sample(L, t);
-  if (step % L.o.energy_check_every == 0 || sampled) {
-    const double ke = kinetic_energy(L.w.p);
-    if (L.res.plan.bonds && !sampled) L.energy.bond = bond_energy(L.w.p, L.w.bonds);
+  if (L.res.plan.reaction_probe)
+    L.res.reaction_peak.update(group_reaction(L.w.p, L.w.groups[L.o.reaction_group].members), t);
+  if (step % L.o.energy_check_every == 0 || sampled || step == L.o.steps) {
+    const Particles& p = L.w.p;
+    const double ke = kinetic_energy(p);
+    if (L.res.plan.bonds && !sampled) L.energy.bond = bond_energy(p, L.w.bonds);
     check_energy_bounded(ke, L.energy, L.contacts, L.energy_scale0, step, L.o.dt_s, L.stable);
+    const double H = sampled ? L.res.ledger.shadow.back()
+                             : ke + L.energy.bond + L.contacts.energy + L.energy.gravity +
+                                   shadow_correction(p, L.free, L.o.dt_s);
+    check_energy_balance(H, L.res.ledger.shadow.front(), L.energy, L.contacts, L.energy_scale0,
+                         L.o.ledger_tolerance, step, L.o.dt_s);
   }
   if (L.progress_every && step % L.progress_every == 0)
     std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
@@ -330,9 +366,10 @@ void end_of_step(Loop& L, std::size_t step) {
 }
 
 // Whether anything reads the state at the end of this step: a sample, the energy check, a
-// frame, a checkpoint, the last step, or a signal to stop (which writes a checkpoint).
+// frame, a checkpoint, the last step, a reaction probe's peak, or a signal to stop (which
+// writes a checkpoint).
 bool needs_state(const Loop& L, std::size_t step) {
-  return step % L.o.sample_every == 0 || step % L.o.energy_check_every == 0 || step == L.o.steps ||
+  return L.res.plan.reaction_probe || step % L.o.sample_every == 0 || step % L.o.energy_check_every == 0 || step == L.o.steps ||
          (L.o.frame && L.o.frame_every && step % L.o.frame_every == 0) ||
          (L.o.checkpoint && L.o.checkpoint_every && step % L.o.checkpoint_every == 0) || interrupt::pending();
 }
@@ -445,6 +482,9 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   L.big = res.plan.blocks > 1;
   const auto t_loop = std::chrono::steady_clock::now();
   step_loop_for(res.plan, L.free.size() == w.p.size())(L);
+  check_step_was_stable(res.steps_done ? res.steps_done : o.steps, o.dt_s, stable);
+  if (res.plan.bonds) L.energy.bond = bond_energy(w.p, w.bonds);
+  record_energy(res.final_energy, w.p, L.free, o.dt_s, L.energy, L.contacts);
 
   res.bonds_broken = L.broken;
   res.contact_builds = L.contacts.builds;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/bond_kernel.h"
 #include "dem/contact.h"
 #include "dem/energy_ledger.h"
 #include "dem/probes.h"
@@ -19,10 +20,17 @@
 
 namespace granlab::dem {
 
-// Crack growth and breakage, run after the forces of each step when the scene asks for it.
-// Returns the bonds it broke in this step; released_J is the strain energy it released.
+// What an evolution did in one step.
+struct EvolutionStep {
+  std::size_t broke = 0;          // bonds broken
+  double released_J = 0;          // strain energy released at fixed deformation
+  std::vector<BondChange> changes;  // every bond grown or broken, once each (dem/bond_kernel.h)
+};
+
+// Crack growth and breakage, run after the forces of each step when the scene asks for it:
+// it changes the world's bonds and says what it changed in `out` (cleared by the caller).
 struct BondEvolution {
-  std::function<std::size_t(World&, double time_s, double& released_J)> update;
+  std::function<void(World&, double time_s, EvolutionStep& out)> update;
   bool stop_on_break = false;
 };
 
@@ -53,6 +61,7 @@ struct RunOptions {
   BondEvolution evolution;    // empty update: off
   bool progress = false;      // progress lines on stderr
   std::size_t energy_check_every = 64;
+  double ledger_tolerance = kDefaultLedgerTolerance;  // of the energy throughput; 0: unchecked
   std::size_t frame_every = 0;       // 0: no frames from the loop (dem/frames.h)
   std::function<void(const World&, std::size_t step)> frame;
   std::size_t checkpoint_every = 0;  // 0: no checkpoints
@@ -82,7 +91,9 @@ struct RunResult {
   std::vector<double> time_s;
   std::vector<std::vector<double>> region_velocity;  // [region][sample]
   std::vector<double> reaction_x_N_m, reaction_y_N_m;
+  ReactionPeak reaction_peak;  // over every step, not only the samples
   Ledger ledger;
+  Ledger final_energy;  // one entry: the state after the last step, a sample or not
   std::size_t bonds_broken = 0;
   bool stopped_on_break = false;
   std::size_t contact_builds = 0;

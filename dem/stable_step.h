@@ -30,6 +30,9 @@ struct StableStep {
 // Verlet is stable below 1): scenes (time.dt_fraction), the Griffith dynamic path and the
 // commands all start from it.
 inline constexpr double kDefaultDtFraction = 0.5;
+// The largest fraction at which the shipped breaking runs' peak reaction and released energy
+// no longer move with the step (docs/convergence.md); `granlab run` warns above it.
+inline constexpr double kConvergedBreakingFraction = 0.125;
 
 // Contacts, when present, bound the step too: a disk with up to six neighbours has
 // omega^2 <= 12 (k_n + 3 k_t) / m_min (Gershgorin over one disk's contact springs).

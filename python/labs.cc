@@ -59,15 +59,7 @@ py::dict ledger_arrays(const dem::Ledger& l) {
   std::vector<double> balance(l.kinetic.size());
   for (std::size_t k = 0; k < balance.size(); ++k) balance[k] = l.balance_error(k);
   py::dict e;
-  e["kinetic"] = array(l.kinetic);
-  e["bond"] = array(l.bond);
-  e["contact"] = array(l.contact);
-  e["gravity"] = array(l.gravity);
-  e["drive_work"] = array(l.drive_work);
-  e["damping"] = array(l.damping);
-  e["contact_loss"] = array(l.contact_loss);
-  e["released"] = array(l.released);
-  e["shadow"] = array(l.shadow);
+  for (const dem::LedgerField& field : dem::kLedgerFields) e[field.name] = array(l.*field.series);
   e["balance_error"] = array(balance);
   return e;
 }
@@ -112,6 +104,8 @@ py::dict run(const py::object& scene_or_path, const Sets& overrides, bool progre
   out["region_velocity"] = matrix(d.result.region_velocity);
   out["reaction_x_N_m"] = array(d.result.reaction_x_N_m);
   out["reaction_y_N_m"] = array(d.result.reaction_y_N_m);
+  // The summary's energies are the state after the last step; the arrays are the samples'.
+  if (summary.contains("energy_J_m")) out["energy_final_J_m"] = to_python(summary["energy_J_m"]);
   out["energy_J_m"] = ledger_arrays(d.result.ledger);
   py::dict particles;
   particles["x"] = array(w.p.x);

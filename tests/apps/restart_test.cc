@@ -73,7 +73,7 @@ seed = 3
 }  // namespace
 
 TEST_F(Restart, CrackGrowthAndDrivesResumeBitForBitOnOneAndTwoThreads) {
-  const std::string scene = data("scenes/lattice_tension.toml");  // 6000 steps, bonds break
+  const std::string scene = data("scenes/lattice_tension.toml");  // 24000 steps, bonds break
   for (const char* threads : {"1", "2"}) {
     setenv("OMP_NUM_THREADS", threads, 1);
     ASSERT_EQ(granlab({"run", scene, "--out", tmp("full.h5")}).exit_code, 0);

@@ -17,7 +17,8 @@ add_executable(test_dem
   reorder_test.cc
   porosity_test.cc
   trim_test.cc
-  bond_schedule_test.cc)
+  bond_schedule_test.cc
+  energy_ledger_test.cc)
 target_link_libraries(test_dem PRIVATE granlab_dem hwy::hwy GTest::gtest_main)
 target_compile_definitions(test_dem PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_dem granlab)
@@ -26,5 +27,5 @@ gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60)
 # rest (scene parsing, the command line, ordering, reproducibility, extreme inputs) are unit.
 granlab_test_tiers(test_dem
   BondStiffness TwoDisks Conservation Stability StabilitySweep Properties LatticeWaves WaveLab
-  CrackGrowth Griffith StaticFactor Uniaxial Porosity VectorKernelGroup/VectorKernel
+  CrackGrowth Griffith LedgerThroughBreaks LedgerGuard StepAboveTheStableOne StaticFactor Uniaxial Porosity VectorKernelGroup/VectorKernel
   Contact.ElasticCollisionBouncesBackInHalfAPeriod Contact.DampedCollisionFollowsTheRestitutionLaw)

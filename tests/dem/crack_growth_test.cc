@@ -30,7 +30,10 @@ double K_I(const World& w, double c, double u) {
 // Stretch the bond by u (no rotation) and apply the law once.
 std::size_t stretch_and_evolve(World& w, const BondEvolution& ev, double u, double& released) {
   w.p.x[1] = w.bonds.d0[0] + u;
-  return ev.update(w, 0.0, released);
+  EvolutionStep step;
+  ev.update(w, 0.0, step);
+  released += step.released_J;
+  return step.broke;
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ TEST(Griffith, EnergyLedgerBalancesThroughBreaks) {
   const Ledger& L = dy.run.ledger;
   const std::size_t k = L.kinetic.size() - 1;
   ASSERT_GT(L.released[k], 0);
-  EXPECT_LT(std::abs(L.balance_error(k)), 0.01 * L.drive_work[k]);
+  EXPECT_LT(std::abs(L.balance_error(k)), 1e-3 * L.drive_work[k]);  // measured 8e-8
   std::printf("work %.6g J/m, stored %.6g, damping %.6g, released %.6g, error %.2e (relative), %zu breaks\n",
               L.drive_work[k], L.bond[k] + L.kinetic[k], L.damping[k], L.released[k],
               L.balance_error(k) / L.drive_work[k], dy.log.breaks.size());

@@ -152,7 +152,7 @@ TEST(Cli, UnstableRunExitsWith3AndWritesNoOutput) {
   const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "unstable.h5").string();
   std::remove(out.c_str());
   const std::string scene = write_scene(
-      "unstable.toml", replace(replace(kValid, "dt_fraction = 0.5", "dt_fraction = 1.05"), "steps = 100", "steps = 20000") +
+      "unstable.toml", replace(replace(kValid, "dt_fraction = 0.5", "dt_fraction = 1.05\nabove_stable_reason = \"the instability check's test\""), "steps = 100", "steps = 20000") +
                            "[initial]\nrandom_velocity_m_s = 1e-3\nrandom_spin_rad_s = 1.0\n");
   EXPECT_EQ(exit_code("run " + scene + " --out " + out), 3);
   EXPECT_FALSE(fs::exists(out));

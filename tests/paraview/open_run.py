@@ -77,7 +77,7 @@ expect(sum(values(bonds, "broken", True)) == 0, "no bond broken in a wave test")
 
 # A lattice pulled apart: breaks appear, and the broken flags agree with them.
 out = os.path.join(work, "tension.h5")
-tension = summary = run("lattice_tension.toml", out, ["output.frame_every=1500"])
+tension = summary = run("lattice_tension.toml", out, ["output.frame_every=6000"])
 times, grids = open_frames(out)
 expect(len(times) == 5, "tension: 5 frames (%d)" % len(times))
 expect(len(grids) == 3, "tension: particles, bonds and breaks (%d grids)" % len(grids))

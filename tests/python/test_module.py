@@ -37,6 +37,7 @@ alpha = 0.5
 beta = 0.0125
 [time]
 dt_fraction = 1.05
+above_stable_reason = "the instability check's test"
 steps = 20000
 [initial]
 random_velocity_m_s = 1e-3
@@ -123,10 +124,12 @@ class RunTest(unittest.TestCase):
         for k, v in without(j, "wall_s", "loop_wall_s", "energy_J_m").items():
             with self.subTest(key=k):
                 self.assertEqual(r[k], v)
-        last = {name: float(a[-1]) for name, a in r["energy_J_m"].items()}
+        # The command's energies are the state after the last step, as energy_final_J_m.
         for name, v in j["energy_J_m"].items():
             with self.subTest(energy=name):
-                self.assertEqual(last[name], v)
+                self.assertEqual(r["energy_final_J_m"][name], v)
+        # The samples' series end at the last sample; the cumulative terms never decrease.
+        self.assertLessEqual(float(r["energy_J_m"]["damping"][-1]), r["energy_final_J_m"]["damping"])
 
     def test_unstable_run_raises_unstable_error(self):
         self.assertTrue(issubclass(granlab.UnstableError, RuntimeError))
