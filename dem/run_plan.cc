@@ -1,7 +1,8 @@
 // The run plan (dem/simulation.h): what a run computes, decided once from the world and
-// the options, and its description for `granlab run --plan`.
+// the options, and its description for `granlab run --plan`; and what each step's end needs.
 #include <sstream>
 
+#include "core/interrupt.h"
 #include "dem/bond_kernel.h"
 #include "dem/simulation.h"
 
@@ -52,6 +53,17 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
   plan.blocks = bond_block_count(w.p.size());
   plan.bonds_only = plan.bonds && !plan.contacts && !plan.gravity && !plan.damping && !plan.kinematics && !plan.evolution;
   return plan;
+}
+
+StepNeeds step_needs(const RunOptions& o, const RunPlan& plan, std::size_t step) {
+  StepNeeds n;
+  n.sample = step % o.sample_every == 0;
+  n.energy = n.sample || step % o.energy_check_every == 0 || step == o.steps;
+  n.reaction = plan.reaction_probe;
+  n.frame = o.frame && o.frame_every && step % o.frame_every == 0;
+  n.stop = interrupt::pending();
+  n.checkpoint = o.checkpoint && ((o.checkpoint_every && step % o.checkpoint_every == 0) || n.stop);
+  return n;
 }
 
 }  // namespace granlab::dem

@@ -89,7 +89,8 @@ nlohmann::json run_scene(const SceneRunRequest& a) {
     if (sc.crack_growth && sc.dt_fraction > kConvergedBreakingFraction)
       std::cerr << "warning: crack growth at time.dt_fraction = " << sc.dt_fraction << ": breaking runs converge in "
                 << "the step at " << kConvergedBreakingFraction << " and below (peak reaction within 1 %, released "
-                << "energy within 5 % on the shipped scenes, docs/convergence.md); check yours with a smaller step\n";
+                << "energy within 5 % on the shipped lattice; a disordered deposit's released energy needs 1/16, "
+                << "docs/convergence.md); check yours with a smaller step\n";
   }
   if (a.plan_only) return nullptr;
   std::unique_ptr<FrameWriter> frames;

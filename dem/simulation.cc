@@ -281,6 +281,17 @@ void kick_drift_clear(Loop& L, bool last_kick = false) {
 
 // ---- the step loop ----
 
+// The kinematic particles' forces now, the start of the next step's trapezoid for the drives.
+void take_kinematic_forces(Loop& L) {
+  for (std::size_t q = 0; q < L.kinematic.size(); ++q)
+    L.kin_fx[q] = L.w.p.fx[L.kinematic[q]], L.kin_fy[q] = L.w.p.fy[L.kinematic[q]];
+}
+
+void progress_line(const Loop& L, std::size_t step) {
+  if (L.progress_every && step % L.progress_every == 0)
+    std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
+}
+
 // The forces of a step whose bonds the evolution changed, made those of the bonds as they
 // now are: each changed bond's load at the current positions is replaced by its new one (the
 // load is linear in the stiffnesses), a broken pair that overlaps gets its contact spring at
@@ -304,10 +315,7 @@ void apply_bond_changes(Loop& L, const EvolutionStep& ev) {
   L.contacts.energy += contact_energy;
   L.energy.released -= contact_energy;  // the pair's potential moved from the bond to the contact
   L.energy.released_shadow += shadow_before - shadow_correction(p, touched, dt);
-  for (std::size_t q = 0; q < L.kinematic.size(); ++q) {
-    L.kin_fx[q] = p.fx[L.kinematic[q]];
-    L.kin_fy[q] = p.fy[L.kinematic[q]];
-  }
+  take_kinematic_forces(L);
 }
 
 // Crack growth and breakage after the forces of a step. Returns true when the run stops
@@ -335,50 +343,37 @@ bool evolve(Loop& L, std::size_t step) {
 // The samples, the energy check and the progress line at the end of a step.
 void end_of_step(Loop& L, std::size_t step) {
   const double t = double(step) * L.o.dt_s;
-  const bool sampled = step % L.o.sample_every == 0;
-  if (sampled) sample(L, t);
-  if (L.res.plan.reaction_probe)
-    L.res.reaction_peak.update(group_reaction(L.w.p, L.w.groups[L.o.reaction_group].members), t);
-  if (step % L.o.energy_check_every == 0 || sampled || step == L.o.steps) {
+  const StepNeeds n = step_needs(L.o, L.res.plan, step);
+  if (n.sample) sample(L, t);
+  if (n.reaction) L.res.reaction_peak.update(group_reaction(L.w.p, L.w.groups[L.o.reaction_group].members), t);
+  if (n.energy) {
     const Particles& p = L.w.p;
     const double ke = kinetic_energy(p);
-    if (L.res.plan.bonds && !sampled) L.energy.bond = bond_energy(p, L.w.bonds);
+    if (L.res.plan.bonds && !n.sample) L.energy.bond = bond_energy(p, L.w.bonds);
     check_energy_bounded(ke, L.energy, L.contacts, L.energy_scale0, step, L.o.dt_s, L.stable);
-    const double H = sampled ? L.res.ledger.shadow.back()
-                             : ke + L.energy.bond + L.contacts.energy + L.energy.gravity +
-                                   shadow_correction(p, L.free, L.o.dt_s);
+    const double H = n.sample ? L.res.ledger.shadow.back()
+                              : ke + L.energy.bond + L.contacts.energy + L.energy.gravity +
+                                    shadow_correction(p, L.free, L.o.dt_s);
     check_energy_balance(H, L.res.ledger.shadow.front(), L.energy, L.contacts, L.energy_scale0,
                          L.o.ledger_tolerance, step, L.o.dt_s);
   }
-  if (L.progress_every && step % L.progress_every == 0)
-    std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
+  progress_line(L, step);
   L.res.steps_done = step;
-  if (L.o.frame && L.o.frame_every && step % L.o.frame_every == 0) L.o.frame(L.w, step);
-  const bool stopping = interrupt::pending();
-  if (L.o.checkpoint && ((L.o.checkpoint_every && step % L.o.checkpoint_every == 0) || stopping)) {
+  if (n.frame) L.o.frame(L.w, step);
+  if (n.checkpoint) {
     L.res.bonds_broken = L.broken;
     L.res.contact_builds = L.contacts.builds;
     L.o.checkpoint(L.w, snapshot(L, step), L.res);
   }
-  // SIGINT or SIGTERM: stop here, between steps, so the outputs unwind cleanly (core/interrupt.h).
-  if (stopping)
+  // Stop here, between steps, so the outputs unwind cleanly (core/interrupt.h).
+  if (n.stop)
     interrupt::raise_pending(("step " + std::to_string(step) + " of " + std::to_string(L.o.steps)).c_str());
-}
-
-// Whether anything reads the state at the end of this step: a sample, the energy check, a
-// frame, a checkpoint, the last step, a reaction probe's peak, or a signal to stop (which
-// writes a checkpoint).
-bool needs_state(const Loop& L, std::size_t step) {
-  return L.res.plan.reaction_probe || step % L.o.sample_every == 0 || step % L.o.energy_check_every == 0 || step == L.o.steps ||
-         (L.o.frame && L.o.frame_every && step % L.o.frame_every == 0) ||
-         (L.o.checkpoint && L.o.checkpoint_every && step % L.o.checkpoint_every == 0) || interrupt::pending();
 }
 
 // The end of a quiet step: its progress line (a signal is taken at the next step that
 // needs the state, at most energy_check_every steps later).
 void end_of_quiet_step(Loop& L, std::size_t step) {
-  if (L.progress_every && step % L.progress_every == 0)
-    std::fprintf(stderr, "  step %zu / %zu (%.0f %%)\n", step, L.o.steps, 100.0 * double(step) / double(L.o.steps));
+  progress_line(L, step);
   L.res.steps_done = step;
 }
 
@@ -407,7 +402,7 @@ void step_loop(Loop& L) {
       if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
       drift(L);
     }
-    const bool quiet = kDefer && !needs_state(L, step);
+    const bool quiet = kDefer && !step_needs(L.o, L.res.plan, step).any();
     L.advance_in_bonds = quiet && L.bonds_only;
     forces(L);
     if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
@@ -469,10 +464,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   } else {
     set_kinematic_velocity(L, 0.0);
     forces(L);
-    for (std::size_t a = 0; a < L.kinematic.size(); ++a) {
-      L.kin_fx[a] = w.p.fx[L.kinematic[a]];
-      L.kin_fy[a] = w.p.fy[L.kinematic[a]];
-    }
+    take_kinematic_forces(L);
     sample(L, 0.0);
     L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
   }

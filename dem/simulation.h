@@ -84,6 +84,20 @@ struct RunPlan {
 };
 RunPlan plan_run(const World& w, const RunOptions& o);
 
+// What reads the state at the end of a step, each at its own cadence in the options, declared
+// once: the loop asks this alone whether a step is quiet (nothing reads it: its last kick may
+// join the next step's pass), and the end of a step serves exactly what it lists.
+struct StepNeeds {
+  bool sample = false;      // every sample_every steps
+  bool energy = false;      // the ledger's checks: every energy_check_every steps, at samples, the last step
+  bool reaction = false;    // a reaction probe's extremes: every step
+  bool frame = false;       // every frame_every steps
+  bool checkpoint = false;  // every checkpoint_every steps, and before a stop
+  bool stop = false;        // SIGINT or SIGTERM pending (core/interrupt.h)
+  bool any() const { return sample || energy || reaction || frame || checkpoint || stop; }
+};
+StepNeeds step_needs(const RunOptions& o, const RunPlan& plan, std::size_t step);
+
 struct RunResult {
   RunPlan plan;
   std::size_t steps_done = 0;

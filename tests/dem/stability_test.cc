@@ -209,3 +209,25 @@ TEST(Reproducibility, ColouredKernelMatchesTheSerialKernel) {
     EXPECT_NEAR(p1.t[k], p2.t[k], 1e-12 * scale * 1e-3);
   }
 }
+
+// The one list of what reads the state at a step's end: a step is quiet only when none of
+// them is due, and a reaction probe (whose extremes are every step's) leaves no step quiet.
+TEST(StepNeeds, QuietOnlyWhenNothingReadsTheState) {
+  RunOptions o;
+  o.steps = 100;
+  o.sample_every = 10;
+  o.energy_check_every = 64;
+  RunPlan plan;
+  EXPECT_FALSE(step_needs(o, plan, 7).any());
+  EXPECT_TRUE(step_needs(o, plan, 10).sample);
+  EXPECT_TRUE(step_needs(o, plan, 10).energy);  // the ledger is checked at every sample
+  EXPECT_TRUE(step_needs(o, plan, 64).energy);
+  EXPECT_FALSE(step_needs(o, plan, 64).sample);
+  EXPECT_TRUE(step_needs(o, plan, 100).energy);  // the last step's state is the result
+  o.frame_every = 3;
+  EXPECT_FALSE(step_needs(o, plan, 3).frame);  // no frame writer: nothing to write
+  o.frame = [](const World&, std::size_t) {};
+  EXPECT_TRUE(step_needs(o, plan, 3).frame);
+  plan.reaction_probe = true;
+  for (std::size_t s = 1; s <= o.steps; ++s) EXPECT_TRUE(step_needs(o, plan, s).any()) << s;
+}
