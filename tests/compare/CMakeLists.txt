@@ -2,7 +2,7 @@
 # itself runs for minutes: `granlab compare`, scripts/same_results.sh).
 add_executable(test_compare
   compare_test.cc)
-target_link_libraries(test_compare PRIVATE granlab_compare granlab_analysis GTest::gtest_main)
+target_link_libraries(test_compare PRIVATE granlab_compare granlab_analysis granlab_plot GTest::gtest_main)
 gtest_discover_tests(test_compare DISCOVERY_TIMEOUT 60)
 # Tiers (tests/README.md): all unit (the report, the overlay and the options on made-up results).
 granlab_test_tiers(test_compare)

@@ -3,8 +3,10 @@
 // when the run had none (`granlab compare --no-griffith`).
 #include "compare/compare.h"
 
+#include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "analysis/wave_estimators.h"
 #include "compare/wave_check.h"
 #include "core/errors.h"
+#include "plot/plot.h"
 
 namespace granlab::compare {
 namespace {
@@ -93,7 +96,33 @@ TEST(CompareOverlay, DrawsTheRegionsOfBothRecords) {
   std::filesystem::remove(path);
   overlay(path, "P wave: DEM (solid) against continuum (dashed)", d, c);
   ASSERT_TRUE(std::filesystem::exists(path));
-  EXPECT_GT(std::filesystem::file_size(path), 1000u);
+  // Read back: one panel per region at the documented size, and in each panel both records'
+  // colours (DEM in palette 0, the continuum in palette 1) drawn.
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  const int w = cairo_image_surface_get_width(png), h = cairo_image_surface_get_height(png);
+  EXPECT_EQ(w, 900);
+  EXPECT_EQ(h, plot::panels_height_px(2, 180));
+  cairo_surface_flush(png);
+  const unsigned char* data = cairo_image_surface_get_data(png);
+  const int stride = cairo_image_surface_get_stride(png);
+  auto count = [&](const plot::Rgb& c, int y0, int y1) {  // pixels within 0.08 of colour c
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        const unsigned char* px = data + y * stride + 4 * x;  // ARGB32, native little-endian: B G R A
+        if (std::abs(px[2] / 255.0 - c.r) < 0.08 && std::abs(px[1] / 255.0 - c.g) < 0.08 &&
+            std::abs(px[0] / 255.0 - c.b) < 0.08)
+          ++n;
+      }
+    return n;
+  };
+  for (int half : {0, 1}) {
+    const int y0 = half * h / 2, y1 = (half + 1) * h / 2;
+    EXPECT_GT(count(plot::palette(0), y0, y1), 50) << "DEM curve in panel " << half;
+    EXPECT_GT(count(plot::palette(1), y0, y1), 50) << "continuum curve in panel " << half;
+  }
+  cairo_surface_destroy(png);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "continuum/elastic_operator.h"
 
@@ -24,6 +25,16 @@ TEST(ForceKernel, ColoursShareNoNode) {
     const Mesh mesh = rectangle(1.0, 1.0, 30, 20, pattern);
     const ElasticOperator elastic(mesh, isotropic(1e9, 0.3, 1000, Plane::kStrain));
     EXPECT_LE(elastic.num_colours(), 16);
+    // No node is touched twice within a colour, and every element is in exactly one colour.
+    const ElementArrays& e = elastic.coloured_elements();
+    ASSERT_EQ(e.size(), int(mesh.tri.size()));
+    ASSERT_EQ(e.colour_begin.front(), 0);
+    ASSERT_EQ(e.colour_begin.back(), e.size());
+    for (int c = 0; c < e.num_colours(); ++c) {
+      std::vector<int> seen(mesh.num_nodes(), 0);
+      for (int k = e.colour_begin[c]; k < e.colour_begin[c + 1]; ++k)
+        for (int dof : {e.dof0[k], e.dof1[k], e.dof2[k]}) EXPECT_EQ(seen[dof / 2]++, 0) << "colour " << c;
+    }
     // f = -K u for a random u is the same operator whatever the visiting order (1e-12 of |f|).
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> uni(-1.0, 1.0);

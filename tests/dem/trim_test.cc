@@ -5,6 +5,7 @@
 #include "dem/trim.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -223,11 +224,15 @@ TEST(Trim, ABadValueIsNamedWithWhatIsAllowed) {
   const std::string cmd = std::string(GRANLAB_BINARY) + " wave " + kPaper + " --set sample.deposit.trim=walls >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);
-  const std::string cmp = std::string(GRANLAB_BINARY) + " compare --no-griffith --out /tmp/granlab_trim_test_never " +
-                          "--set sample.deposit.trim=walls >/dev/null 2>&1";
+  // A folder of this process's own, so parallel or repeated runs never see each other's.
+  const std::filesystem::path never =
+      std::filesystem::temp_directory_path() / ("granlab_trim_test_never." + std::to_string(::getpid()));
+  std::filesystem::remove_all(never);
+  const std::string cmp = std::string(GRANLAB_BINARY) + " compare --no-griffith --out " + never.string() +
+                          " --set sample.deposit.trim=walls >/dev/null 2>&1";
   const int cstatus = std::system(cmp.c_str());
   EXPECT_TRUE(WIFEXITED(cstatus) && WEXITSTATUS(cstatus) == 2);
-  EXPECT_FALSE(std::filesystem::exists("/tmp/granlab_trim_test_never"));  // stopped before writing
+  EXPECT_FALSE(std::filesystem::exists(never));  // stopped before writing
 }
 
 namespace {

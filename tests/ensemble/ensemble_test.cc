@@ -2,7 +2,10 @@
 // in index order, a failing task recorded by kind while the rest run, nested calls.
 #include "ensemble/ensemble.h"
 
+#include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -61,6 +64,7 @@ TEST(Ensemble, NestedCallsRunInTheTasksProcess) {
 // Side by side on the threads: the same results in the same order as one after another, a
 // failure recorded while the others run, an interruption still ends the call.
 TEST(Ensemble, SideBySideOnThreadsGivesTheSameResultsInOrder) {
+  const int saved_threads = threads::max_threads();
   threads::set_max_threads(2);
   auto task = [](std::size_t i) -> std::vector<double> {
     if (i == 3) throw UnstableError("ran away");
@@ -88,6 +92,37 @@ TEST(Ensemble, SideBySideOnThreadsGivesTheSameResultsInOrder) {
     EXPECT_EQ(one[i].values, two[i].values);
   }
   EXPECT_EQ(two[3].kind, "unstable");
+  threads::set_max_threads(saved_threads);
+}
+
+// Side by side means at the same time: each task records how many run at once and, until two
+// have, waits (up to 5 s) for a second one; one after another, never more than one.
+TEST(Ensemble, SideBySideTasksRunConcurrently) {
+  const int saved_threads = threads::max_threads();
+  threads::set_max_threads(2);
+  std::atomic<int> active{0}, peak{0};
+  auto task = [&](std::size_t) -> std::vector<double> {
+    const int now = ++active;
+    for (int seen = peak.load(); now > seen && !peak.compare_exchange_weak(seen, now);) {
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (runs_side_by_side() && peak.load() < 2 && std::chrono::steady_clock::now() < until)
+      std::this_thread::yield();
+    --active;
+    return {1.0};
+  };
+  run_all(4, task);
+  EXPECT_EQ(peak.load(), 1);  // one after another
+  peak = 0;
+  set_runs_side_by_side(true);
+  run_all(4, task);
+  set_runs_side_by_side(false);
+  threads::set_max_threads(saved_threads);
+#ifdef _OPENMP
+  EXPECT_EQ(peak.load(), 2);
+#else
+  EXPECT_EQ(peak.load(), 1);
+#endif
 }
 
 TEST(Ensemble, OneRankWithoutALauncher) {
