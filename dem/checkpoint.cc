@@ -83,6 +83,7 @@ void read_contacts(hid_t f, ContactState& c) {
   c.stale = h5::read_number_attr(g.id, "stale") != 0;
   c.energy = h5::read_number_attr(g.id, "energy_J_m");
   c.dissipated = h5::read_number_attr(g.id, "dissipated_J_m");
+  c.onset = h5::read_number_attr(g.id, "onset_J_m");
 }
 
 void read_breaks(hid_t f, CrackLog& log) {
@@ -154,6 +155,7 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
       h5::write_attr(g.id, "stale", c.stale ? 1.0 : 0.0);
       h5::write_attr(g.id, "energy_J_m", c.energy);
       h5::write_attr(g.id, "dissipated_J_m", c.dissipated);
+      h5::write_attr(g.id, "onset_J_m", c.onset);
     }
     {
       h5::Group g{h5::make_group(f, "result")};

@@ -104,16 +104,28 @@ void add_contact_forces(Particles& p, ContactState& cs, const ContactParams& cp,
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
     const double d2 = dx * dx + dy * dy, rs = p.r[i] + p.r[j];
     const double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
+    // The pair a step ago, x_n = x_n+1 - v_n+1/2 dt: whether its normal spring was on.
+    const double px = dx - dvx * dt, py = dy - dvy * dt, p2 = px * px + py * py;
     if (d2 >= rs * rs) {
       // Separated: the last half of the dashpot's trapezoid, and the tangential spring (at
       // most mu f_n / k_t, small as f_n fades) released as a loss.
       cs.dissipated -= 0.5 * dt * (cs.fdx[k] * dvx + cs.fdy[k] * dvy);
       cs.dissipated += 0.5 * cp.kt_N_m * cs.xi[k] * cs.xi[k];
       cs.xi[k] = cs.fdx[k] = cs.fdy[k] = 0.0;
+      if (p2 < rs * rs) {
+        // It separated within this step: the spring's trapezoid -dt/2 F_n . dv against its
+        // energy k delta_n^2 / 2 returned (docs/physics.md section 5.5).
+        const double d0 = std::sqrt(p2), delta0 = rs - d0;
+        cs.onset += -0.5 * dt * cp.kn_N_m * delta0 * (px * dvx + py * dvy) / d0 + 0.5 * cp.kn_N_m * delta0 * delta0;
+      }
       continue;
     }
     const double d = std::sqrt(d2), nx = dx / d, ny = dy / d, tx = -ny, ty = nx;
     const double delta = rs - d;
+    // It touched within this step: the spring's trapezoid -dt/2 F_n+1 . dv against the energy
+    // k delta^2 / 2 it now holds.
+    if (p2 >= rs * rs)
+      cs.onset += -0.5 * dt * cp.kn_N_m * delta * (nx * dvx + ny * dvy) - 0.5 * cp.kn_N_m * delta * delta;
     const double v_n = dvx * nx + dvy * ny;
     const double v_t = dvx * tx + dvy * ty - (p.w[i] * p.r[i] + p.w[j] * p.r[j]);
     // Critical damping of the pair's normal spring: 2 sqrt(k m_eff).
@@ -127,14 +139,19 @@ void add_contact_forces(Particles& p, ContactState& cs, const ContactParams& cp,
     const double fd = f_n - f_spring;
     cs.dissipated -= 0.5 * dt * ((cs.fdx[k] + fd * nx) * dvx + (cs.fdy[k] + fd * ny) * dvy);
     cs.fdx[k] = fd * nx, cs.fdy[k] = fd * ny;
-    double xi = cs.xi[k] + v_t * dt;
+    const double xi0 = cs.xi[k];
+    double xi = xi0 + v_t * dt;
     double f_t = -cp.kt_N_m * xi;
     const double limit = cp.friction * f_n;
     if (std::abs(f_t) > limit) {
-      const double f_new = std::copysign(limit, f_t);
-      cs.dissipated += std::abs(f_t - f_new) * std::abs(f_t + f_new) / (2.0 * cp.kt_N_m);
-      f_t = f_new;
-      xi = -f_t / cp.kt_N_m;
+      // Slip from the trial xi to xi_s: the friction force's trapezoid over the slip,
+      // k_t (xi - xi_s) (xi_s + xi_n) / 2, the loss that keeps the ledger closed with the
+      // work velocity Verlet does (docs/physics.md section 5.5; the spring energy lost at fixed
+      // displacement, k_t (xi^2 - xi_s^2) / 2, over-books sustained sliding at first order).
+      const double f_s = std::copysign(limit, f_t), xi_s = -f_s / cp.kt_N_m;
+      cs.dissipated += 0.5 * cp.kt_N_m * (xi - xi_s) * (xi_s + xi0);
+      f_t = f_s;
+      xi = xi_s;
     }
     cs.xi[k] = xi;
     const double Fx = f_n * nx + f_t * tx, Fy = f_n * ny + f_t * ty;

@@ -6,6 +6,9 @@
 //     f_n = max(0, k_n delta - c_n v_n)
 //     xi += v_t dt,  f_t = -k_t xi, limited to |f_t| <= mu f_n (xi rescaled on slip)
 //     F_j = f_n n + f_t t = -F_i,   T_i = T_j' = -R f_t on each disk.
+// The normal spring switches on and off within a step, where the step's trapezoid of its force
+// (the work velocity Verlet does) and its energy differ at first order in the step: the
+// difference is booked as `onset`, either sign (docs/physics.md section 5.5).
 // The candidate list holds every unbonded pair closer than R_i + R_j + skin; it is rebuilt
 // only when some particle has moved more than skin / 2 since the last build, so a bonded
 // sample at rest pays nothing but the displacement check.
@@ -36,6 +39,7 @@ struct ContactState {
   bool stale = true;                // force a rebuild (after bonds break)
   double energy = 0;                // current spring energy
   double dissipated = 0;            // cumulative dashpot and friction dissipation (see below)
+  double onset = 0;                 // cumulative kink term of onsets and separations (below)
 };
 
 inline std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) {

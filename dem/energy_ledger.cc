@@ -16,7 +16,7 @@ double Ledger::balance_error(std::size_t k, double H0) const {
   // step, T + U changes by the trapezoid work of the non-conservative forces plus
   // dt^2/8 sum(|F_{n+1}|^2 - |F_n|^2)/m, which the shadow term cancels.
   return (shadow[k] - H0) -
-         (drive_work[k] - damping[k] - contact_loss[k] - released[k] - released_shadow[k]);
+         (drive_work[k] - damping[k] - contact_loss[k] - contact_onset[k] - released[k] - released_shadow[k]);
 }
 
 double kinetic_energy(const Particles& p) {
@@ -41,6 +41,7 @@ void record_energy(Ledger& g, const Particles& p, const std::vector<std::int32_t
   g.drive_work.push_back(e.drive_work);
   g.damping.push_back(e.damping);
   g.contact_loss.push_back(cs.dissipated);
+  g.contact_onset.push_back(cs.onset);
   g.released.push_back(e.released);
   g.released_shadow.push_back(e.released_shadow);
   g.shadow.push_back(g.kinetic.back() + e.bond + cs.energy + e.gravity + shadow_correction(p, free, dt));
@@ -68,8 +69,8 @@ double initial_energy_scale(const Ledger& g, const EnergyTerms& e, const Contact
 }
 
 double energy_throughput(const EnergyTerms& e, const ContactState& cs, double scale0) {
-  return scale0 + std::abs(e.drive_work) + std::abs(e.damping) + cs.dissipated + std::abs(e.released) +
-         std::abs(e.released_shadow);
+  return scale0 + std::abs(e.drive_work) + std::abs(e.damping) + cs.dissipated + std::abs(cs.onset) +
+         std::abs(e.released) + std::abs(e.released_shadow);
 }
 
 void check_energy_bounded(double kinetic, const EnergyTerms& t, const ContactState& cs, double scale0,
@@ -94,7 +95,7 @@ void check_energy_bounded(double kinetic, const EnergyTerms& t, const ContactSta
 void check_energy_balance(double H, double H0, const EnergyTerms& e, const ContactState& cs, double scale0,
                           double tolerance, std::size_t step, double dt) {
   if (tolerance <= 0) return;
-  const double flows = e.drive_work - e.damping - cs.dissipated - e.released - e.released_shadow;
+  const double flows = e.drive_work - e.damping - cs.dissipated - cs.onset - e.released - e.released_shadow;
   const double error = (H - H0) - flows, scale = energy_throughput(e, cs, scale0);
   std::ostringstream msg;
   msg.precision(4);
@@ -113,7 +114,8 @@ void check_energy_balance(double H, double H0, const EnergyTerms& e, const Conta
   if (std::isfinite(error) && !(std::abs(error) > tolerance * scale)) return;
   msg << "at step " << step << " (t = " << double(step) * dt << " s) the energy ledger stopped closing: "
       << "H - H0 = " << H - H0 << " J/m against drive work " << e.drive_work << " - damping " << e.damping
-      << " - contact loss " << cs.dissipated << " - released " << e.released << " - released shadow "
+      << " - contact loss " << cs.dissipated << " - contact onset " << cs.onset << " - released " << e.released
+      << " - released shadow "
       << e.released_shadow << " = " << flows << " J/m; the error " << error << " J/m is "
       << std::abs(error) / (scale + 1e-300) << " of the energy throughput " << scale
       << " J/m, above the tolerance " << tolerance

@@ -1,7 +1,9 @@
 // The energy ledger of a run, sampled with the probes (docs/physics.md section 5.5). With
 // E = kinetic + bond + contact + gravity (potential, -m g . x) and its shadow
 //     H = E - dt^2/8 sum(|F|^2/m + T^2/I)      over the free particles,
-// the balance is H(t) - H(0) = drive_work - damping - contact_loss - released - released_shadow:
+// the balance is H(t) - H(0) = drive_work - damping - contact_loss - contact_onset - released
+// - released_shadow: contact_onset is what the step's trapezoid of a contact spring switching on
+// or off within a step takes beyond the spring's energy (O(dt)),
 // released is the strain energy a crack's growth or a break takes out of a bond at fixed
 // deformation, released_shadow the jump of the shadow term when the forces change with it
 // (O(dt^2), see section 5.5). The plain E obeys it up to Verlet's bounded O(dt^2) swing.
@@ -19,8 +21,8 @@
 namespace granlab::dem {
 
 struct Ledger {
-  std::vector<double> kinetic, bond, contact, gravity, drive_work, damping, contact_loss, released,
-      released_shadow, shadow;
+  std::vector<double> kinetic, bond, contact, gravity, drive_work, damping, contact_loss, contact_onset,
+      released, released_shadow, shadow;
   double balance_error(std::size_t k) const;  // (H_k - H_0) - (inputs - losses)
   // The same against another ledger's start H0 (a run's final state against its first sample).
   double balance_error(std::size_t k, double H0) const;
@@ -41,6 +43,8 @@ inline constexpr LedgerField kLedgerFields[] = {
     {"drive_work", &Ledger::drive_work, "work done by the drives so far"},
     {"damping", &Ledger::damping, "energy removed by local damping so far"},
     {"contact_loss", &Ledger::contact_loss, "energy lost in contact damping and friction so far"},
+    {"contact_onset", &Ledger::contact_onset,
+     "work of the contact springs beyond their energy at onsets and separations so far (O(dt))"},
     {"released", &Ledger::released, "strain energy released by crack growth and breaks so far"},
     {"released_shadow", &Ledger::released_shadow,
      "jump of the shadow term at crack growth and breaks so far (O(dt^2))"},

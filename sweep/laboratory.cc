@@ -17,7 +17,7 @@ namespace {
 const std::vector<std::string> kRunPointers = {
     "/n_particles", "/n_bonds", "/porosity", "/height_m", "/dt_s", "/stable_step/dt_s", "/steps", "/bonds_broken",
     "/contact_builds", "/energy_J_m/kinetic", "/energy_J_m/bond", "/energy_J_m/contact", "/energy_J_m/gravity",
-    "/energy_J_m/drive_work", "/energy_J_m/damping", "/energy_J_m/contact_loss", "/energy_J_m/released",
+    "/energy_J_m/drive_work", "/energy_J_m/damping", "/energy_J_m/contact_loss", "/energy_J_m/contact_onset", "/energy_J_m/released",
     "/energy_J_m/released_shadow", "/energy_J_m/balance_error"};
 
 std::vector<std::string> run_columns() {

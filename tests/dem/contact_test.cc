@@ -76,6 +76,60 @@ TEST(Contact, DampedCollisionFollowsTheRestitutionLaw) {
   }
 }
 
+// The ledger through coarse collisions (docs/physics.md section 5.5): the spring switches on
+// and off between steps, and an oblique pair with friction slides.
+struct CoarseCollision {
+  double ke0 = 0, loss = 0, onset = 0, contact = 0, balance = 0;
+};
+CoarseCollision coarse_collision(double zeta, double offset, double steps_per_contact) {
+  World w;
+  const double R = 1e-3, v = 0.1;
+  w.p.add(0.0, 0.0, R, 2650);
+  w.p.add(2 * R + 1e-5, offset * R, R, 2650);
+  w.p.vx[0] = v;
+  w.p.vx[1] = -v;
+  w.contacts = true;
+  w.contact.kn_N_m = 1e6;
+  w.contact.kt_N_m = 5e5;
+  w.contact.damping_ratio = zeta;
+  w.contact.friction = 0.2;
+  w.contact.skin_m = 0.5 * R;
+  const double omega0 = std::sqrt(2.0 * w.contact.kn_N_m / w.p.m[0]);
+  StableStep st;
+  st.dt_stable_s = 2.0 / omega0;
+  RunOptions o;
+  o.dt_s = M_PI / omega0 / steps_per_contact;
+  o.steps = std::size_t(10 * steps_per_contact);
+  const RunResult r = run(w, o, st);
+  const Ledger& g = r.ledger;
+  const std::size_t last = g.shadow.size() - 1;
+  return {g.kinetic[0], g.contact_loss[last], g.contact_onset[last], g.contact[last], g.balance_error(last)};
+}
+
+// Head on, six steps per contact: with the onset and separation terms the balance is exact to
+// round-off (measured 1e-14 of the kinetic energy), where without them it misses by the onset
+// term (measured 0.2 % undamped, 6 % damped).
+TEST(Contact, LedgerClosesThroughACoarseHeadOnCollision) {
+  for (double zeta : {0.0, 0.3}) {
+    const CoarseCollision c = coarse_collision(zeta, 0.0, 6);
+    EXPECT_EQ(c.contact, 0.0) << zeta;  // apart again
+    EXPECT_GT(std::abs(c.onset), 1e-3 * c.ke0) << zeta;
+    EXPECT_LT(std::abs(c.balance), 1e-12 * c.ke0) << zeta;
+  }
+}
+
+// Oblique, with friction sliding: what remains is the contact normal's turn within a step,
+// which falls with the step (measured 9e-4 and 5e-6 of the kinetic energy at 12 steps per
+// contact, undamped and damped; 0.13 and 0.39 of that at 24).
+TEST(Contact, LedgerOfASlidingCollisionConvergesWithTheStep) {
+  for (double zeta : {0.0, 0.3}) {
+    const CoarseCollision coarse = coarse_collision(zeta, 0.3, 12), fine = coarse_collision(zeta, 0.3, 24);
+    EXPECT_GT(fine.loss, 1e-3 * fine.ke0) << zeta;  // friction did work
+    EXPECT_LT(std::abs(coarse.balance), 2e-3 * coarse.ke0) << zeta;
+    EXPECT_LT(std::abs(fine.balance), 0.5 * std::abs(coarse.balance)) << zeta;
+  }
+}
+
 TEST(Contact, BondedSampleAtRestBuildsTheCandidateListOnce) {
   World w = square_lattice(10, 10);
   randomise_velocities(w, 1e-4, 0.1, 3);  // ringing far below half the skin

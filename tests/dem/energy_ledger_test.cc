@@ -1,5 +1,5 @@
 // The energy ledger through crack growth and breaks (docs/physics.md section 5.5): the balance
-// H - H_0 = drive_work - damping - contact_loss - released - released_shadow closes on the
+// H - H_0 = drive_work - damping - contact_loss - contact_onset - released - released_shadow closes on the
 // shipped breaking scenes, damped and undamped, with contacts; the guard stops a run whose
 // ledger misses a term; a step above the stable one never ends as a result.
 #include <gtest/gtest.h>
@@ -65,6 +65,19 @@ TEST(LedgerThroughBreaks, DepositedSampleWithContactsCloses) {
     EXPECT_GT(j["energy_J_m"]["contact_loss"].get<double>(), 0) << f;
     EXPECT_GT(j["energy_J_m"]["damping"].get<double>(), 0) << f;
     EXPECT_LT(relative_balance(j), kClosure) << "dt_fraction " << f;
+  }
+}
+
+// Crushed until nearly every bond is broken, its fragments sliding on one another for
+// thousands of steps: friction booked as the spring energy a slip removes, not as the
+// trapezoid of the friction force, missed by 0.8 % of the work here at 0.5.
+TEST(LedgerThroughBreaks, CrushedDepositSlidingForLongCloses) {
+  for (const char* f : {"0.5", "0.25"}) {
+    const nlohmann::json j = run_shipped("deposit_compression.toml", {std::string("time.dt_fraction=") + f,
+                                                                      "time.steps=0", "time.duration_s=4.6e-3"});
+    EXPECT_GT(j["bonds_broken"].get<int>(), 200) << f;  // of 266: crushed
+    EXPECT_GT(j["energy_J_m"]["contact_onset"].get<double>(), 0) << f;
+    EXPECT_LT(relative_balance(j), kClosure) << "dt_fraction " << f;  // measured 4e-5
   }
 }
 
