@@ -67,7 +67,7 @@ TaskResult unpack(const char*& p) {
   p += n;
   n = get_u32(p);
   r.values.resize(n);
-  std::memcpy(r.values.data(), p, n * sizeof(double));
+  if (n > 0) std::memcpy(r.values.data(), p, n * sizeof(double));  // a failed task has none (data() may be null)
   p += n * sizeof(double);
   return r;
 }
