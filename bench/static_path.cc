@@ -27,6 +27,17 @@ double peak_rss_MB() {
   return double(u.ru_maxrss) / 1024.0;
 }
 
+// Minor page faults and system time of the process so far: fresh pages for every crack's copy
+// of the reference factor showed as both (dem/static_factor.h).
+struct Faults {
+  double minor = 0, system_s = 0;
+  static Faults now() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return {double(u.ru_minflt), double(u.ru_stime.tv_sec) + 1e-6 * double(u.ru_stime.tv_usec)};
+  }
+};
+
 // The previous static solve: K over the free dofs of bonded disks, Eigen's simplicial LDL^T.
 // Returns u over all dofs (prescribed values included) and the factorisation's wall time.
 Eigen::VectorXd eigen_solve(const dem::World& w, const dem::StaticLoading& load, double& factor_s) {
@@ -100,8 +111,12 @@ nlohmann::json one_scale(int k, bool with_eigen) {
   std::vector<dem::StrengthCase> cases{{dem::CrackSet::Flat, 0}};
   for (int n = 1; n <= 25; ++n) cases.push_back({dem::CrackSet::Flat, n});
   t0 = std::chrono::steady_clock::now();
+  const Faults f0 = Faults::now();
   dem::static_strengths(s, cases, dem::CrackLaw{});
   j["flat_sweep_1_25_s"] = seconds_since(t0);
+  const Faults f1 = Faults::now();
+  j["flat_sweep_minor_faults"] = f1.minor - f0.minor;
+  j["flat_sweep_system_s"] = f1.system_s - f0.system_s;
   j["peak_rss_MB_so_far"] = peak_rss_MB();
   std::fprintf(stderr, "  large scale %d: %zu particles, flat sweep N = 0..25 in %.2f s\n", k, w.p.size(),
                j["flat_sweep_1_25_s"].get<double>());

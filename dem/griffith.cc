@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -100,9 +101,10 @@ StaticLoading tensile_loading(const World& w) {
 namespace {
 
 StrengthResult strength_of(World w, const GriffithSpec& s, CrackSet set, int n, const CrackLaw& law,
-                           const StaticOptions& opt, World* w_out, const StaticAnalysis* analysis) {
+                           const StaticOptions& opt, World* w_out, const StaticAnalysis* analysis,
+                           StaticWorkspace* ws = nullptr) {
   sever(w, crack_bonds(w, s, set, n));
-  const StaticResult r = run_static_events(w, tensile_loading(w), law, opt, analysis);
+  const StaticResult r = run_static_events(w, tensile_loading(w), law, opt, analysis, ws);
   StrengthResult out;
   const double W = width_m(s);
   out.strength_Pa = r.first_break_reaction_N_m / W;
@@ -119,6 +121,27 @@ StrengthResult strength_of(World w, const GriffithSpec& s, CrackSet set, int n, 
   return out;
 }
 
+// Workspaces handed from case to case: as many as cases run at once, and each case's factor
+// in the memory of one that ran before it (dem/static_factor.h says why).
+class WorkspacePool {
+ public:
+  std::unique_ptr<StaticWorkspace> take() {
+    const std::lock_guard<std::mutex> lock(m_);
+    if (free_.empty()) return std::make_unique<StaticWorkspace>();
+    std::unique_ptr<StaticWorkspace> ws = std::move(free_.back());
+    free_.pop_back();
+    return ws;
+  }
+  void give(std::unique_ptr<StaticWorkspace> ws) {
+    const std::lock_guard<std::mutex> lock(m_);
+    free_.push_back(std::move(ws));
+  }
+
+ private:
+  std::mutex m_;
+  std::vector<std::unique_ptr<StaticWorkspace>> free_;
+};
+
 }  // namespace
 
 StrengthResult static_strength(const GriffithSpec& s, CrackSet set, int n, const CrackLaw& law,
@@ -133,10 +156,15 @@ std::vector<StrengthResult> static_strengths(const GriffithSpec& s, const std::v
   const World intact = build_tensile_sample(s);
   StaticAnalysis analysis(intact.p, intact.bonds, tensile_loading(intact));
   analysis.factorise_reference(intact.p, intact.bonds);
+  WorkspacePool pool;
   return parallel::map<StrengthResult>(
       cases.size(),
       [&](std::size_t c) {
-        return strength_of(intact, s, cases[c].set, cases[c].n_bonds, law, opt, nullptr, &analysis);
+        std::unique_ptr<StaticWorkspace> ws = pool.take();
+        const StrengthResult r =
+            strength_of(intact, s, cases[c].set, cases[c].n_bonds, law, opt, nullptr, &analysis, ws.get());
+        pool.give(std::move(ws));
+        return r;
       },
       [&](std::size_t c, const StrengthResult& r) {
         if (done) done(c, r);

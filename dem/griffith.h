@@ -83,7 +83,7 @@ StrengthResult static_strength(const GriffithSpec& s, CrackSet set, int n_bonds,
 
 // Several cracks of one geometry on the static path: the intact sample analysed and factorised
 // once, each case a copy of its factor downdated by the case's severed bonds
-// (dem/static_factor.h), the cases on the threads. A case's result does not depend on the
+// (dem/static_factor.h), the cases on the threads, each copy in the memory of a case before it. A case's result does not depend on the
 // thread count; it equals static_strength's to round-off. `done`, when set, is called once per case as it finishes, one call at
 // a time, with the case's index.
 struct StrengthCase {

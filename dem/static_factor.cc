@@ -194,7 +194,80 @@ cholmod_factor* factorise(const StaticAnalysis::Impl& a, std::vector<double>& Kx
   return L;
 }
 
+template <class T>
+void copy_array(const void* from, void* to, std::size_t n) {
+  std::copy_n(static_cast<const T*>(from), n, static_cast<T*>(to));
+}
+
+// W made equal to the simplicial factor R in W's own arrays, as cholmod_l_copy_factor would
+// make it in new ones: every array the updates and solves read (pattern, values, column list,
+// ordering) and the flags. W keeps its capacity when it is the larger (the free space at the
+// tail of the column list is then larger: where CHOLMOD moves a grown column, not its
+// values). False when W is of another kind or size (then it is copied afresh).
+bool restore_factor(const cholmod_factor* R, cholmod_factor* W, cholmod::Common& cm) {
+  if (!W || R->is_super || W->is_super || W->n != R->n || W->is_ll != R->is_ll || W->xtype != R->xtype ||
+      W->itype != R->itype || W->dtype != R->dtype || W->xtype != CHOLMOD_REAL || W->IPerm || R->IPerm)
+    return false;
+  if (W->nzmax < R->nzmax) cm.check(cholmod_l_reallocate_factor(R->nzmax, W, &cm.c) != 0, "working factor");
+  const std::size_t n = R->n;
+  copy_array<Index>(R->Perm, W->Perm, n);
+  copy_array<Index>(R->ColCount, W->ColCount, n);
+  copy_array<Index>(R->p, W->p, n + 1);
+  copy_array<Index>(R->nz, W->nz, n);
+  copy_array<Index>(R->next, W->next, n + 2);
+  copy_array<Index>(R->prev, W->prev, n + 2);
+  copy_array<Index>(R->i, W->i, R->nzmax);
+  copy_array<double>(R->x, W->x, R->nzmax);
+  W->minor = R->minor;
+  W->ordering = R->ordering;
+  W->is_monotonic = R->is_monotonic;
+  return true;
+}
+
 }  // namespace
+
+// The memory of one factor at a time: CHOLMOD's workspace (Common), K, the factor, the load
+// F, the residual R and the solve's X, Y, E (cholmod_l_solve2 reuses them when they fit).
+struct StaticWorkspace::Impl {
+  cholmod::Common cm;
+  Assembly K;
+  cholmod_factor* L = nullptr;
+  cholmod_dense *F = nullptr, *R = nullptr, *X = nullptr, *Y = nullptr, *E = nullptr;
+  std::size_t factor_allocations = 0;
+  bool in_use = false;
+
+  ~Impl() {
+    if (L) cholmod_l_free_factor(&L, &cm.c);
+    for (cholmod_dense** d : {&F, &R, &X, &Y, &E})
+      if (*d) cholmod_l_free_dense(d, &cm.c);
+  }
+  // A zero n-vector in F.
+  double* zero_load(std::size_t n) {
+    if (F && F->nrow == n && F->ncol == 1) {
+      std::fill_n(static_cast<double*>(F->x), n, 0.0);
+    } else {
+      if (F) cholmod_l_free_dense(&F, &cm.c);
+      F = cholmod_l_zeros(n, 1, CHOLMOD_REAL, &cm.c);
+      cm.check(F != nullptr, "allocation of the load");
+    }
+    return static_cast<double*>(F->x);
+  }
+  // R = F.
+  void copy_load() {
+    if (R && R->nrow == F->nrow && R->ncol == 1) {
+      cm.check(cholmod_l_copy_dense2(F, R, &cm.c) != 0, "copy of the load");
+    } else {
+      if (R) cholmod_l_free_dense(&R, &cm.c);
+      R = cholmod_l_copy_dense(F, &cm.c);
+      cm.check(R != nullptr, "copy of the load");
+    }
+  }
+};
+
+StaticWorkspace::StaticWorkspace() : impl_(std::make_unique<Impl>()) {}
+StaticWorkspace::~StaticWorkspace() = default;
+std::size_t StaticWorkspace::factor_allocations() const { return impl_->factor_allocations; }
+const void* StaticWorkspace::factor_values() const { return impl_->L ? impl_->L->x : nullptr; }
 
 void StaticAnalysis::factorise_reference(const Particles& p, const Bonds& b) {
   Impl& a = *impl_;
@@ -218,20 +291,30 @@ void StaticAnalysis::factorise_reference(const Particles& p, const Bonds& b) {
   a.reference = std::move(ref);
 }
 
+// The factor's state lives in its workspace, its own or one it borrows (and leaves there).
 struct StaticFactor::Impl {
   const StaticAnalysis::Impl& a;
-  cholmod::Common cm;
-  Assembly K;
-  cholmod_factor* L = nullptr;
+  std::unique_ptr<StaticWorkspace> own;
+  StaticWorkspace::Impl& ws;
+  cholmod::Common& cm;
+  Assembly& K;
+  cholmod_factor*& L;
   std::size_t updates = 0, factorisations = 0, updates_since_factor = 0;
   double residual = 0;
   int ok_state = -1;  // -1: not yet checked since the last change
   std::vector<Column> pending_up, pending_down;  // changes in K not yet in the factor
 
-  explicit Impl(const StaticAnalysis::Impl& an) : a(an) {}
-  ~Impl() {
-    if (L) cholmod_l_free_factor(&L, &cm.c);
+  Impl(const StaticAnalysis::Impl& an, StaticWorkspace* borrowed)
+      : a(an),
+        own(borrowed ? nullptr : std::make_unique<StaticWorkspace>()),
+        ws(borrowed ? borrowed->impl() : own->impl()),
+        cm(ws.cm),
+        K(ws.K),
+        L(ws.L) {
+    if (ws.in_use) throw std::logic_error("static path: a workspace serves one factor at a time");
+    ws.in_use = true;
   }
+  ~Impl() { ws.in_use = false; }
   void refactorise() {
     if (L) cholmod_l_free_factor(&L, &cm.c);
     L = factorise(a, K.Kx, cm);
@@ -264,8 +347,8 @@ void StaticFactor::Impl::commit() {
   pending_down.clear();
 }
 
-// From the reference when b only breaks or softens its bonds: a copy of its factor, and the
-// differences as pending changes.
+// From the reference when b only breaks or softens its bonds: a copy of its factor (in the
+// workspace's memory when it fits), and the differences as pending changes.
 bool StaticFactor::Impl::start_from_reference(const Particles& p, const Bonds& b, StaticFactor& self) {
   const Reference* ref = a.reference.get();
   if (!ref) return false;
@@ -277,19 +360,28 @@ bool StaticFactor::Impl::start_from_reference(const Particles& p, const Bonds& b
     }
     if (b.broken[k] || b.kn[k] != ref->kn[k] || b.ks[k] != ref->ks[k] || b.kr[k] != ref->kr[k]) changed.push_back(k);
   }
-  K = ref->K;
-  L = cholmod_l_copy_factor(ref->L, &cm.c);
-  cm.check(L != nullptr, "copy of the reference factor");
+  K = ref->K;  // into the workspace's arrays, as the factor below
+  if (!restore_factor(ref->L, L, cm)) {
+    if (L) cholmod_l_free_factor(&L, &cm.c);
+    L = cholmod_l_copy_factor(ref->L, &cm.c);
+    cm.check(L != nullptr, "copy of the reference factor");
+    ++ws.factor_allocations;
+  }
   for (std::size_t k : changed) self.change_bond(p, b, k, ref->kn[k], ref->ks[k], ref->kr[k]);
   return true;
 }
 
-StaticFactor::StaticFactor(const StaticAnalysis& an, const Particles& p, const Bonds& b, const StaticLoading& load)
-    : impl_(std::make_unique<Impl>(an.impl())) {
+StaticFactor::StaticFactor(const StaticAnalysis& an, const Particles& p, const Bonds& b, const StaticLoading& load,
+                           StaticWorkspace* ws)
+    : impl_(std::make_unique<Impl>(an.impl(), ws)) {
   if (!an.fits(p, b, load))
     throw std::invalid_argument("static path: the analysis is of another geometry or loading");
   Impl& f = *impl_;
-  if (f.a.nfree() == 0 || f.start_from_reference(p, b, *this)) return;
+  if (f.a.nfree() == 0) {  // nothing free: no factor (a borrowed one may be of another sample)
+    if (f.L) cholmod_l_free_factor(&f.L, &f.cm.c);
+    return;
+  }
+  if (f.start_from_reference(p, b, *this)) return;
   f.K = assemble(f.a, p, b);
   f.refactorise();
 }
@@ -348,9 +440,8 @@ Eigen::VectorXd StaticFactor::solve(const Particles& p, const Bonds& b) {
   if (!f.L) return u;
   f.commit();
   // f = -K_fp u_p: the prescribed dofs' columns moved to the right-hand side.
-  cholmod_dense* F = cholmod_l_zeros(std::size_t(a.nfree()), 1, CHOLMOD_REAL, &f.cm.c);
-  f.cm.check(F != nullptr, "allocation of the load");
-  double* fx = static_cast<double*>(F->x);
+  StaticWorkspace::Impl& ws = f.ws;
+  double* fx = ws.zero_load(std::size_t(a.nfree()));
   for (std::int32_t k : a.boundary) {
     if (b.broken[std::size_t(k)]) continue;
     const BondBlock B = linear_bond_block(p, b, std::size_t(k));
@@ -362,26 +453,21 @@ Eigen::VectorXd StaticFactor::solve(const Particles& p, const Bonds& b) {
     }
   }
   cholmod_sparse A = a.view(f.K.Kx.data());
-  const double fnorm = cholmod_l_norm_dense(F, 2, &f.cm.c);
-  cholmod_dense* X = nullptr;
+  const double fnorm = cholmod_l_norm_dense(ws.F, 2, &f.cm.c);
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (X) cholmod_l_free_dense(&X, &f.cm.c);
-    X = cholmod_l_solve(CHOLMOD_A, f.L, F, &f.cm.c);
-    f.cm.check(X != nullptr, "solve");
+    // cholmod_l_solve's own arithmetic, into the workspace's X, Y, E.
+    f.cm.check(cholmod_l_solve2(CHOLMOD_A, f.L, ws.F, nullptr, &ws.X, nullptr, &ws.Y, &ws.E, &f.cm.c) != 0, "solve");
     // r = f - K x, K from its stored upper triangle.
-    cholmod_dense* R = cholmod_l_copy_dense(F, &f.cm.c);
+    ws.copy_load();
     double minus_one[2] = {-1, 0}, one[2] = {1, 0};
-    cholmod_l_sdmult(&A, 0, minus_one, one, X, R, &f.cm.c);
-    f.residual = fnorm > 0 ? cholmod_l_norm_dense(R, 2, &f.cm.c) / fnorm : 0.0;
-    cholmod_l_free_dense(&R, &f.cm.c);
+    cholmod_l_sdmult(&A, 0, minus_one, one, ws.X, ws.R, &f.cm.c);
+    f.residual = fnorm > 0 ? cholmod_l_norm_dense(ws.R, 2, &f.cm.c) / fnorm : 0.0;
     if (!(f.residual > kRefactorResidual) || attempt == 1 || f.updates_since_factor == 0) break;
     f.refactorise();
   }
-  const double* x = static_cast<const double*>(X->x);
+  const double* x = static_cast<const double*>(ws.X->x);
   for (std::size_t d = 0; d < a.index.size(); ++d)
     if (a.index[d] >= 0) u[Eigen::Index(d)] = x[a.index[d]];
-  cholmod_l_free_dense(&X, &f.cm.c);
-  cholmod_l_free_dense(&F, &f.cm.c);
   return u;
 }
 

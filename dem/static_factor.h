@@ -17,7 +17,11 @@
 // as the first factorisation gives to particles that start with no intact bond.
 //
 // A sweep over cracks factorises the intact sample once (the reference) and starts each crack
-// from a copy of that factor, downdated by its severed bonds.
+// from a copy of that factor, downdated by its severed bonds. The copy goes into the memory of
+// a StaticWorkspace that the cracks evaluated one after the other on a thread share: the
+// factor is larger than glibc's largest mmap threshold (32 MB), so a copy into fresh memory
+// maps fresh pages, and faulting them in cost more system time than the sweep's arithmetic
+// took (docs/speed.md section 5).
 //
 // The assembled K is kept alongside and every solve checks its residual: above
 // kRefactorResidual the factor is rebuilt from K (never met in the tests; a guard against
@@ -71,11 +75,34 @@ class StaticAnalysis {
   std::unique_ptr<Impl> impl_;
 };
 
+// The memory a StaticFactor works in (its factor, K, CHOLMOD's workspace, the solve's
+// vectors), kept from one factor to the next: the next factor started from a reference copies
+// it into these arrays when their kind and size fit. One factor at a time uses it.
+class StaticWorkspace {
+ public:
+  StaticWorkspace();
+  ~StaticWorkspace();
+  StaticWorkspace(const StaticWorkspace&) = delete;
+  StaticWorkspace& operator=(const StaticWorkspace&) = delete;
+  // Factors allocated for a start from the reference (the rest restored one in place).
+  std::size_t factor_allocations() const;
+  // The working factor's numeric array, null before the first factor.
+  const void* factor_values() const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 // The numeric factor of the current K, and the linear solution for a unit load.
 class StaticFactor {
  public:
-  // Throws std::invalid_argument when the analysis is of another geometry or loading.
-  StaticFactor(const StaticAnalysis& a, const Particles& p, const Bonds& b, const StaticLoading& load);
+  // Throws std::invalid_argument when the analysis is of another geometry or loading. With
+  // `ws`, the factor works in its memory (and leaves its state there when destroyed).
+  StaticFactor(const StaticAnalysis& a, const Particles& p, const Bonds& b, const StaticLoading& load,
+               StaticWorkspace* ws = nullptr);
   ~StaticFactor();
   StaticFactor(const StaticFactor&) = delete;
   StaticFactor& operator=(const StaticFactor&) = delete;

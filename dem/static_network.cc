@@ -62,14 +62,14 @@ LinearSolution solve_linear(const Particles& p, const Bonds& b, const StaticLoad
 }
 
 StaticResult run_static_events(World& w, const StaticLoading& load, const CrackLaw& law, const StaticOptions& opt,
-                               const StaticAnalysis* analysis) {
+                               const StaticAnalysis* analysis, StaticWorkspace* ws) {
   StaticResult res;
   std::unique_ptr<StaticAnalysis> own;
   if (!analysis) {
     own = std::make_unique<StaticAnalysis>(w.p, w.bonds, load);
     analysis = own.get();
   }
-  StaticFactor factor(*analysis, w.p, w.bonds, load);
+  StaticFactor factor(*analysis, w.p, w.bonds, load, ws);
   const double K_Ic = w.material.K_Ic_Pa_sqrt_m;
   double lambda = 0;
   const double inf = std::numeric_limits<double>::infinity();

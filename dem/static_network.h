@@ -62,7 +62,8 @@ struct StaticResult {
 
 // Runs the event loop on w (its bonds grow and break). `analysis`, when given, must be of w's
 // geometry and this loading (a sweep analyses once and shares it); otherwise one is made.
+// `ws`, when given, is the memory the factor works in (a sweep keeps one per thread).
 StaticResult run_static_events(World& w, const StaticLoading& load, const CrackLaw& law, const StaticOptions& opt,
-                               const StaticAnalysis* analysis = nullptr);
+                               const StaticAnalysis* analysis = nullptr, StaticWorkspace* ws = nullptr);
 
 }  // namespace granlab::dem

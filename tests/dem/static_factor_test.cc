@@ -9,6 +9,7 @@
 #include "core/threads.h"
 #include "dem/griffith.h"
 #include "dem/static_factor.h"
+#include "dem/static_network.h"
 
 using namespace granlab::dem;
 
@@ -104,6 +105,68 @@ TEST(StaticFactor, CopyOfTheReferenceMatchesAFreshFactorisation) {
   EXPECT_EQ(f.updates(), 75u);  // three stiffnesses per severed bond
   const Eigen::VectorXd u = f.solve(w.p, w.bonds), u0 = fresh_solution(w);
   EXPECT_EQ(f.factorisations(), 0u) << "the residual guard must not have needed a factorisation";
+  EXPECT_LE(max_abs(u - u0), 1e-10 * max_abs(u0));
+}
+
+// Three cracks in a row on one workspace, each through its events to the first break (so the
+// working factor was updated and downdated): each starts in the same memory, restored from
+// the reference, and gives the events and loads of a fresh copy of the reference bit for bit.
+TEST(StaticFactor, CracksInARowReuseTheWorkspaceBitForBit) {
+  const GriffithSpec s = large_spec(0);
+  const World intact = sample();
+  const StaticLoading load = tensile_loading(intact);
+  StaticAnalysis a(intact.p, intact.bonds, load);
+  a.factorise_reference(intact.p, intact.bonds);
+  StaticWorkspace ws;
+  const void* values = nullptr;
+  for (const StrengthCase& c : {StrengthCase{CrackSet::Flat, 25}, {CrackSet::Irregular, 12}, {CrackSet::Flat, 3}}) {
+    World w = intact, w0 = intact;
+    sever(w, crack_bonds(w, s, c.set, c.n_bonds));
+    sever(w0, crack_bonds(w0, s, c.set, c.n_bonds));
+    const StaticResult r = run_static_events(w, load, CrackLaw{}, {}, &a, &ws);
+    const StaticResult r0 = run_static_events(w0, load, CrackLaw{}, {}, &a);
+    if (!values) values = ws.factor_values();
+    EXPECT_EQ(ws.factor_values(), values) << "crack " << c.n_bonds << " must reuse the working factor";
+    EXPECT_EQ(ws.factor_allocations(), 1u);
+    ASSERT_GT(r.events.size(), 0u);
+    ASSERT_EQ(r.events.size(), r0.events.size());
+    for (std::size_t e = 0; e < r.events.size(); ++e) {
+      EXPECT_EQ(r.events[e].bond, r0.events[e].bond);
+      EXPECT_EQ(r.events[e].load, r0.events[e].load);
+      EXPECT_EQ(r.events[e].reaction_y_N_m, r0.events[e].reaction_y_N_m);
+    }
+    EXPECT_EQ(r.first_break_reaction_N_m, r0.first_break_reaction_N_m);
+    EXPECT_EQ(r.solves, r0.solves);
+  }
+  // One solve on the workspace against one on a fresh copy, entry by entry.
+  World w = intact;
+  sever(w, crack_bonds(w, s, CrackSet::Connected, 20));
+  StaticFactor f(a, w.p, w.bonds, load, &ws), f0(a, w.p, w.bonds, load);
+  ASSERT_TRUE(f.ok() && f0.ok());
+  const Eigen::VectorXd u = f.solve(w.p, w.bonds), u0 = f0.solve(w.p, w.bonds);
+  for (Eigen::Index d = 0; d < u.size(); ++d) ASSERT_EQ(u[d], u0[d]) << "dof " << d;
+  EXPECT_EQ(ws.factor_values(), values);
+  EXPECT_THROW(StaticFactor(a, w.p, w.bonds, load, &ws), std::logic_error) << "one factor at a time";
+}
+
+// A workspace that held a factor of another sample, or a new factorisation (supernodal), gets
+// a new copy of the reference, with the same solution.
+TEST(StaticFactor, WorkspaceOfAnotherKindIsCopiedAfresh) {
+  StaticWorkspace ws;
+  const World small = build_tensile_sample(paper_spec());
+  const StaticLoading small_load = tensile_loading(small);
+  const StaticAnalysis small_a(small.p, small.bonds, small_load);
+  {
+    StaticFactor g(small_a, small.p, small.bonds, small_load, &ws);  // no reference: factorised
+    ASSERT_TRUE(g.ok());
+  }
+  Factored s;
+  s.a.factorise_reference(s.w.p, s.w.bonds);
+  sever(s.w, crack_bonds(s.w, large_spec(0), CrackSet::Flat, 9));
+  StaticFactor f(s.a, s.w.p, s.w.bonds, s.load, &ws);
+  EXPECT_EQ(ws.factor_allocations(), 1u);
+  ASSERT_TRUE(f.ok());
+  const Eigen::VectorXd u = f.solve(s.w.p, s.w.bonds), u0 = fresh_solution(s.w);
   EXPECT_LE(max_abs(u - u0), 1e-10 * max_abs(u0));
 }
 
