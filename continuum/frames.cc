@@ -25,9 +25,9 @@ std::string frame_name(std::size_t k) {
 
 FrameWriter::FrameWriter(const std::string& out, const Mesh& mesh)
     : out_(out), tmp_(std::make_unique<output::TempFile>(xdmf::frames_path(out))) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const h5::QuietErrors quiet;
   file_ = H5Fcreate(tmp_->path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + tmp_->path());
+  if (file_ < 0) throw std::runtime_error("cannot create " + tmp_->path() + ": " + h5::innermost_error());
   nodes_ = mesh.x.size();
   elements_ = mesh.tri.size();
   h5::write_attr(file_, "units", "SI; plane model, per metre of thickness; each dataset has its units");
@@ -43,6 +43,7 @@ FrameWriter::FrameWriter(const std::string& out, const Mesh& mesh)
 }
 
 FrameWriter::~FrameWriter() {
+  const h5::QuietErrors quiet;
   if (file_ >= 0) H5Fclose(file_);
 }
 
@@ -69,7 +70,10 @@ void FrameWriter::write(long step, double t_s, const Vec& u, const Vec& v, const
 }
 
 void FrameWriter::commit() {
-  H5Fclose(file_);
+  {
+    const h5::QuietErrors quiet;
+    H5Fclose(file_);
+  }
   file_ = -1;
   tmp_->commit();
   const std::string h5 = std::filesystem::path(xdmf::frames_path(out_)).filename().string();

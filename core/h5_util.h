@@ -1,6 +1,11 @@
 // The HDF5 calls granlab's outputs share (dem/hdf5_io.cc, dem/checkpoint.cc, dem/frames.cc, continuum/frames.cc): RAII handles,
 // typed 1D and 2D datasets with their units and description, string and number attributes,
 // and the write-to-a-temporary-then-rename of every output file (core/output.h).
+//
+// HDF5 prints its error stack to stderr by default. granlab's calls turn that off only for
+// their own scope (QuietErrors) and report a failure as an exception naming the file and
+// HDF5's innermost reason, so a program that links granlab (the Python module's host, a
+// tool that wants HDF5's messages) keeps its own handler.
 #pragma once
 #include <hdf5.h>
 
@@ -11,15 +16,41 @@
 
 namespace granlab::h5 {
 
+// HDF5's automatic error printing off from construction to destruction, on this thread (the
+// library is built thread-safe: each thread has its own handler), and the caller's handler
+// back afterwards. Nests. A handler set through the old H5Eset_auto1 cannot be read back
+// with H5Eget_auto2; it is then left alone rather than lost.
+struct QuietErrors {
+  H5E_auto2_t func = nullptr;
+  void* data = nullptr;
+  bool saved = false;
+  QuietErrors() {
+    saved = H5Eget_auto2(H5E_DEFAULT, &func, &data) >= 0;
+    if (saved) H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietErrors() {
+    if (saved) H5Eset_auto2(H5E_DEFAULT, func, data);
+  }
+  QuietErrors(const QuietErrors&) = delete;
+  QuietErrors& operator=(const QuietErrors&) = delete;
+};
+
+// The innermost message on this thread's HDF5 error stack ("" when it is empty): what went
+// wrong first, e.g. "file signature not found". Read it before any other HDF5 call, which
+// clears the stack.
+std::string innermost_error();
+
 struct File {
   hid_t id;
   ~File() {
+    const QuietErrors quiet;
     if (id >= 0) H5Fclose(id);
   }
 };
 struct Group {
   hid_t id;
   ~Group() {
+    const QuietErrors quiet;
     if (id >= 0) H5Gclose(id);
   }
 };
@@ -57,7 +88,7 @@ double read_number_attr(hid_t loc, const std::string& name);
 
 // Creates a temporary file beside `path`, runs `body` on it, and renames it over `path`.
 void write_atomically(const std::string& path, const std::function<void(hid_t)>& body);
-// Opens an existing file for reading; throws std::runtime_error naming it.
+// Opens an existing file for reading; throws InputError naming it and HDF5's reason.
 hid_t open_read(const std::string& path);
 
 }  // namespace granlab::h5

@@ -194,9 +194,11 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
 
 Checkpoint read_checkpoint(const std::string& path) {
   Checkpoint ck;
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const h5::QuietErrors quiet;
   h5::File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
-  if (f.id < 0) refuse(path, "cannot open it as HDF5; allowed: a checkpoint written by granlab run --checkpoint-every");
+  if (f.id < 0)
+    refuse(path, "cannot open it as HDF5 (" + h5::innermost_error() +
+                     "); allowed: a checkpoint written by granlab run --checkpoint-every");
   if (h5::read_text_attr(f.id, "format") != kFormat)
     refuse(path, "not a granlab checkpoint (attribute 'format' is '" + h5::read_text_attr(f.id, "format") +
                      "'; allowed: '" + kFormat + "')");

@@ -31,9 +31,9 @@ std::string xdmf_path(const std::string& out) { return xdmf::index_path(out); }
 
 FrameWriter::FrameWriter(const std::string& out, const World& w)
     : out_(out), tmp_(std::make_unique<output::TempFile>(frames_path(out))) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const h5::QuietErrors quiet;
   file_ = H5Fcreate(tmp_->path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + tmp_->path());
+  if (file_ < 0) throw std::runtime_error("cannot create " + tmp_->path() + ": " + h5::innermost_error());
   particles_ = w.p.size();
   bonds_ = w.bonds.size();
   h5::write_attr(file_, "units", "SI; 2D, per metre of thickness; each dataset has its units");
@@ -52,6 +52,7 @@ FrameWriter::FrameWriter(const std::string& out, const World& w)
 }
 
 FrameWriter::~FrameWriter() {
+  const h5::QuietErrors quiet;
   if (file_ >= 0) H5Fclose(file_);
 }
 
@@ -94,7 +95,10 @@ void FrameWriter::write(const World& w, std::size_t step, double time_s, const C
 }
 
 void FrameWriter::commit() {
-  H5Fclose(file_);
+  {
+    const h5::QuietErrors quiet;
+    H5Fclose(file_);
+  }
   file_ = -1;
   tmp_->commit();
   const std::string h5 = std::filesystem::path(frames_path(out_)).filename().string();

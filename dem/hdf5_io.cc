@@ -118,6 +118,7 @@ std::vector<double> read_h5_vector(const std::string& path, const std::string& d
 }
 
 std::string read_h5_text_attribute(const std::string& path, const std::string& object, const std::string& name) {
+  const h5::QuietErrors quiet;
   h5::File f{h5::open_read(path)};
   const hid_t o = H5Oopen(f.id, object.c_str(), H5P_DEFAULT);
   if (o < 0) return "";
@@ -127,6 +128,7 @@ std::string read_h5_text_attribute(const std::string& path, const std::string& o
 }
 
 std::vector<std::string> h5_dataset_paths(const std::string& path) {
+  const h5::QuietErrors quiet;
   h5::File f{h5::open_read(path)};
   std::vector<std::string> out;
   auto visit = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
@@ -149,7 +151,7 @@ void write_sample_h5(const std::string& path, const Particles& p, const std::str
 }
 
 bool read_sample_h5(const std::string& path, const std::string& key, Particles& p, double& width_m) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const h5::QuietErrors quiet;  // a file that is not a sample is a miss, not a message
   {
     h5::File f{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)};
     if (f.id < 0) return false;

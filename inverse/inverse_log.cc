@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/h5_util.h"
 #include "core/output.h"
 
 namespace granlab::inverse {
@@ -91,6 +92,7 @@ std::vector<std::string> split(const std::string& s) {
 // Written through a TempFile (core/output.h): an interruption leaves the previous log whole.
 void write_inverse_log(const std::string& path, const InverseLog& log) {
   output::TempFile tmp(path);
+  const h5::QuietErrors quiet;
   const hid_t file = H5Fcreate(tmp.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) throw InputError(path + ": cannot create the inverse-study log");
   try {
@@ -153,10 +155,8 @@ void write_inverse_log(const std::string& path, const InverseLog& log) {
 }
 
 InverseLog read_inverse_log(const std::string& path) {
-  H5E_BEGIN_TRY {
-    if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file (expected an inverse-study log)");
-  }
-  H5E_END_TRY;
+  const h5::QuietErrors quiet;  // a missing dataset is reported below, naming the log
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file (expected an inverse-study log)");
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw InputError(path + ": cannot open the inverse-study log");
   InverseLog log;
