@@ -21,7 +21,7 @@ namespace granlab::ensemble {
 namespace {
 
 int g_rank = 0, g_size = 1, g_threads = 0;
-bool g_mpi = false, g_side_by_side = false;
+bool g_mpi = false;
 std::size_t g_bytes_sent = 0;
 // run_all calls nested inside a task: they run serially in the task's process.
 thread_local int t_depth = 0;
@@ -96,10 +96,11 @@ TaskResult run_one(const std::function<std::vector<double>(std::size_t)>& task, 
 // This process's tasks (first, first + stride, ...) into out, side by side on the threads when
 // asked. An interruption inside a thread is carried out of the parallel region and rethrown.
 void run_share(const std::function<std::vector<double>(std::size_t)>& task, std::size_t first, std::size_t stride,
-               std::vector<TaskResult>& out) {
+               const Options& options, std::vector<TaskResult>& out) {
   const std::size_t n = out.size();
   const auto count = std::ptrdiff_t(first < n ? (n - first + stride - 1) / stride : 0);
-  const int threads = g_side_by_side ? std::min<int>(threads_per_rank(), int(std::max<std::ptrdiff_t>(1, count))) : 1;
+  const int threads =
+      options.side_by_side ? std::min<int>(threads_per_rank(), int(std::max<std::ptrdiff_t>(1, count))) : 1;
   if (threads <= 1) {
     for (std::size_t i = first; i < n; i += stride) out[i] = run_one(task, i);
     return;
@@ -181,12 +182,11 @@ int size() { return g_size; }
 std::size_t bytes_sent() { return g_bytes_sent; }
 int threads_per_rank() { return g_threads > 0 ? g_threads : threads::max_threads(); }
 
-void set_runs_side_by_side(bool on) { g_side_by_side = on; }
-bool runs_side_by_side() { return g_side_by_side && threads_per_rank() > 1; }
+bool runs_side_by_side(const Options& options) { return options.side_by_side && threads_per_rank() > 1; }
 
-std::string describe_threads() {
+std::string describe_threads(const Options& options) {
   const std::string t = std::to_string(threads_per_rank());
-  return runs_side_by_side() ? t + " runs at a time on " + t + " threads"
+  return runs_side_by_side(options) ? t + " runs at a time on " + t + " threads"
                              : "one run at a time, " + t + " thread(s) inside it";
 }
 
@@ -198,19 +198,20 @@ bool built_with_mpi() {
 #endif
 }
 
-std::vector<TaskResult> run_all(std::size_t n, const std::function<std::vector<double>(std::size_t)>& task) {
+std::vector<TaskResult> run_all(std::size_t n, const std::function<std::vector<double>(std::size_t)>& task,
+                                const Options& options) {
   std::vector<TaskResult> out(n);
   if (t_depth > 0) {
     for (std::size_t i = 0; i < n; ++i) out[i] = run_one(task, i);
     return out;
   }
   if (g_size == 1) {
-    run_share(task, 0, 1, out);
+    run_share(task, 0, 1, options, out);
     return out;
   }
 #ifdef GRANLAB_WITH_MPI
   const auto ranks = std::size_t(g_size);
-  run_share(task, std::size_t(g_rank), ranks, out);
+  run_share(task, std::size_t(g_rank), ranks, options, out);
   std::string mine;
   for (std::size_t i = std::size_t(g_rank); i < n; i += ranks) pack(mine, out[i]);
   std::vector<int> counts;

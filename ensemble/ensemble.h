@@ -45,22 +45,29 @@ struct TaskResult {
   std::vector<double> values;    // when ok
 };
 
+// How one process runs its share of a run_all's tasks: side by side on its threads_per_rank()
+// threads (a small sample, whose kernels run on one thread anyway) or one after another with
+// the threads inside each run (a large one; the default). The command decides from its
+// sample's size (dem::runs_on_one_thread), reports it in its plan and passes it to each of its
+// run_all calls, so a sweep and a study in one process never change each other's choice.
+// Results do not depend on it: each task computes the same numbers on any thread.
+struct Options {
+  bool side_by_side = false;
+};
+
 // Runs task(0..n-1) spread over the ranks; every rank returns all n results in index order.
 // Collective: every rank must call it with the same n.
-std::vector<TaskResult> run_all(std::size_t n, const std::function<std::vector<double>(std::size_t)>& task);
+std::vector<TaskResult> run_all(std::size_t n, const std::function<std::vector<double>(std::size_t)>& task,
+                                const Options& options = {});
 
 // Throws a failed task's error again, as the kind it was (UnstableError for "unstable", ...).
 void rethrow(const TaskResult& r);
 
-// Inside one process: whether each process's share of tasks runs side by side on its
-// threads_per_rank() threads (a small sample, whose kernels run on one thread anyway) or one
-// after another with the threads inside each run (a large one). Decided once by the command
-// from the sample's size (dem::runs_on_one_thread) and reported in its plan; off by default.
-// Results do not depend on it: each task computes the same numbers on any thread.
-void set_runs_side_by_side(bool on);
-bool runs_side_by_side();
+// Whether run_all with `options` runs tasks side by side here: asked for, and more than one
+// thread per rank.
+bool runs_side_by_side(const Options& options);
 // "2 runs at a time on 2 threads" or "one run at a time, 2 threads inside it", per rank.
-std::string describe_threads();
+std::string describe_threads(const Options& options);
 
 // Bytes this process has sent in run_all's gathers so far (its own results, packed).
 std::size_t bytes_sent();

@@ -91,9 +91,10 @@ Objective::Objective(const Study& study, Model model, std::string log_path, bool
   if (!fresh && std::filesystem::exists(log_path_)) resume();
 }
 
-Objective::Objective(const Study& study, PackingModel model, std::string log_path, bool fresh, bool progress)
+Objective::Objective(const Study& study, PackingModel model, std::string log_path, bool fresh, bool progress,
+                     ensemble::Options threads)
     : study_(study), packing_model_(std::move(model)), log_path_(std::move(log_path)),
-      progress_(progress && ensemble::is_root()) {
+      progress_(progress && ensemble::is_root()), threads_(threads) {
   if (log_path_.empty()) return;
   fingerprint_ = study_fingerprint(study_);
   if (!fresh && std::filesystem::exists(log_path_)) resume();
@@ -135,7 +136,7 @@ std::size_t Objective::evaluate(const std::vector<double>& x, Stage stage, bool&
   e.seeds = block;
   e.se.fill(std::nan(""));
   if (packing_model_) {
-    average_packings(packing_model_, x, block, e);
+    average_packings(packing_model_, x, block, e, threads_);
   } else {
     if (stage == Stage::kValidation) throw std::logic_error("inverse: validation needs a per-packing model");
     e.y = model_(x);

@@ -50,6 +50,7 @@
 #include <tuple>
 #include <vector>
 
+#include "ensemble/ensemble.h"
 #include "inverse/laboratories.h"
 #include "inverse/network_start.h"
 #include "inverse/study.h"
@@ -107,9 +108,9 @@ class Objective {
   Objective(const Study& study, Model model, std::string log_path = "", bool fresh = false,
             bool progress = false);
   // A per-packing model: training evaluations average it over training_seeds(study),
-  // validation ones over validation_seeds(study).
+  // validation ones over validation_seeds(study), the packings run as `threads` says.
   Objective(const Study& study, PackingModel model, std::string log_path = "", bool fresh = false,
-            bool progress = false);
+            bool progress = false, ensemble::Options threads = {});
 
   // The training objective (what NLopt minimises).
   double operator()(const std::vector<double>& x);
@@ -150,6 +151,7 @@ class Objective {
   PackingModel packing_model_;
   std::string log_path_, fingerprint_;
   bool progress_;
+  ensemble::Options threads_;
   std::vector<Evaluation> evals_;
   std::map<Key, std::size_t> cache_;
   std::vector<std::size_t> asked_;  // training evaluations asked for in this study, in order

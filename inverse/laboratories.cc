@@ -46,13 +46,16 @@ Outputs outputs_of(const dem::WaveLabResult& r) {
 
 // The mean in seed order of the wave laboratory on each seed, the seeds spread over the ranks.
 Outputs wave_mean(const std::string& scene, const std::vector<std::string>& sets, const std::vector<int>& seeds,
-                  bool set_seed) {
-  const auto runs = ensemble::run_all(seeds.size(), [&](std::size_t i) {
-    std::vector<std::string> s = sets;
-    if (set_seed) s.push_back("sample.deposit.seed=" + std::to_string(seeds[i]));
-    const Outputs y = outputs_of(dem::run_wave_lab(dem::load_scene(scene, s)));
-    return std::vector<double>(y.begin(), y.end());
-  });
+                  bool set_seed, const ensemble::Options& threads = {}) {
+  const auto runs = ensemble::run_all(
+      seeds.size(),
+      [&](std::size_t i) {
+        std::vector<std::string> s = sets;
+        if (set_seed) s.push_back("sample.deposit.seed=" + std::to_string(seeds[i]));
+        const Outputs y = outputs_of(dem::run_wave_lab(dem::load_scene(scene, s)));
+        return std::vector<double>(y.begin(), y.end());
+      },
+      threads);
   Outputs mean{};
   for (const auto& r : runs) {
     ensemble::rethrow(r);
@@ -69,10 +72,11 @@ GriffithKey griffith_key(const dem::Scene& sc, const GriffithLabSettings& g) {
 
 }  // namespace
 
-Outputs evaluate_wave_lab(const std::string& scene, const std::vector<std::string>& sets, int packings) {
+Outputs evaluate_wave_lab(const std::string& scene, const std::vector<std::string>& sets, int packings,
+                          const ensemble::Options& threads) {
   std::vector<int> seeds;
   for (int seed = 1; seed <= packings; ++seed) seeds.push_back(seed);
-  return wave_mean(scene, sets, seeds, packings > 1);
+  return wave_mean(scene, sets, seeds, packings > 1, threads);
 }
 
 GriffithLabResult run_griffith_lab(const std::string& scene, const std::vector<std::string>& sets,

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "ensemble/ensemble.h"
 #include "inverse/study.h"
 
 namespace granlab::inverse {
@@ -45,8 +46,10 @@ using Model = std::function<Outputs(const std::vector<double>& x)>;
 // averages it over a seed block and records the standard error of the mean.
 using PackingModel = std::function<Outputs(const std::vector<double>& x, int seed)>;
 
-// The wave laboratory on `scene` with `sets`, averaged over seeds 1..packings.
-Outputs evaluate_wave_lab(const std::string& scene, const std::vector<std::string>& sets, int packings);
+// The wave laboratory on `scene` with `sets`, averaged over seeds 1..packings (run as
+// `threads` says).
+Outputs evaluate_wave_lab(const std::string& scene, const std::vector<std::string>& sets, int packings,
+                          const ensemble::Options& threads = {});
 // The Griffith laboratory of a study on a scene's bond material and radius: the flat-crack
 // strengths at the study's crack lengths and the fit of sigma_c = K_Ic / (F sqrt(pi (a + a0))).
 struct GriffithLabResult {

@@ -6,11 +6,15 @@
 
 namespace granlab::inverse {
 
-PerSeed run_seeds(const PackingModel& model, const std::vector<double>& x, const std::vector<int>& seeds) {
-  const auto results = ensemble::run_all(seeds.size(), [&](std::size_t i) {
-    const Outputs y = model(x, seeds[i]);
-    return std::vector<double>(y.begin(), y.end());
-  });
+PerSeed run_seeds(const PackingModel& model, const std::vector<double>& x, const std::vector<int>& seeds,
+                  const ensemble::Options& threads) {
+  const auto results = ensemble::run_all(
+      seeds.size(),
+      [&](std::size_t i) {
+        const Outputs y = model(x, seeds[i]);
+        return std::vector<double>(y.begin(), y.end());
+      },
+      threads);
   PerSeed out;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     Outputs y;
@@ -25,10 +29,10 @@ PerSeed run_seeds(const PackingModel& model, const std::vector<double>& x, const
 }
 
 void average_packings(const PackingModel& model, const std::vector<double>& x, const SeedBlock& block,
-                      Evaluation& e) {
+                      Evaluation& e, const ensemble::Options& threads) {
   std::vector<int> seeds;
   for (int i = 0; i < block.count; ++i) seeds.push_back(block.first + i);
-  const PerSeed per = run_seeds(model, x, seeds);
+  const PerSeed per = run_seeds(model, x, seeds, threads);
   e.se.fill(std::nan(""));
   for (const auto& f : per.failure)
     if (!f.empty()) {

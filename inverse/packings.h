@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ensemble/ensemble.h"
 #include "inverse/inverse.h"
 #include "inverse/laboratories.h"
 
@@ -20,13 +21,14 @@ constexpr double kFailedObjective = 1e30;
 
 // The mean over `block` (y, se, failed, failure of `e`; x, stage, seeds are the caller's).
 void average_packings(const PackingModel& model, const std::vector<double>& x, const SeedBlock& block,
-                      Evaluation& e);
+                      Evaluation& e, const ensemble::Options& threads = {});
 
 // Each seed's outputs, or its failure ("seed S: kind: message"), in the order given.
 struct PerSeed {
   std::vector<Outputs> y;
   std::vector<std::string> failure;  // "" for a seed that ran
 };
-PerSeed run_seeds(const PackingModel& model, const std::vector<double>& x, const std::vector<int>& seeds);
+PerSeed run_seeds(const PackingModel& model, const std::vector<double>& x, const std::vector<int>& seeds,
+                  const ensemble::Options& threads = {});
 
 }  // namespace granlab::inverse

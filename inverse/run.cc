@@ -36,12 +36,13 @@ nlohmann::json range_over_evaluations(const Study& study, const Objective& objec
 }
 
 // Packings of a small sample go side by side on the threads (ensemble/ensemble.h); the plan says so.
-void plan_threads(const Study& study) {
+ensemble::Options plan_threads(const Study& study) {
   const dem::SetupEstimate e = dem::estimate_setup(dem::load_scene(study.scene, study.fixed));
-  ensemble::set_runs_side_by_side(dem::runs_on_one_thread(std::size_t(e.particles), std::size_t(e.bonds)));
+  const ensemble::Options o{dem::runs_on_one_thread(std::size_t(e.particles), std::size_t(e.bonds))};
   if (ensemble::is_root())
-    std::cerr << "inverse: " << ensemble::size() << " rank(s), each " << ensemble::describe_threads() << " ("
+    std::cerr << "inverse: " << ensemble::size() << " rank(s), each " << ensemble::describe_threads(o) << " ("
               << dem::describe(e) << ")\n";
+  return o;
 }
 
 }  // namespace
@@ -52,9 +53,9 @@ std::string default_log_path(const std::string& study) {
 
 nlohmann::json run_inverse(const RunOptions& o) {
   const Study study = load_study(o.study);
-  plan_threads(study);
+  const ensemble::Options threads = plan_threads(study);
   const std::string log = o.log.empty() ? default_log_path(o.study) : o.log;
-  Objective objective(study, wave_lab_model(study), log, o.fresh, true);
+  Objective objective(study, wave_lab_model(study), log, o.fresh, true, threads);
   const StudyResult r = run_study(objective, true);
   nlohmann::json j = result_json(study, r, log);
   if (find_target(study, Quantity::kKIc))
@@ -64,12 +65,12 @@ nlohmann::json run_inverse(const RunOptions& o) {
   j["range_over_evaluations"] = range_over_evaluations(study, objective);
   if (o.verify || !study.verify_seeds.empty()) {
     const auto t0 = std::chrono::steady_clock::now();
-    j["verification"] = verify(study, r.best, study.verify_seeds);
+    j["verification"] = verify(study, r.best, study.verify_seeds, threads);
     j["verification"]["wall_s"] = seconds_since(t0);
   }
   if (o.predict_table1 || study.predict_table1) {
     const auto t0 = std::chrono::steady_clock::now();
-    j["table1"] = predict_table1(study, r.best);
+    j["table1"] = predict_table1(study, r.best, threads);
     j["table1"]["wall_s"] = seconds_since(t0);
   }
   return j;

@@ -53,7 +53,8 @@ nlohmann::json verified_targets(const Study& s, const Outputs& mean, const Outpu
 
 }  // namespace
 
-nlohmann::json verify(const Study& s, const Evaluation& best, std::vector<int> seeds) {
+nlohmann::json verify(const Study& s, const Evaluation& best, std::vector<int> seeds,
+                      const ensemble::Options& threads) {
   if (seeds.empty()) seeds.assign(kDefaultVerifySeeds.begin(), kDefaultVerifySeeds.end());
   Study wave_only = s;
   wave_only.targets.clear();
@@ -67,7 +68,7 @@ nlohmann::json verify(const Study& s, const Evaluation& best, std::vector<int> s
   if (ensemble::is_root()) std::cerr << "inverse: verifying on " << seeds.size() << " seeds\n";
   const PerSeed runs = run_seeds(
       [&wave_only](const std::vector<double>& x, int seed) { return evaluate_study(wave_only, x, {seed}, false); },
-      best.x, seeds);
+      best.x, seeds, threads);
   std::vector<Outputs> per_seed;
   nlohmann::json seeds_out = nlohmann::json::array(), failed = nlohmann::json::array();
   for (std::size_t i = 0; i < seeds.size(); ++i) {
@@ -114,7 +115,7 @@ nlohmann::json table1_case(const nlohmann::json& pc, const std::vector<std::stri
 
 }  // namespace
 
-nlohmann::json predict_table1(const Study& s, const Evaluation& best) {
+nlohmann::json predict_table1(const Study& s, const Evaluation& best, const ensemble::Options& threads) {
   const std::map<std::string, double> paper_test1 = {{"bond.E_Pa", kPaperBondModulusPa},
                                                      {"bond.bonding_gap_m", 0.25e-3}};
   std::map<std::string, double> fitted;
@@ -134,7 +135,7 @@ nlohmann::json predict_table1(const Study& s, const Evaluation& best) {
                 << pc["description"].get<std::string>() << ")\n";
       std::vector<std::string> sets = overrides_for(s, best.x);
       sets.insert(sets.end(), changes.begin(), changes.end());
-      y = evaluate_wave_lab(s.scene, sets, s.packings);
+      y = evaluate_wave_lab(s.scene, sets, s.packings, threads);
     }
     cases.push_back(table1_case(pc, changes, y));
   }

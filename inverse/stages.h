@@ -24,12 +24,13 @@ constexpr double kPaperBondModulusPa = 20e9;
 
 // The best parameters on `seeds` (empty: kDefaultVerifySeeds): per-seed outputs, their mean,
 // each target with the spread over the seeds and the standard error of the mean, and the
-// Griffith laboratory's rerun with a K_Ic target.
-nlohmann::json verify(const Study& s, const Evaluation& best, std::vector<int> seeds);
+// Griffith laboratory's rerun with a K_Ic target. The seeds run as `threads` says.
+nlohmann::json verify(const Study& s, const Evaluation& best, std::vector<int> seeds,
+                      const ensemble::Options& threads = {});
 
 // Table 1 tests 1-6 from the fitted parameters. Test 1 is the fit itself. A case that sets a
 // key the study fitted (E_b; the bonding gap when free) keeps the paper's ratio to its test-1
 // value: "1/2 E_b" is half the fitted E_b, not 10 GPa.
-nlohmann::json predict_table1(const Study& s, const Evaluation& best);
+nlohmann::json predict_table1(const Study& s, const Evaluation& best, const ensemble::Options& threads = {});
 
 }  // namespace granlab::inverse

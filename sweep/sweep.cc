@@ -122,13 +122,17 @@ std::string csv_text(const SweepTable& t, const std::vector<Done>& done) {
 }
 
 // Runs jobs [first, first + count) one per rank; every rank gets them all, in job order.
-std::vector<Done> run_round(const SweepTable& t, const std::vector<Job>& jobs, std::size_t first, std::size_t count) {
-  const auto results = ensemble::run_all(count, [&](std::size_t i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::vector<double> v = run_job(t, jobs[first + i]);
-    v.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    return v;
-  });
+std::vector<Done> run_round(const SweepTable& t, const std::vector<Job>& jobs, std::size_t first, std::size_t count,
+                            const ensemble::Options& threads) {
+  const auto results = ensemble::run_all(
+      count,
+      [&](std::size_t i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::vector<double> v = run_job(t, jobs[first + i]);
+        v.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        return v;
+      },
+      threads);
   std::vector<Done> out;
   const std::size_t m = columns_of(t.laboratory).size();
   for (std::size_t i = 0; i < count; ++i) {
@@ -160,15 +164,16 @@ nlohmann::json summary(const SweepRequest& req, const SweepTable& t, const std::
 }
 
 // Jobs of small samples go side by side on the threads (ensemble/ensemble.h), decided from the
-// table's largest sample; returns the plan's words.
-std::string plan_threads(const SweepTable& t) {
+// table's largest sample; `words` gets the plan's words.
+ensemble::Options plan_threads(const SweepTable& t, std::string& words) {
   dem::SetupEstimate largest;
   for (const Job& j : jobs_of(t)) {
     const dem::SetupEstimate e = dem::estimate_setup(dem::load_scene(t.scene, overrides_of(t, j)));
     if (e.particles + e.bonds > largest.particles + largest.bonds) largest = e;
   }
-  ensemble::set_runs_side_by_side(dem::runs_on_one_thread(std::size_t(largest.particles), std::size_t(largest.bonds)));
-  return ensemble::describe_threads() + " (the largest sample: " + dem::describe(largest) + ")";
+  const ensemble::Options o{dem::runs_on_one_thread(std::size_t(largest.particles), std::size_t(largest.bonds))};
+  words = ensemble::describe_threads(o) + " (the largest sample: " + dem::describe(largest) + ")";
+  return o;
 }
 
 }  // namespace
@@ -187,20 +192,21 @@ nlohmann::json run_sweep(const SweepRequest& req) {
   ensemble::require_same(std::to_string(resumed) + " jobs of " + fingerprint,
                          log_path(req.out) + ": the ranks read different logs; allowed: an --out every rank sees");
   const bool root = ensemble::is_root();
-  const std::string threads = plan_threads(t);
+  std::string plan;
+  const ensemble::Options threads = plan_threads(t, plan);
   if (root) {
     std::filesystem::create_directories(req.out);
     std::cerr << "sweep: " << jobs.size() << " jobs (" << t.rows.size() << " rows x "
               << std::max<std::size_t>(1, t.seeds.size()) << " seeds) on " << ensemble::size() << " rank(s), each "
-              << threads;
+              << plan;
     if (resumed) std::cerr << ", " << resumed << " done in " << log_path(req.out);
     std::cerr << "\n";
   }
   const std::size_t per_round =
-      std::size_t(ensemble::size()) * std::size_t(ensemble::runs_side_by_side() ? ensemble::threads_per_rank() : 1);
+      std::size_t(ensemble::size()) * std::size_t(ensemble::runs_side_by_side(threads) ? ensemble::threads_per_rank() : 1);
   for (std::size_t first = done.size(); first < jobs.size(); first += per_round) {
     interrupt::check("between sweep rounds");
-    const auto round = run_round(t, jobs, first, std::min(per_round, jobs.size() - first));
+    const auto round = run_round(t, jobs, first, std::min(per_round, jobs.size() - first), threads);
     done.insert(done.end(), round.begin(), round.end());
     if (!root) continue;
     write_log(log_path(req.out), t, fingerprint, done);

@@ -72,20 +72,21 @@ TEST(Ensemble, SideBySideOnThreadsGivesTheSameResultsInOrder) {
     for (int k = 1; k <= 20000 + int(i) * 1000; ++k) s += 1.0 / double(k);  // uneven work
     return {s, double(i)};
   };
+  const Options side_by_side{true};
   const auto one = run_all(9, task);
-  set_runs_side_by_side(true);
-  const auto two = run_all(9, task);
-  const bool side = runs_side_by_side();
-  EXPECT_THROW(run_all(4, [](std::size_t i) -> std::vector<double> {
-                 if (i == 2) throw interrupt::Interrupted(2, "step 1");
-                 return {1.0};
-               }),
+  const auto two = run_all(9, task, side_by_side);
+  EXPECT_THROW(run_all(
+                   4,
+                   [](std::size_t i) -> std::vector<double> {
+                     if (i == 2) throw interrupt::Interrupted(2, "step 1");
+                     return {1.0};
+                   },
+                   side_by_side),
                interrupt::Interrupted);
-  set_runs_side_by_side(false);
 #ifdef _OPENMP
-  EXPECT_TRUE(side);
+  EXPECT_TRUE(runs_side_by_side(side_by_side));
 #endif
-  EXPECT_FALSE(runs_side_by_side());
+  EXPECT_FALSE(runs_side_by_side(Options{}));
   ASSERT_EQ(two.size(), 9u);
   for (std::size_t i = 0; i < 9; ++i) {
     EXPECT_EQ(one[i].ok, two[i].ok);
@@ -96,33 +97,39 @@ TEST(Ensemble, SideBySideOnThreadsGivesTheSameResultsInOrder) {
 }
 
 // Side by side means at the same time: each task records how many run at once and, until two
-// have, waits (up to 5 s) for a second one; one after another, never more than one.
+// have, waits (up to 5 s) for a second one; one after another, never more than one. The choice
+// is the call's own: a call without it after one with it runs one after another again.
 TEST(Ensemble, SideBySideTasksRunConcurrently) {
   const int saved_threads = threads::max_threads();
   threads::set_max_threads(2);
   std::atomic<int> active{0}, peak{0};
+  bool wait_for_two = false;
   auto task = [&](std::size_t) -> std::vector<double> {
     const int now = ++active;
     for (int seen = peak.load(); now > seen && !peak.compare_exchange_weak(seen, now);) {
     }
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    while (runs_side_by_side() && peak.load() < 2 && std::chrono::steady_clock::now() < until)
-      std::this_thread::yield();
+    while (wait_for_two && peak.load() < 2 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
     --active;
     return {1.0};
   };
   run_all(4, task);
   EXPECT_EQ(peak.load(), 1);  // one after another
   peak = 0;
-  set_runs_side_by_side(true);
+  const Options side_by_side{true};
+  wait_for_two = runs_side_by_side(side_by_side);
+  run_all(4, task, side_by_side);
+  const int peak_side_by_side = peak.load();
+  peak = 0;
+  wait_for_two = false;
   run_all(4, task);
-  set_runs_side_by_side(false);
   threads::set_max_threads(saved_threads);
 #ifdef _OPENMP
-  EXPECT_EQ(peak.load(), 2);
+  EXPECT_EQ(peak_side_by_side, 2);
 #else
-  EXPECT_EQ(peak.load(), 1);
+  EXPECT_EQ(peak_side_by_side, 1);
 #endif
+  EXPECT_EQ(peak.load(), 1);  // the earlier call's choice did not stay behind
 }
 
 TEST(Ensemble, OneRankWithoutALauncher) {
