@@ -2,8 +2,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <mutex>
+#include <memory>
 
 #include "calibrate/griffith.h"
 #include "core/format.h"
@@ -65,8 +64,7 @@ Outputs wave_mean(const std::string& scene, const std::vector<std::string>& sets
 }
 
 // What k = K_Ic / K_Ic_b depends on (not E_b, not K_Ic_b, not the deposition): see laboratories.h.
-using GriffithKey = std::array<double, 6>;
-GriffithKey griffith_key(const dem::Scene& sc, const GriffithLabSettings& g) {
+GriffithCache::Key griffith_key(const dem::Scene& sc, const GriffithLabSettings& g) {
   return {sc.bond.nu, sc.bond.alpha, sc.bond.beta, sc.radius_m, g.gap_m, double(g.rows * 100000 + g.columns)};
 }
 
@@ -116,24 +114,43 @@ GriffithLabResult run_griffith_lab(const std::string& scene, const std::vector<s
   return out;
 }
 
+GriffithLabResult GriffithCache::get(const Key& key, const std::function<GriffithLabResult()>& compute) {
+  std::promise<GriffithLabResult> mine;
+  std::shared_future<GriffithLabResult> result;
+  bool first = false;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto [it, inserted] = results_.try_emplace(key);
+    if (inserted) it->second = mine.get_future().share();
+    first = inserted;
+    result = it->second;
+  }
+  if (first) {
+    try {
+      mine.set_value(compute());
+    } catch (...) {
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        results_.erase(key);
+      }
+      mine.set_exception(std::current_exception());
+      throw;
+    }
+  }
+  return result.get();
+}
+
 Outputs evaluate_study(const Study& s, const std::vector<double>& x, const std::vector<int>& seeds,
-                       bool derive_bond_toughness, GriffithLabResult* griffith_out) {
+                       bool derive_bond_toughness, GriffithLabResult* griffith_out, GriffithCache* cache) {
   const std::vector<std::string> sets = overrides_for(s, x);
   Outputs y = wave_mean(s.scene, sets, seeds, seeds.size() > 1 || (!seeds.empty() && seeds[0] != 1));
   const Target* k_target = find_target(s, Quantity::kKIc);
   if (!k_target) return y;  // no K_Ic target: the Griffith laboratory does not run
   GriffithLabResult g;
-  if (derive_bond_toughness) {
-    // One sweep per (nu_b, alpha, beta, radius, gap) at the scene's K_Ic_b gives k; the cache
-    // is per process and keyed on exactly what k depends on (laboratories.h).
-    // Locked: packings run side by side on threads share it (the first computes, the others wait).
-    static std::map<GriffithKey, GriffithLabResult> cache;
-    static std::mutex cache_mutex;
-    const GriffithKey key = griffith_key(dem::load_scene(s.scene, sets), s.griffith);
-    const std::lock_guard<std::mutex> lock(cache_mutex);
-    auto it = cache.find(key);
-    if (it == cache.end()) it = cache.emplace(key, run_griffith_lab(s.scene, sets, s.griffith)).first;
-    g = it->second;
+  if (derive_bond_toughness && cache) {
+    // One sweep per (nu_b, alpha, beta, radius, gap) at the scene's K_Ic_b gives k.
+    g = cache->get(griffith_key(dem::load_scene(s.scene, sets), s.griffith),
+                   [&] { return run_griffith_lab(s.scene, sets, s.griffith); });
   } else {
     g = run_griffith_lab(s.scene, sets, s.griffith);
   }
@@ -161,7 +178,10 @@ PackingModel wave_lab_model(const Study& s) {
   // evaluate_study on {1} keeps the scene's own seed (which a packings = 1 study may fix), and
   // sets every other seed; averaged by the objective in seed order, the mean is bit for bit the
   // one evaluate_study gives on the whole block.
-  return [s](const std::vector<double>& x, int seed) { return evaluate_study(s, x, {seed}); };
+  auto cache = std::make_shared<GriffithCache>();
+  return [s, cache](const std::vector<double>& x, int seed) {
+    return evaluate_study(s, x, {seed}, true, nullptr, cache.get());
+  };
 }
 
 }  // namespace granlab::inverse

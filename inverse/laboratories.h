@@ -16,6 +16,9 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <future>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -63,16 +66,36 @@ struct GriffithLabResult {
 GriffithLabResult run_griffith_lab(const std::string& scene, const std::vector<std::string>& sets,
                                    const GriffithLabSettings& g);
 
+// The Griffith sweeps of one study, keyed on exactly what k depends on (nu_b, alpha, beta,
+// radius, gap, rows and columns; see above). The study's model owns it (wave_lab_model), so
+// two studies in one process keep their own. Packings that run side by side on threads share
+// it: the first to ask for a key computes it, outside the lock, while the others asking for
+// that key wait for its result; different keys compute at the same time. A computation that
+// throws hands its error to those waiting and leaves the key unset, so a later call tries
+// again.
+class GriffithCache {
+ public:
+  using Key = std::array<double, 6>;
+  GriffithLabResult get(const Key& key, const std::function<GriffithLabResult()>& compute);
+
+ private:
+  std::mutex mutex_;  // guards results_, never held while computing
+  std::map<Key, std::shared_future<GriffithLabResult>> results_;
+};
+
 // Outputs of the study's laboratories at the scene values x: the wave laboratory averaged over
 // `seeds` (seeds 1..packings in a study) and, with a K_Ic target, the Griffith laboratory.
 // derive_bond_toughness: K_Ic_b = target / k (the study); false: the scene's K_Ic_b as set
-// (the verification, which passes the derived value as a fixed override).
+// (the verification, which passes the derived value as a fixed override). With a cache the
+// study's sweep for k is looked up there first.
 Outputs evaluate_study(const Study& s, const std::vector<double>& x, const std::vector<int>& seeds,
-                       bool derive_bond_toughness = true, GriffithLabResult* griffith_out = nullptr);
+                       bool derive_bond_toughness = true, GriffithLabResult* griffith_out = nullptr,
+                       GriffithCache* cache = nullptr);
 
 // The study's fixed overrides plus "key=value" for each free parameter.
 std::vector<std::string> overrides_for(const Study& s, const std::vector<double>& x);
-// The DEM model of a study, one packing at a time (evaluate_study on {seed}).
+// The DEM model of a study, one packing at a time (evaluate_study on {seed}), with its own
+// Griffith cache, shared by the model's copies.
 PackingModel wave_lab_model(const Study& s);
 
 }  // namespace granlab::inverse
