@@ -24,19 +24,28 @@ struct Collision {
   double restitution = 0, duration_s = 0;
 };
 
-Collision collide(double zeta) {
+constexpr double kR = 1e-3, kV = 0.1;
+
+// Two disks of radius kR, 10 um apart, meeting at kV each, the second `offset` radii off the
+// line of centres.
+World two_disks(double zeta, double offset, double friction, double skin_radii) {
   World w;
-  const double R = 1e-3, v = 0.1;
-  w.p.add(0.0, 0.0, R, 2650);
-  w.p.add(2 * R + 1e-5, 0.0, R, 2650);
-  w.p.vx[0] = v;
-  w.p.vx[1] = -v;
+  w.p.add(0.0, 0.0, kR, 2650);
+  w.p.add(2 * kR + 1e-5, offset * kR, kR, 2650);
+  w.p.vx[0] = kV;
+  w.p.vx[1] = -kV;
   w.contacts = true;
   w.contact.kn_N_m = 1e6;
   w.contact.kt_N_m = 5e5;
   w.contact.damping_ratio = zeta;
-  w.contact.friction = 0.5;
-  w.contact.skin_m = 0.1 * R;
+  w.contact.friction = friction;
+  w.contact.skin_m = skin_radii * kR;
+  return w;
+}
+
+Collision collide(double zeta) {
+  World w = two_disks(zeta, 0.0, 0.5, 0.1);
+  const double R = kR, v = kV;
   const double omega0 = std::sqrt(2.0 * w.contact.kn_N_m / w.p.m[0]);
   StableStep st;
   st.dt_stable_s = 2.0 / omega0;
@@ -82,18 +91,7 @@ struct CoarseCollision {
   double ke0 = 0, loss = 0, onset = 0, contact = 0, balance = 0;
 };
 CoarseCollision coarse_collision(double zeta, double offset, double steps_per_contact) {
-  World w;
-  const double R = 1e-3, v = 0.1;
-  w.p.add(0.0, 0.0, R, 2650);
-  w.p.add(2 * R + 1e-5, offset * R, R, 2650);
-  w.p.vx[0] = v;
-  w.p.vx[1] = -v;
-  w.contacts = true;
-  w.contact.kn_N_m = 1e6;
-  w.contact.kt_N_m = 5e5;
-  w.contact.damping_ratio = zeta;
-  w.contact.friction = 0.2;
-  w.contact.skin_m = 0.5 * R;
+  World w = two_disks(zeta, offset, 0.2, 0.5);
   const double omega0 = std::sqrt(2.0 * w.contact.kn_N_m / w.p.m[0]);
   StableStep st;
   st.dt_stable_s = 2.0 / omega0;
