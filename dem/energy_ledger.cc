@@ -32,6 +32,11 @@ double shadow_correction(const Particles& p, const std::vector<std::int32_t>& fr
   return -dt * dt / 8.0 * s;
 }
 
+double shadow_energy(double kinetic, const EnergyTerms& e, const ContactState& cs, const Particles& p,
+                     const std::vector<std::int32_t>& free, double dt) {
+  return kinetic + e.bond + cs.energy + e.gravity + shadow_correction(p, free, dt);
+}
+
 void record_energy(Ledger& g, const Particles& p, const std::vector<std::int32_t>& free, double dt,
                    const EnergyTerms& e, const ContactState& cs) {
   g.kinetic.push_back(kinetic_energy(p));
@@ -44,7 +49,7 @@ void record_energy(Ledger& g, const Particles& p, const std::vector<std::int32_t
   g.contact_onset.push_back(cs.onset);
   g.released.push_back(e.released);
   g.released_shadow.push_back(e.released_shadow);
-  g.shadow.push_back(g.kinetic.back() + e.bond + cs.energy + e.gravity + shadow_correction(p, free, dt));
+  g.shadow.push_back(shadow_energy(g.kinetic.back(), e, cs, p, free, dt));
 }
 
 void add_damping_work(double& damping, const Particles& p, const std::vector<std::int32_t>& free,

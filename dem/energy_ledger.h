@@ -68,6 +68,11 @@ struct EnergyTerms {
 // free particles. Kinematic particles (inv_m = inv_I = 0) add nothing.
 double shadow_correction(const Particles& p, const std::vector<std::int32_t>& particles, double dt_s);
 
+// H = kinetic + bond + contact + gravity + shadow_correction over the free particles, the
+// energy the balance is written for (the kinetic energy measured by the caller).
+double shadow_energy(double kinetic, const EnergyTerms& e, const ContactState& contacts, const Particles& p,
+                     const std::vector<std::int32_t>& free, double dt_s);
+
 // Appends one sample of every term to the ledger (the kinetic energy is measured now).
 void record_energy(Ledger& ledger, const Particles& p, const std::vector<std::int32_t>& free, double dt_s,
                    const EnergyTerms& e, const ContactState& contacts);

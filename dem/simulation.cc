@@ -351,9 +351,8 @@ void end_of_step(Loop& L, std::size_t step) {
     const double ke = kinetic_energy(p);
     if (L.res.plan.bonds && !n.sample) L.energy.bond = bond_energy(p, L.w.bonds);
     check_energy_bounded(ke, L.energy, L.contacts, L.energy_scale0, step, L.o.dt_s, L.stable);
-    const double H = n.sample ? L.res.ledger.shadow.back()
-                              : ke + L.energy.bond + L.contacts.energy + L.energy.gravity +
-                                    shadow_correction(p, L.free, L.o.dt_s);
+    const double H =
+        n.sample ? L.res.ledger.shadow.back() : shadow_energy(ke, L.energy, L.contacts, p, L.free, L.o.dt_s);
     check_energy_balance(H, L.res.ledger.shadow.front(), L.energy, L.contacts, L.energy_scale0,
                          L.o.ledger_tolerance, step, L.o.dt_s);
   }
