@@ -16,7 +16,7 @@ double Ledger::balance_error(std::size_t k, double H0) const {
   // step, T + U changes by the trapezoid work of the non-conservative forces plus
   // dt^2/8 sum(|F_{n+1}|^2 - |F_n|^2)/m, which the shadow term cancels.
   return (shadow[k] - H0) -
-         (drive_work[k] - damping[k] - contact_loss[k] - contact_onset[k] - released[k] - released_shadow[k]);
+         net_flow(drive_work[k], damping[k], contact_loss[k], contact_onset[k], released[k], released_shadow[k]);
 }
 
 double kinetic_energy(const Particles& p) {
@@ -100,7 +100,7 @@ void check_energy_bounded(double kinetic, const EnergyTerms& t, const ContactSta
 void check_energy_balance(double H, double H0, const EnergyTerms& e, const ContactState& cs, double scale0,
                           double tolerance, std::size_t step, double dt) {
   if (tolerance <= 0) return;
-  const double flows = e.drive_work - e.damping - cs.dissipated - cs.onset - e.released - e.released_shadow;
+  const double flows = net_flow(e.drive_work, e.damping, cs.dissipated, cs.onset, e.released, e.released_shadow);
   const double error = (H - H0) - flows, scale = energy_throughput(e, cs, scale0);
   std::ostringstream msg;
   msg.precision(4);

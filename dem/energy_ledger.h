@@ -51,6 +51,14 @@ inline constexpr LedgerField kLedgerFields[] = {
     {"shadow", &Ledger::shadow, "shadow (modified) energy of the integrator"},
 };
 
+// The right side of the balance, inputs less losses, written once for the sampled ledger and
+// the running check: drive_work - damping - contact_loss - contact_onset - released
+// - released_shadow.
+inline double net_flow(double drive_work, double damping, double contact_loss, double contact_onset,
+                       double released, double released_shadow) {
+  return drive_work - damping - contact_loss - contact_onset - released - released_shadow;
+}
+
 // Total kinetic energy of the free particles (translation and rotation).
 double kinetic_energy(const Particles& p);
 
