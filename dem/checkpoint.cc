@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "core/sha256.h"
 #include "core/h5_util.h"
+#include "dem/field_io.h"
 
 namespace granlab::dem {
 
@@ -16,33 +17,9 @@ constexpr const char* kFormat = "granlab DEM checkpoint, format 2";
 
 using h5::Meaning;
 
-// The arrays of a run's state, with their meaning: one list serves writing and reading.
-// F is called as f(name, array, meaning), with the arrays const when P is (writing) and not
-// (reading).
-template <class P, class F>
-void particle_arrays(P& p, F&& f) {
-  f("x", p.x, {"m", "centre, x"});
-  f("y", p.y, {"m", "centre, y"});
-  f("vx", p.vx, {"m/s", "velocity, x"});
-  f("vy", p.vy, {"m/s", "velocity, y"});
-  f("phi", p.phi, {"rad", "rotation"});
-  f("w", p.w, {"rad/s", "spin"});
-  f("fx", p.fx, {"N/m", "force of the last step, x"});
-  f("fy", p.fy, {"N/m", "force of the last step, y"});
-  f("t", p.t, {"N", "torque of the last step (N m per m)"});
-}
-
-template <class B, class F>
-void bond_arrays(B& b, F&& f) {
-  f("theta", b.theta, {"rad", "current bond-line angle, unwrapped"});
-  f("ux", b.ux, {"1", "bond-line direction at the last force evaluation, x"});
-  f("uy", b.uy, {"1", "bond-line direction at the last force evaluation, y"});
-  f("crack_half_width", b.c, {"m", "micro-crack half-width"});
-  f("kn", b.kn, {"Pa", "tension stiffness"});
-  f("ks", b.ks, {"Pa", "shearing-torsion stiffness"});
-  f("kr", b.kr, {"N", "rolling-torsion stiffness"});
-}
-
+// The arrays of a run's state beyond the particles' and bonds' (whose lists are
+// dem/fields.h), with their meaning: one list serves writing and reading. F is called as
+// f(name, array, meaning), with the arrays const when the state is (writing) and not (reading).
 template <class L, class F>
 void loop_arrays(L& s, F&& f) {
   f("kin_fx", s.kin_fx, {"N/m", "internal force on each kinematic particle, last step, x"});
@@ -122,14 +99,14 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
     h5::write_attr(f, "dt_s", result.dt_s);
     {
       h5::Group g{h5::make_group(f, "particles")};
-      particle_arrays(w.p, writer(g.id));
+      write_fields(g.id, w.p, kRestart, FlagType::AsStored);
     }
     {
       h5::Group g{h5::make_group(f, "bonds")};
+      // The bond list itself, which a resume checks against the sample the scene builds.
       h5::write(g.id, "i", w.bonds.i, {"1", "first particle"});
       h5::write(g.id, "j", w.bonds.j, {"1", "second particle"});
-      h5::write(g.id, "broken", w.bonds.broken, {"1", "1: broken"});
-      bond_arrays(w.bonds, writer(g.id));
+      write_fields(g.id, w.bonds, kRestart, FlagType::AsStored);
     }
     {
       h5::Group g{h5::make_group(f, "loop")};
@@ -214,14 +191,13 @@ Checkpoint read_checkpoint(const std::string& path) {
     ck.dt_s = h5::read_number_attr(f.id, "dt_s");
     {
       h5::Group g{h5::open_group(f.id, "particles")};
-      particle_arrays(ck.p, reader(g.id));
+      read_fields(g.id, ck.p, kRestart);
     }
     {
       h5::Group g{h5::open_group(f.id, "bonds")};
       ck.bonds.i = h5::read<std::int32_t>(g.id, "i");
       ck.bonds.j = h5::read<std::int32_t>(g.id, "j");
-      ck.bonds.broken = h5::read<std::uint8_t>(g.id, "broken");
-      bond_arrays(ck.bonds, reader(g.id));
+      read_fields(g.id, ck.bonds, kRestart);
     }
     {
       h5::Group g{h5::open_group(f.id, "loop")};
@@ -272,19 +248,20 @@ void check_resumable(const Checkpoint& ck, const std::string& path, const Scene&
 void apply_checkpoint(const Checkpoint& ck, World& w, const std::string& path) {
   if (ck.p.x.size() != w.p.size() || ck.bonds.i != w.bonds.i || ck.bonds.j != w.bonds.j)
     refuse(path, "its particles and bonds do not match the sample the scene builds");
-  // The dynamic arrays (the lists particle_arrays and bond_arrays write), each of the world's size.
+  // The dynamic arrays (those of dem/fields.h a checkpoint holds): all checked for size
+  // before the first is copied, so a refused checkpoint leaves the world as it was.
   const std::size_t n = w.p.size(), m = w.bonds.size();
-  for (const auto* v : {&ck.p.y, &ck.p.vx, &ck.p.vy, &ck.p.phi, &ck.p.w, &ck.p.fx, &ck.p.fy, &ck.p.t})
-    if (v->size() != n) refuse(path, "a particle array does not fit the sample");
-  for (const auto* v : {&ck.bonds.theta, &ck.bonds.ux, &ck.bonds.uy, &ck.bonds.c, &ck.bonds.kn, &ck.bonds.ks, &ck.bonds.kr})
-    if (v->size() != m) refuse(path, "a bond array does not fit the sample");
-  if (ck.bonds.broken.size() != m) refuse(path, "bond array broken does not fit");
-  Particles& p = w.p;
-  p.x = ck.p.x, p.y = ck.p.y, p.vx = ck.p.vx, p.vy = ck.p.vy, p.phi = ck.p.phi, p.w = ck.p.w;
-  p.fx = ck.p.fx, p.fy = ck.p.fy, p.t = ck.p.t;
-  Bonds& b = w.bonds;
-  b.theta = ck.bonds.theta, b.ux = ck.bonds.ux, b.uy = ck.bonds.uy, b.c = ck.bonds.c;
-  b.kn = ck.bonds.kn, b.ks = ck.bonds.ks, b.kr = ck.bonds.kr, b.broken = ck.bonds.broken;
+  auto check = [&](std::size_t size, const char* which, const Field& field) {
+    if (field.use & kRestart && size != (which[0] == 'p' ? n : m))
+      refuse(path, std::string(which) + " array " + field.name + " does not fit the sample");
+  };
+  for_each_particle_field([&](const Field& f, const auto& v) { check(v.size(), "particle", f); }, ck.p);
+  for_each_bond_field([&](const Field& f, const auto& v) { check(v.size(), "bond", f); }, ck.bonds);
+  auto copy = [](const Field& f, const auto& from, auto& to) {
+    if (f.use & kRestart) to = from;
+  };
+  for_each_particle_field(copy, ck.p, w.p);
+  for_each_bond_field(copy, ck.bonds, w.bonds);
 }
 
 }  // namespace granlab::dem

@@ -25,8 +25,8 @@ struct Checkpoint {
   std::string granlab_version, scene_identity, scene_text, overrides;
   std::size_t step = 0;
   double dt_s = 0;
-  Particles p;  // the dynamic arrays only (x, y, vx, vy, phi, w, fx, fy, t)
-  Bonds bonds;  // i, j and the dynamic arrays (theta, ux, uy, c, kn, ks, kr, broken)
+  Particles p;  // the arrays dem/fields.h marks kRestart, the others empty
+  Bonds bonds;  // i, j and the arrays marked kRestart
   LoopState loop;
   RunResult result;
   CrackLog breaks;

@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <type_traits>
 
 #include "core/xdmf.h"
 #include "dem/bond_kernel.h"
 #include "core/h5_util.h"
+#include "dem/field_io.h"
 
 namespace granlab::dem {
 
@@ -72,12 +74,7 @@ void FrameWriter::write(const World& w, std::size_t step, double time_s, const C
   std::vector<double> strain(m);
   for (std::size_t b = 0; b < m; ++b) strain[b] = bond_strain(w.p, w.bonds, b).u_n / w.bonds.d0[b];
   h5::write(g.id, "strain", strain, {"1", "bond normal strain u_n / d0 (tension > 0)"});
-  h5::write(g.id, "crack_half_width", w.bonds.c, {"m", "micro-crack half-width"});
-  h5::write(g.id, "kn", w.bonds.kn, {"Pa", "tension stiffness"});
-  h5::write(g.id, "ks", w.bonds.ks, {"Pa", "shearing-torsion stiffness"});
-  h5::write(g.id, "kr", w.bonds.kr, {"N", "rolling-torsion stiffness"});
-  std::vector<std::int32_t> broken(w.bonds.broken.begin(), w.bonds.broken.end());
-  h5::write(g.id, "broken", broken, {"1", "1: broken, 0: intact"});
+  write_fields(g.id, w.bonds, kFrame);
   const std::size_t nb = breaks ? breaks->breaks.size() : 0;
   std::vector<double> bxyz(3 * nb, 0.0), bt(nb);
   std::vector<std::int32_t> mode(nb);
@@ -133,9 +130,13 @@ void FrameWriter::commit() {
         << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"" << M << "\" NodesPerElement=\"2\">"
         << item(h5, "constant/bond_connectivity", M + " 2", true) << "</Topology>\n"
         << "<Geometry GeometryType=\"XYZ\">" << item(h5, f + "/xyz", N + " 3") << "</Geometry>\n";
-      for (const char* a : {"strain", "crack_half_width", "kn", "ks", "kr"})
-        x << attribute(a, "Scalar", "Cell", item(h5, f + "/" + a, M));
-      x << attribute("broken", "Scalar", "Cell", item(h5, f + "/broken", M, true)) << "</Grid>\n";
+      x << attribute("strain", "Scalar", "Cell", item(h5, f + "/strain", M));
+      const Bonds none;  // only the arrays' names and types are needed
+      for_each_bond_field([&](const Field& field, const auto& v) {
+        constexpr bool integer = std::is_integral_v<typename std::decay_t<decltype(v)>::value_type>;
+        if (field.use & kFrame) x << attribute(field.name, "Scalar", "Cell", item(h5, f + "/" + field.name, M, integer));
+      }, none);
+      x << "</Grid>\n";
     }
     if (breaks_[k] > 0)
       x << "<Grid Name=\"breaks\" GridType=\"Uniform\">\n"

@@ -8,40 +8,11 @@
 #include "core/command_line.h"
 #include "core/sha256.h"
 #include "core/h5_util.h"
+#include "dem/field_io.h"
 
 namespace granlab::dem {
 
-namespace {
-
-
 using h5::write_attr;
-
-void write_particles(hid_t loc, const Particles& p) {
-  h5::write(loc, "x", p.x, {"m", "centre, x"});
-  h5::write(loc, "y", p.y, {"m", "centre, y (up)"});
-  h5::write(loc, "vx", p.vx, {"m/s", "velocity, x"});
-  h5::write(loc, "vy", p.vy, {"m/s", "velocity, y"});
-  h5::write(loc, "phi", p.phi, {"rad", "rotation, counter-clockwise"});
-  h5::write(loc, "w", p.w, {"rad/s", "spin, counter-clockwise"});
-  h5::write(loc, "r", p.r, {"m", "radius"});
-  h5::write(loc, "m", p.m, {"kg/m", "mass per metre of thickness, rho pi r^2"});
-  h5::write(loc, "group", p.group, {"1", "index of the scene's [[group]] (in its order), -1 for none"});
-}
-
-void write_bonds(hid_t loc, const Bonds& b) {
-  h5::write(loc, "i", b.i, {"1", "first particle (index into particles)"});
-  h5::write(loc, "j", b.j, {"1", "second particle (index into particles)"});
-  h5::write(loc, "d0", b.d0, {"m", "centre distance at bonding"});
-  h5::write(loc, "half_width", b.b, {"m", "bond half-width b (docs/physics.md section 2)"});
-  h5::write(loc, "crack_half_width", b.c, {"m", "micro-crack half-width c inside the bond"});
-  h5::write(loc, "kn", b.kn, {"Pa", "tension stiffness, N/m per m of thickness"});
-  h5::write(loc, "ks", b.ks, {"Pa", "shearing-torsion stiffness, N/m per m of thickness"});
-  h5::write(loc, "kr", b.kr, {"N", "rolling-torsion stiffness, N m per rad per m of thickness"});
-  std::vector<std::int32_t> broken(b.broken.begin(), b.broken.end());
-  h5::write(loc, "broken", broken, {"1", "1: broken, 0: intact"});
-}
-
-}  // namespace
 
 H5Attributes scene_provenance(const Scene& scene) {
   std::string overrides;
@@ -105,9 +76,9 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
     for (const auto& [name, w] : {std::pair<const char*, const World*>{"initial", &initial}, {"final", &final}}) {
       h5::Group g{h5::make_group(f, name)};
       h5::Group gp{h5::make_group(g.id, "particles")};
-      write_particles(gp.id, w->p);
+      write_fields(gp.id, w->p, kOutput);
       h5::Group gb{h5::make_group(g.id, "bonds")};
-      write_bonds(gb.id, w->bonds);
+      write_fields(gb.id, w->bonds, kOutput);
     }
   });
 }

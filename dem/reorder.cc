@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "dem/bond_kernel.h"
+#include "dem/fields.h"
 
 namespace granlab::dem {
 
@@ -59,17 +60,12 @@ std::vector<std::int32_t> hilbert_order(const Particles& p) {
 }
 
 void permute_bonds(Bonds& b, const std::vector<std::int32_t>& order) {
-  permute(b.i, order), permute(b.j, order), permute(b.d0, order), permute(b.theta0, order);
-  permute(b.theta, order), permute(b.ux, order), permute(b.uy, order), permute(b.b, order);
-  permute(b.c, order), permute(b.kn, order), permute(b.ks, order), permute(b.kr, order);
-  permute(b.broken, order);
+  for_each_bond_field([&](const Field&, auto& v) { permute(v, order); }, b);
 }
 
 void reorder_world(World& w, const std::vector<std::int32_t>& perm) {
   Particles& p = w.p;
-  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.phi, &p.w, &p.fx, &p.fy, &p.t, &p.r, &p.m, &p.I, &p.inv_m, &p.inv_I})
-    permute(*v, perm);
-  permute(p.group, perm);
+  for_each_particle_field([&](const Field&, auto& v) { permute(v, perm); }, p);
   std::vector<std::int32_t> inv(perm.size());
   for (std::size_t k = 0; k < perm.size(); ++k) inv[std::size_t(perm[k])] = std::int32_t(k);
   for (Group& g : w.groups) {

@@ -1,14 +1,16 @@
 #include "dem/state.h"
 
+#include "dem/fields.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace granlab::dem {
 
 void Particles::resize(std::size_t n) {
-  for (auto* v : {&x, &y, &vx, &vy, &phi, &w, &fx, &fy, &t, &r, &m, &I, &inv_m, &inv_I})
-    v->resize(n, 0.0);
-  group.resize(n, -1);
+  const std::size_t old = size();
+  for_each_particle_field([&](const Field&, auto& v) { v.resize(n); }, *this);
+  if (n > old) std::fill(group.begin() + std::ptrdiff_t(old), group.end(), -1);  // no group
 }
 
 void Particles::add(double px, double py, double radius, double density_kg_m3) {

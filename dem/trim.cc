@@ -5,6 +5,7 @@
 
 #include "dem/clusters.h"
 #include "dem/deposit.h"
+#include "dem/fields.h"
 #include "dem/porosity.h"
 
 namespace granlab::dem {
@@ -20,14 +21,11 @@ void compact(std::vector<T>& v, const std::vector<char>& keep) {
 }
 
 void compact_particles(Particles& p, const std::vector<char>& keep) {
-  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.phi, &p.w, &p.fx, &p.fy, &p.t, &p.r, &p.m, &p.I, &p.inv_m, &p.inv_I})
-    compact(*v, keep);
-  compact(p.group, keep);
+  for_each_particle_field([&](const Field&, auto& v) { compact(v, keep); }, p);
 }
 
 void compact_bonds(Bonds& b, const std::vector<char>& keep) {
-  compact(b.i, keep), compact(b.j, keep), compact(b.broken, keep);
-  for (auto* v : {&b.d0, &b.theta0, &b.theta, &b.ux, &b.uy, &b.b, &b.c, &b.kn, &b.ks, &b.kr}) compact(*v, keep);
+  for_each_bond_field([&](const Field&, auto& v) { compact(v, keep); }, b);
 }
 
 }  // namespace

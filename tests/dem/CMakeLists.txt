@@ -18,7 +18,8 @@ add_executable(test_dem
   porosity_test.cc
   trim_test.cc
   bond_schedule_test.cc
-  energy_ledger_test.cc)
+  energy_ledger_test.cc
+  fields_test.cc)
 target_link_libraries(test_dem PRIVATE granlab_dem hwy::hwy GTest::gtest_main)
 target_compile_definitions(test_dem PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_dem granlab)
