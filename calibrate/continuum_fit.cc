@@ -147,47 +147,32 @@ ContinuumReading continuum_reading(const IsotropicConstants& k, double rho, cons
   return continuum_reading(law_of(k, rho), setup, dt_s);
 }
 
-ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurement>& rows,
-                                                  const ContinuumWaveSetup& setup,
-                                                  const ContinuumFitOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ContinuumElasticFit fit;
-  fit.reading = std::string("physical speeds through the continuum: E, nu such that the continuum, on the DEM "
-                            "sample's block (") +
-                num(setup.p.width_m) + " x " + num(setup.p.height_m) + " m, " + std::to_string(setup.p.nx) + " x " +
-                std::to_string(setup.p.ny) + " cells), in the same wave test, read by the same estimator (" +
-                (setup.reading == WaveReading::kSpectrum
-                     ? std::string("spectrum: c = 4 L / T of the fundamental ringing, the long-wave reading")
-                     : std::string("arrival regression, ") + (setup.front == FrontSign::kDrive ? "front moving with the drive"
-                                                                                              : "shared estimator unchanged")) +
-                "), gives the DEM's mean " + to_string(setup.reading) + " speeds";
-  fit.plane_wave = fit_elastic(rows, options.elastic);
-  const ElasticFit& pw = fit.plane_wave;
-  FitSummary& fs = fit.summary;
-  fit.rho_bulk_kg_m3 = pw.rho_bulk_kg_m3;
-  fit.c_l_m_s = pw.c_l_m_s;
-  fit.c_s_m_s = pw.c_s_m_s;
-  if (!pw.nu || !pw.E_over_rho_m2_s2) {
-    fs.diagnostics = pw.summary.diagnostics;
-    fs.diagnostics.push_back("elastic_continuum: the plane-wave fit determines no start; nothing is determined");
-    return fit;
-  }
-  const double rho = pw.rho_bulk_kg_m3.value;
-  const IsotropicConstants start{pw.nu->value, pw.E_over_rho_m2_s2->value};
-  const double ref = start.E_over_rho_m2_s2;
+namespace {
 
-  // One fixed step for every run: the scenes' fraction of the start law's stable step.
-  fit.dt_s = options.dt_s > 0 ? options.dt_s : setup.p.dt_fraction * wave_stable_step(start, rho, setup);
+using SpeedCache = SimulationCache<std::pair<double, double>, WaveSpeeds>;
 
-  // The continuum as a function of (nu, E/rho), remembered: Ceres asks for the same points
-  // again (the Jacobian at the solution, then the covariance); its central differences run
-  // side by side (calibrate/simulation_cache.h).
-  const double dt = fit.dt_s, max_fraction = options.max_dt_fraction;
-  using Cache = SimulationCache<std::pair<double, double>, WaveSpeeds>;
-  auto cache = std::make_shared<Cache>(
+std::string describe_reading(const ContinuumWaveSetup& setup) {
+  return std::string("physical speeds through the continuum: E, nu such that the continuum, on the DEM "
+                     "sample's block (") +
+         num(setup.p.width_m) + " x " + num(setup.p.height_m) + " m, " + std::to_string(setup.p.nx) + " x " +
+         std::to_string(setup.p.ny) + " cells), in the same wave test, read by the same estimator (" +
+         (setup.reading == WaveReading::kSpectrum
+              ? std::string("spectrum: c = 4 L / T of the fundamental ringing, the long-wave reading")
+              : std::string("arrival regression, ") +
+                    (setup.front == FrontSign::kDrive ? "front moving with the drive" : "shared estimator unchanged")) +
+         "), gives the DEM's mean " + to_string(setup.reading) + " speeds";
+}
+
+// The continuum as a function of (nu, E/rho), remembered: Ceres asks for the same points again
+// (the Jacobian at the solution, then the covariance); its central differences run side by
+// side (calibrate/simulation_cache.h). No reading outside the admissible range of nu, E > 0,
+// or where dt exceeds max_fraction of the law's stable step.
+std::shared_ptr<SpeedCache> continuum_model(double rho, double dt, double max_fraction, const ContinuumWaveSetup& setup,
+                                            int* runs) {
+  return std::make_shared<SpeedCache>(
       [rho, dt, max_fraction, &setup](const std::pair<double, double>& key) {
         const IsotropicConstants k{key.first, key.second};
-        Cache::Outcome out;
+        SpeedCache::Outcome out;
         if (!(k.nu > -1.0 && k.nu < 0.5 && k.E_over_rho_m2_s2 > 0.0)) return out;
         // The stable step found once, for the check and the reading's step fraction.
         const Law law = law_of(k, rho);
@@ -203,37 +188,38 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
         }
         return out;
       },
-      &fit.continuum_runs);
-  ContinuumSpeedModel model = [cache](const IsotropicConstants& k) {
-    return (*cache)({k.nu, k.E_over_rho_m2_s2});
-  };
-  const std::optional<WaveSpeeds> at_start = model(start);
-  if (!at_start) {
-    fs.diagnostics.push_back("elastic_continuum: the continuum gives no " + std::string(to_string(setup.reading)) + " speeds with the start law; nothing is determined");
-    return fit;
-  }
-  fit.continuum_at_start = *at_start;
+      runs);
+}
 
-  // A start near the solution: the block's geometry factors g = c_cont / c_plane_wave move
-  // slowly with the law, so c_plane_wave <- c_plane_wave * c_dem / c_cont is a fixed-point
-  // iteration towards it. From the plane-wave start the spectrum reading is about 20 % off
-  // (the block's lowest S mode is not a shear column); a trial law that far away can ring in
-  // another lowest mode, and Ceres would then chase a jump. Each pass is one P + S run.
+// A start near the solution: the block's geometry factors g = c_cont / c_plane_wave move
+// slowly with the law, so c_plane_wave <- c_plane_wave * c_dem / c_cont is a fixed-point
+// iteration towards it. From the plane-wave start the spectrum reading is about 20 % off
+// (the block's lowest S mode is not a shear column); a trial law that far away can ring in
+// another lowest mode, and Ceres would then chase a jump. Each pass is one P + S run.
+IsotropicConstants fixed_point(const ContinuumSpeedModel& model, const ElasticFit& pw, const IsotropicConstants& start,
+                               const WaveSpeeds& at_start, int passes) {
   IsotropicConstants x0 = start;
-  std::optional<WaveSpeeds> at_x0 = at_start;
-  for (int pass = 0; pass < options.fixed_point_passes; ++pass) {
+  WaveSpeeds at_x0 = at_start;
+  for (int pass = 0; pass < passes; ++pass) {
     const WaveSpeeds pw_speeds = speeds_from_isotropic(x0);
     const std::optional<IsotropicConstants> next = isotropic_from_speeds(
-        {pw_speeds.c_l_m_s * pw.c_l_m_s.value / at_x0->c_l_m_s, pw_speeds.c_s_m_s * pw.c_s_m_s.value / at_x0->c_s_m_s});
+        {pw_speeds.c_l_m_s * pw.c_l_m_s.value / at_x0.c_l_m_s, pw_speeds.c_s_m_s * pw.c_s_m_s.value / at_x0.c_s_m_s});
     if (!next) break;
     const std::optional<WaveSpeeds> at_next = model(*next);
     if (!at_next) break;
     x0 = *next;
-    at_x0 = at_next;
+    at_x0 = *at_next;
   }
+  return x0;
+}
 
-  const Eigen::Matrix2d Sigma = mean_covariance(pw);
-  const Eigen::Matrix2d S = Eigen::Matrix2d(Sigma.llt().matrixL()).inverse();
+// The Ceres fit of (nu, x = E / rho / ref) from x0, its estimates and their errors into fit.
+void solve_scaled(const std::shared_ptr<SpeedCache>& cache, const ContinuumSpeedModel& model, const IsotropicConstants& x0,
+                  double ref, const ContinuumFitOptions& options, ContinuumElasticFit& fit) {
+  const ElasticFit& pw = fit.plane_wave;
+  FitSummary& fs = fit.summary;
+  const double rho = pw.rho_bulk_kg_m3.value;
+  const Eigen::Matrix2d S = Eigen::Matrix2d(mean_covariance(pw).llt().matrixL()).inverse();
   double nu = x0.nu, x = x0.E_over_rho_m2_s2 / ref;
   ceres::Problem problem;
   ceres::NumericDiffOptions nd;
@@ -254,36 +240,17 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
   problem.SetParameterLowerBound(&nu, 0, -1.0 + 1e-9);
   problem.SetParameterUpperBound(&nu, 0, 0.5 - 1e-9);
   problem.SetParameterLowerBound(&x, 0, 1e-6);
-  const ceres::Solver::Summary summary =
-      detail::solve_until(problem, options.max_iterations, options.function_tolerance, options.chi2_target);
   fs.diagnostics = pw.summary.diagnostics;
-  fs.converged = summary.termination_type == ceres::CONVERGENCE || summary.termination_type == ceres::USER_SUCCESS;
-  fs.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
-  fs.n_residuals = 2;
-  fs.n_parameters = 2;
-  fs.chi2 = 2.0 * summary.final_cost;
   fs.sigma_basis = "weights from the DEM's spread over rows (" + pw.weights +
                    "), errors of the mean, no chi^2 rescaling; E adds the error of the mean rho_bulk";
-  if (!fs.converged) fs.diagnostics.push_back("elastic_continuum: the solver did not converge (" + summary.message + ")");
-  if (!summary.IsSolutionUsable()) {
-    fs.diagnostics.push_back("elastic_continuum: no usable solution; nothing is determined");
-    return fit;
-  }
-  // Standard errors: C = (J^T J)^-1 of the whitened residuals at the solution (DENSE_SVD).
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
-  ceres::Covariance covariance(co);
-  std::vector<std::pair<const double*, const double*>> pairs = {{&nu, &nu}, {&x, &x}};
+  const detail::ThroughSimulation solved = detail::solve_through_simulation(
+      problem, {{&nu, 1}, {&x, 1}}, 2, {options.max_iterations, options.function_tolerance, options.chi2_target},
+      "elastic_continuum", fs);
+  if (!solved.usable) return;
   std::optional<double> s_nu, s_x;
-  if (covariance.Compute(pairs, &problem)) {
-    double c = 0;
-    covariance.GetCovarianceBlock(&nu, &nu, &c);
-    s_nu = std::sqrt(std::max(0.0, c));
-    covariance.GetCovarianceBlock(&x, &x, &c);
-    s_x = std::sqrt(std::max(0.0, c));
-    fs.rank = 2;
-  } else {
-    fs.diagnostics.push_back("elastic_continuum: ceres::Covariance failed (rank-deficient Jacobian); no standard errors");
+  if (const auto& c = solved.covariance) {
+    s_nu = std::sqrt(std::max(0.0, (*c)(0, 0)));
+    s_x = std::sqrt(std::max(0.0, (*c)(1, 1)));
   }
   fit.nu = Estimate{nu, s_nu};
   fit.E_over_rho_m2_s2 = Estimate{x * ref, std::nullopt};
@@ -296,6 +263,43 @@ ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurem
   const IsotropicConstants solution{nu, x * ref};
   if (const auto c = model(solution)) fit.continuum_at_fit = *c;
   fit.plane_wave_at_fit = speeds_from_isotropic(solution);
+}
+
+}  // namespace
+
+ContinuumElasticFit fit_elastic_through_continuum(const std::vector<WaveMeasurement>& rows,
+                                                  const ContinuumWaveSetup& setup,
+                                                  const ContinuumFitOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ContinuumElasticFit fit;
+  fit.reading = describe_reading(setup);
+  fit.plane_wave = fit_elastic(rows, options.elastic);
+  const ElasticFit& pw = fit.plane_wave;
+  FitSummary& fs = fit.summary;
+  fit.rho_bulk_kg_m3 = pw.rho_bulk_kg_m3;
+  fit.c_l_m_s = pw.c_l_m_s;
+  fit.c_s_m_s = pw.c_s_m_s;
+  if (!pw.nu || !pw.E_over_rho_m2_s2) {
+    fs.diagnostics = pw.summary.diagnostics;
+    fs.diagnostics.push_back("elastic_continuum: the plane-wave fit determines no start; nothing is determined");
+    return fit;
+  }
+  const double rho = pw.rho_bulk_kg_m3.value;
+  const IsotropicConstants start{pw.nu->value, pw.E_over_rho_m2_s2->value};
+  // One fixed step for every run: the scenes' fraction of the start law's stable step.
+  fit.dt_s = options.dt_s > 0 ? options.dt_s : setup.p.dt_fraction * wave_stable_step(start, rho, setup);
+  const std::shared_ptr<SpeedCache> cache =
+      continuum_model(rho, fit.dt_s, options.max_dt_fraction, setup, &fit.continuum_runs);
+  ContinuumSpeedModel model = [cache](const IsotropicConstants& k) { return (*cache)({k.nu, k.E_over_rho_m2_s2}); };
+  const std::optional<WaveSpeeds> at_start = model(start);
+  if (!at_start) {
+    fs.diagnostics.push_back("elastic_continuum: the continuum gives no " + std::string(to_string(setup.reading)) +
+                             " speeds with the start law; nothing is determined");
+    return fit;
+  }
+  fit.continuum_at_start = *at_start;
+  const IsotropicConstants x0 = fixed_point(model, pw, start, *at_start, options.fixed_point_passes);
+  solve_scaled(cache, model, x0, start.E_over_rho_m2_s2, options, fit);
   fit.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return fit;
 }

@@ -11,10 +11,13 @@
 // with weight in the null space is undetermined (its entry in `determined` is false); the
 // others get their standard errors from the pseudo-inverse (Covariance with null_space_rank).
 #pragma once
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ceres/ceres.h>
+#include <Eigen/Core>
 
 #include "calibrate/estimate.h"
 
@@ -37,5 +40,21 @@ Solved solve(ceres::Problem& problem, const std::vector<double*>& blocks,
 // silent, parameter tolerance 1e-8, stopping early once chi^2 = 2 cost is below chi2_target.
 ceres::Solver::Summary solve_until(ceres::Problem& problem, int max_iterations, double function_tolerance,
                                    double chi2_target);
+
+// The skeleton every fit through a simulation ends with: solve_until, the summary's counts and
+// verdicts (converged, iterations, chi^2, residuals, parameters; diagnostics prefixed by
+// `what`), then the covariance of the parameter blocks (pairs of block and size) with
+// DENSE_SVD: the residuals whitened by the DEM's errors of the mean, no chi^2 rescaling.
+struct Until {
+  int max_iterations = 0;
+  double function_tolerance = 0, chi2_target = 0;
+};
+struct ThroughSimulation {
+  bool usable = false;                        // false: nothing is determined
+  std::optional<Eigen::MatrixXd> covariance;  // the blocks' ambient coordinates, in order
+};
+ThroughSimulation solve_through_simulation(ceres::Problem& problem, const std::vector<std::pair<double*, int>>& blocks,
+                                           int n_parameters, const Until& until, const std::string& what,
+                                           FitSummary& fs);
 
 }  // namespace granlab::calibrate::detail

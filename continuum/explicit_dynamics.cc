@@ -113,6 +113,46 @@ double reaction_force(const ReactionProbe& p, const Vec& f_int) {
   return r;
 }
 
+// The kinetic energy of the mean velocity (b - a) / dt over a step, on every dof or on the
+// driven ones only.
+double half_kinetic(const Vec& m, const std::vector<int>& driven, const Vec& a, const Vec& b, double dt,
+                    bool driven_only) {
+  double T = 0.0;
+  if (driven_only)
+    for (int d : driven) T += 0.5 * m[d] * (b[d] - a[d]) * (b[d] - a[d]) / (dt * dt);
+  else
+    T = 0.5 * m.dot((b - a).cwiseAbs2()) / (dt * dt);
+  return T;
+}
+
+// Start of the leapfrog ledger: v_{-1/2} = v_0 - dt/2 a_0 on free dofs, u_{-1} = u_0 - dt v_{-1/2};
+// the energies at step 0 (the drive's work: the velocity it imposes at t = 0).
+EnergySample ledger_start(const ElasticDynamics& op, const Vec& u, const Vec& v, double dt, Vec& u_prev) {
+  const ElasticOperator& elastic = op.elastic();
+  const Vec& m = elastic.lumped_mass();
+  const int N = static_cast<int>(u.size());
+  Vec tmp(N);
+  for (int d = 0; d < N; ++d)
+    u_prev[d] = u[d] - dt * (v[d] - (op.constrained(d) ? 0.0 : 0.5 * dt * (op.internal_force()[d] + op.damping_force()[d]) / m[d]));
+  elastic.internal_force(u_prev, tmp);
+  EnergySample e;
+  e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
+  e.strain_J = -0.5 * u.dot(op.internal_force());
+  e.shadow_J = half_kinetic(m, op.driven_dofs(), u_prev, u, dt, false) - 0.5 * u.dot(tmp);
+  e.boundary_work_J = half_kinetic(m, op.driven_dofs(), u_prev, u, dt, true);
+  return e;
+}
+
+[[noreturn]] void unstable(long n, double t, double E, double supplied, double dt, double stable_dt) {
+  std::ostringstream msg;
+  msg << "continuum explicit run at step " << n << " (t = " << t << " s): "
+      << (std::isfinite(E) ? "energy blow-up (" + std::to_string(E) + " J/m against " + std::to_string(supplied) + " J/m supplied)"
+                           : std::string("non-finite state"))
+      << "; likely cause: time step " << dt << " s above the stable step; element bound gives " << stable_dt
+      << " s (2/omega_max)";
+  throw UnstableError(msg.str());
+}
+
 }  // namespace
 
 History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, const RunOptions& opt,
@@ -130,24 +170,8 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
 
   double t = 0.0;
   stepper.init(op, u, v, t);
-  // Start of the leapfrog ledger: v_{-1/2} = v_0 - dt/2 a_0 on free dofs, u_{-1} = u_0 - dt v_{-1/2}.
-  Vec u_prev(N), u_next(N), tmp(N);
-  for (int d = 0; d < N; ++d)
-    u_prev[d] = u[d] - dt * (v[d] - (op.constrained(d) ? 0.0 : 0.5 * dt * (op.internal_force()[d] + op.damping_force()[d]) / m[d]));
-  elastic.internal_force(u_prev, tmp);
-  auto half_kinetic = [&](const Vec& a, const Vec& b, bool driven_only) {
-    double T = 0.0;
-    if (driven_only)
-      for (int d : driven) T += 0.5 * m[d] * (b[d] - a[d]) * (b[d] - a[d]) / (dt * dt);
-    else
-      T = 0.5 * m.dot((b - a).cwiseAbs2()) / (dt * dt);
-    return T;
-  };
-  EnergySample e;
-  e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
-  e.strain_J = -0.5 * u.dot(op.internal_force());
-  e.shadow_J = half_kinetic(u_prev, u, false) - 0.5 * u.dot(tmp);
-  e.boundary_work_J = half_kinetic(u_prev, u, true);  // the velocity the drive imposes at t = 0
+  Vec u_prev(N), u_next(N);
+  EnergySample e = ledger_start(op, u, v, dt, u_prev);
   h.reference_energy_J = e.shadow_J - e.boundary_work_J;
   const double E_ref = h.reference_energy_J;
   double scale = 0.0;
@@ -177,7 +201,7 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
       e.boundary_work_J += 0.5 * R * (u_next[d] - u_prev[d]);
     }
     if (damped) e.damping_J -= 0.5 * f_damp.dot(u_next - u_prev);
-    e.shadow_J = half_kinetic(u, u_next, false) - 0.5 * u_next.dot(f_int);
+    e.shadow_J = half_kinetic(m, driven, u, u_next, dt, false) - 0.5 * u_next.dot(f_int);
     u_prev.swap(u);
     u.swap(u_next);
     e.kinetic_J = 0.5 * m.dot(v.cwiseAbs2());
@@ -186,15 +210,7 @@ History simulate(ElasticDynamics& op, TimeStepper& stepper, Vec& u, Vec& v, cons
 
     const double E = e.kinetic_J + e.strain_J;
     const double supplied = std::abs(E_ref) + std::abs(e.boundary_work_J) + std::abs(e.damping_J);
-    if (!std::isfinite(E) || E > opt.blowup_factor * supplied) {
-      std::ostringstream msg;
-      msg << "continuum explicit run at step " << n << " (t = " << t << " s): "
-          << (std::isfinite(E) ? "energy blow-up (" + std::to_string(E) + " J/m against " + std::to_string(supplied) + " J/m supplied)"
-                               : std::string("non-finite state"))
-          << "; likely cause: time step " << dt << " s above the stable step; element bound gives "
-          << elastic.stable_step() << " s (2/omega_max)";
-      throw UnstableError(msg.str());
-    }
+    if (!std::isfinite(E) || E > opt.blowup_factor * supplied) unstable(n, t, E, supplied, dt, elastic.stable_step());
     scale = std::max(scale, supplied);
     if (scale > 0)
       h.max_ledger_error = std::max(h.max_ledger_error, std::abs(e.shadow_J - E_ref - e.boundary_work_J + e.damping_J) / scale);

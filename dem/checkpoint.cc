@@ -73,6 +73,101 @@ void read_breaks(hid_t f, CrackLog& log) {
   log.growth_events = std::size_t(h5::read_number_attr(g.id, "growth_events"));
 }
 
+// The loop's energy terms, stored as attributes of the group "loop": one list for writing and
+// reading, f(name, value) with the value const when the loop is.
+template <class L, class F>
+void energy_attrs(L& loop, F&& f) {
+  f("bond_J_m", loop.energy.bond);
+  f("gravity_J_m", loop.energy.gravity);
+  f("drive_work_J_m", loop.energy.drive_work);
+  f("damping_J_m", loop.energy.damping);
+  f("released_J_m", loop.energy.released);
+  f("released_shadow_J_m", loop.energy.released_shadow);
+  f("energy_scale0_J_m", loop.energy_scale0);
+}
+
+void write_identity(hid_t f, const Scene& scene, const LoopState& loop, double dt_s) {
+  std::string overrides;
+  for (const auto& s : scene.overrides) overrides += s + "\n";
+  h5::write_attr(f, "format", kFormat);
+  h5::write_attr(f, "granlab_version", GRANLAB_VERSION);
+  h5::write_attr(f, "scene", scene.path);
+  h5::write_attr(f, "scene_text", scene.text);
+  h5::write_attr(f, "overrides", overrides);
+  h5::write_attr(f, "scene_identity_sha256", scene_identity(scene));
+  h5::write_attr(f, "command_line", command_line());
+  h5::write_attr(f, "step", double(loop.step));
+  h5::write_attr(f, "time_s", double(loop.step) * dt_s);
+  h5::write_attr(f, "dt_s", dt_s);
+}
+
+void write_state(hid_t f, const World& w, const LoopState& loop) {
+  {
+    h5::Group g{h5::make_group(f, "particles")};
+    write_fields(g.id, w.p, kRestart, FlagType::AsStored);
+  }
+  {
+    h5::Group g{h5::make_group(f, "bonds")};
+    // The bond list itself, which a resume checks against the sample the scene builds.
+    h5::write(g.id, "i", w.bonds.i, {"1", "first particle"});
+    h5::write(g.id, "j", w.bonds.j, {"1", "second particle"});
+    write_fields(g.id, w.bonds, kRestart, FlagType::AsStored);
+  }
+  h5::Group g{h5::make_group(f, "loop")};
+  loop_arrays(loop, writer(g.id));
+  energy_attrs(loop, [&](const char* name, double v) { h5::write_attr(g.id, name, v); });
+  h5::write_attr(g.id, "broken", double(loop.broken));
+}
+
+void write_contacts(hid_t f, const ContactState& c) {
+  h5::Group g{h5::make_group(f, "contacts")};
+  h5::write(g.id, "pair", c.pair, {"1", "(i << 32) | j of each contact pair"});
+  h5::write(g.id, "xi", c.xi, {"m", "tangential spring elongation"});
+  h5::write(g.id, "dashpot_x", c.fdx, {"N/m", "normal dashpot force on j at the last evaluation, x"});
+  h5::write(g.id, "dashpot_y", c.fdy, {"N/m", "normal dashpot force on j at the last evaluation, y"});
+  h5::write(g.id, "x_ref", c.x_ref, {"m", "positions at the last neighbour build, x"});
+  h5::write(g.id, "y_ref", c.y_ref, {"m", "positions at the last neighbour build, y"});
+  h5::write_attr(g.id, "builds", double(c.builds));
+  h5::write_attr(g.id, "stale", c.stale ? 1.0 : 0.0);
+  h5::write_attr(g.id, "energy_J_m", c.energy);
+  h5::write_attr(g.id, "dissipated_J_m", c.dissipated);
+  h5::write_attr(g.id, "onset_J_m", c.onset);
+}
+
+void write_result(hid_t f, const RunResult& result) {
+  h5::Group g{h5::make_group(f, "result")};
+  result_arrays(result, writer(g.id));
+  std::vector<double> flat;
+  for (const auto& reg : result.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
+  h5::write(g.id, "region_velocity_m_s", flat.data(), result.region_velocity.size(), result.time_s.size(),
+            {"m/s", "region velocities so far (regions x samples)"});
+  h5::write_attr(g.id, "bonds_broken", double(result.bonds_broken));
+  h5::write_attr(g.id, "contact_builds", double(result.contact_builds));
+  ReactionPeak q = result.reaction_peak;
+  q.each([&](const char* name, const ReactionExtreme& e) {
+    h5::write_attr(g.id, "reaction_" + std::string(name) + "_N_m", e.N_m);
+    h5::write_attr(g.id, "reaction_" + std::string(name) + "_time_s", e.time_s);
+  });
+}
+
+void write_breaks(hid_t f, const CrackLog& breaks) {
+  h5::Group g{h5::make_group(f, "breaks")};
+  std::vector<double> t, x, y;
+  std::vector<std::uint64_t> bond;
+  std::vector<std::uint8_t> mode;
+  for (const BreakEvent& e : breaks.breaks) {
+    t.push_back(e.time_s), x.push_back(e.x_m), y.push_back(e.y_m);
+    bond.push_back(e.bond);
+    mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
+  }
+  h5::write(g.id, "time_s", t, {"s", "time of each break"});
+  h5::write(g.id, "bond", bond, {"1", "the bond that broke"});
+  h5::write(g.id, "x_m", x, {"m", "bond centre, x"});
+  h5::write(g.id, "y_m", y, {"m", "bond centre, y"});
+  h5::write(g.id, "mode", mode, {"1", "0: tension, 1: mixed"});
+  h5::write_attr(g.id, "growth_events", double(breaks.growth_events));
+}
+
 }  // namespace
 
 std::string scene_identity(const Scene& scene) {
@@ -85,87 +180,11 @@ std::string scene_identity(const Scene& scene) {
 void write_checkpoint(const std::string& path, const Scene& scene, const World& w, const LoopState& loop,
                       const RunResult& result, const CrackLog* breaks) {
   h5::write_atomically(path, [&](hid_t f) {
-    std::string overrides;
-    for (const auto& s : scene.overrides) overrides += s + "\n";
-    h5::write_attr(f, "format", kFormat);
-    h5::write_attr(f, "granlab_version", GRANLAB_VERSION);
-    h5::write_attr(f, "scene", scene.path);
-    h5::write_attr(f, "scene_text", scene.text);
-    h5::write_attr(f, "overrides", overrides);
-    h5::write_attr(f, "scene_identity_sha256", scene_identity(scene));
-    h5::write_attr(f, "command_line", command_line());
-    h5::write_attr(f, "step", double(loop.step));
-    h5::write_attr(f, "time_s", double(loop.step) * result.dt_s);
-    h5::write_attr(f, "dt_s", result.dt_s);
-    {
-      h5::Group g{h5::make_group(f, "particles")};
-      write_fields(g.id, w.p, kRestart, FlagType::AsStored);
-    }
-    {
-      h5::Group g{h5::make_group(f, "bonds")};
-      // The bond list itself, which a resume checks against the sample the scene builds.
-      h5::write(g.id, "i", w.bonds.i, {"1", "first particle"});
-      h5::write(g.id, "j", w.bonds.j, {"1", "second particle"});
-      write_fields(g.id, w.bonds, kRestart, FlagType::AsStored);
-    }
-    {
-      h5::Group g{h5::make_group(f, "loop")};
-      loop_arrays(loop, writer(g.id));
-      const EnergyTerms& e = loop.energy;
-      for (const auto& [k, v] : {std::pair<const char*, double>{"bond_J_m", e.bond}, {"gravity_J_m", e.gravity},
-                                 {"drive_work_J_m", e.drive_work}, {"damping_J_m", e.damping},
-                                 {"released_J_m", e.released}, {"released_shadow_J_m", e.released_shadow},
-                                 {"energy_scale0_J_m", loop.energy_scale0},
-                                 {"broken", double(loop.broken)}})
-        h5::write_attr(g.id, k, v);
-    }
-    {
-      h5::Group g{h5::make_group(f, "contacts")};
-      const ContactState& c = loop.contacts;
-      h5::write(g.id, "pair", c.pair, {"1", "(i << 32) | j of each contact pair"});
-      h5::write(g.id, "xi", c.xi, {"m", "tangential spring elongation"});
-      h5::write(g.id, "dashpot_x", c.fdx, {"N/m", "normal dashpot force on j at the last evaluation, x"});
-      h5::write(g.id, "dashpot_y", c.fdy, {"N/m", "normal dashpot force on j at the last evaluation, y"});
-      h5::write(g.id, "x_ref", c.x_ref, {"m", "positions at the last neighbour build, x"});
-      h5::write(g.id, "y_ref", c.y_ref, {"m", "positions at the last neighbour build, y"});
-      h5::write_attr(g.id, "builds", double(c.builds));
-      h5::write_attr(g.id, "stale", c.stale ? 1.0 : 0.0);
-      h5::write_attr(g.id, "energy_J_m", c.energy);
-      h5::write_attr(g.id, "dissipated_J_m", c.dissipated);
-      h5::write_attr(g.id, "onset_J_m", c.onset);
-    }
-    {
-      h5::Group g{h5::make_group(f, "result")};
-      result_arrays(result, writer(g.id));
-      std::vector<double> flat;
-      for (const auto& reg : result.region_velocity) flat.insert(flat.end(), reg.begin(), reg.end());
-      h5::write(g.id, "region_velocity_m_s", flat.data(), result.region_velocity.size(), result.time_s.size(),
-                {"m/s", "region velocities so far (regions x samples)"});
-      h5::write_attr(g.id, "bonds_broken", double(result.bonds_broken));
-      h5::write_attr(g.id, "contact_builds", double(result.contact_builds));
-      ReactionPeak q = result.reaction_peak;
-      q.each([&](const char* name, const ReactionExtreme& e) {
-        h5::write_attr(g.id, "reaction_" + std::string(name) + "_N_m", e.N_m);
-        h5::write_attr(g.id, "reaction_" + std::string(name) + "_time_s", e.time_s);
-      });
-    }
-    if (breaks) {
-      h5::Group g{h5::make_group(f, "breaks")};
-      std::vector<double> t, x, y;
-      std::vector<std::uint64_t> bond;
-      std::vector<std::uint8_t> mode;
-      for (const BreakEvent& e : breaks->breaks) {
-        t.push_back(e.time_s), x.push_back(e.x_m), y.push_back(e.y_m);
-        bond.push_back(e.bond);
-        mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
-      }
-      h5::write(g.id, "time_s", t, {"s", "time of each break"});
-      h5::write(g.id, "bond", bond, {"1", "the bond that broke"});
-      h5::write(g.id, "x_m", x, {"m", "bond centre, x"});
-      h5::write(g.id, "y_m", y, {"m", "bond centre, y"});
-      h5::write(g.id, "mode", mode, {"1", "0: tension, 1: mixed"});
-      h5::write_attr(g.id, "growth_events", double(breaks->growth_events));
-    }
+    write_identity(f, scene, loop, result.dt_s);
+    write_state(f, w, loop);
+    write_contacts(f, loop.contacts);
+    write_result(f, result);
+    if (breaks) write_breaks(f, *breaks);
   });
 }
 
@@ -202,14 +221,7 @@ Checkpoint read_checkpoint(const std::string& path) {
     {
       h5::Group g{h5::open_group(f.id, "loop")};
       loop_arrays(ck.loop, reader(g.id));
-      EnergyTerms& e = ck.loop.energy;
-      e.bond = h5::read_number_attr(g.id, "bond_J_m");
-      e.gravity = h5::read_number_attr(g.id, "gravity_J_m");
-      e.drive_work = h5::read_number_attr(g.id, "drive_work_J_m");
-      e.damping = h5::read_number_attr(g.id, "damping_J_m");
-      e.released = h5::read_number_attr(g.id, "released_J_m");
-      e.released_shadow = h5::read_number_attr(g.id, "released_shadow_J_m");
-      ck.loop.energy_scale0 = h5::read_number_attr(g.id, "energy_scale0_J_m");
+      energy_attrs(ck.loop, [&](const char* name, double& v) { v = h5::read_number_attr(g.id, name); });
       ck.loop.broken = std::size_t(h5::read_number_attr(g.id, "broken"));
       ck.loop.step = ck.step;
     }

@@ -7,10 +7,17 @@
   why in a comment starting "Long file:" (or, above the function, "Long function:").
 - Self-containment: no text file points outside the repository or at an issue or a session.
 
-Usage: check_layout.py [ROOT]   (default: the repository holding this script)
+Function lengths come from universal-ctags (every body, whatever the layout of its
+signature; lambdas count as functions of their own).
+
+Usage: check_layout.py [ROOT] [--longest N]   (default: the repository holding this script;
+--longest prints the N longest functions)
 """
+import json
 import pathlib
 import re
+import shutil
+import subprocess
 import sys
 
 LIBRARIES = ["core", "ensemble", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "sweep", "network",
@@ -76,44 +83,57 @@ def check_graph(root, problems):
         visit(node, [])
 
 
-def long_functions(lines):
-    """Top-level function bodies (an opening line at column 0 ending in '{', closed by '}' at
-    column 0) longer than the limit, unless a "Long function:" comment stands above."""
-    out = []
-    i = 0
-    while i < len(lines):
-        line = lines[i]
-        starts = (line and not line[0].isspace() and line.rstrip().endswith("{")
-                  and not re.match(r"(namespace|struct|class|enum|union|extern|#|//|template\s*<[^>]*>\s*(struct|class))", line))
-        if starts:
-            j = i + 1
-            while j < len(lines) and not lines[j].startswith("}"):
-                j += 1
-            length = j - i + 1
-            head = i
-            while head > 0 and (lines[head - 1].startswith("//") or lines[head - 1].startswith("template")):
-                head -= 1
-            told = any("Long function:" in lines[k] for k in range(head, i + 1))
-            if length > MAX_FUNCTION_LINES and not told:
-                out.append((i + 1, length))
-            i = j
-        i += 1
-    return out
+def function_spans(root, files):
+    """(path, first line, last line, name) of every function body in the files, lambdas and
+    multi-line signatures included, from universal-ctags (its C++ parser reports each body's
+    end line), so that no layout of a signature hides a long function."""
+    if shutil.which("ctags") is None:
+        sys.exit("check_layout: universal-ctags is not installed (scripts/setup.sh installs it)")
+    out = subprocess.run(["ctags", "--languages=C++", "--kinds-C++=f", "--fields=+ne", "--output-format=json",
+                          "-o", "-"] + [str(f) for f in files], cwd=root, capture_output=True, text=True, check=True)
+    spans = []
+    for line in out.stdout.splitlines():
+        tag = json.loads(line)
+        if tag.get("_type") == "tag" and "end" in tag:
+            spans.append((tag["path"], tag["line"], tag["end"], tag["name"]))
+    return spans
 
 
-def check_sizes(root, problems):
+def told_long(lines, start):
+    """A "Long function:" comment in the comment block above the body's first line (or on it)."""
+    k = start - 1
+    if "Long function:" in lines[k]:
+        return True
+    while k > 0 and (lines[k - 1].lstrip().startswith(("//", "template")) or lines[k - 1].strip() == ""):
+        k -= 1
+        if "Long function:" in lines[k]:
+            return True
+    return False
+
+
+def check_sizes(root, problems, longest=None):
+    files = []
     for lib in LIBRARIES:
         folder = root / lib
         if not folder.is_dir():
             continue
         for f in sources(folder):
             text = f.read_text(errors="replace")
-            lines = text.split("\n")
             rel = f.relative_to(root)
-            if len(lines) > MAX_FILE_LINES and "Long file:" not in text:
-                problems.append(f"{rel}: {len(lines)} lines (over {MAX_FILE_LINES}, and no 'Long file:' reason)")
-            for at, length in long_functions(lines):
-                problems.append(f"{rel}:{at}: a function of {length} lines (over {MAX_FUNCTION_LINES}, and no 'Long function:' reason)")
+            files.append(rel)
+            if len(text.split("\n")) > MAX_FILE_LINES and "Long file:" not in text:
+                problems.append(f"{rel}: {len(text.split(chr(10)))} lines (over {MAX_FILE_LINES}, and no 'Long file:' reason)")
+    text_of = {}
+    spans = []
+    for path, first, last, name in function_spans(root, files):
+        lines = text_of.setdefault(path, (root / path).read_text(errors="replace").split("\n"))
+        length = last - first + 1
+        spans.append((length, path, first, name))
+        if length > MAX_FUNCTION_LINES and not told_long(lines, first):
+            problems.append(f"{path}:{first}: a function of {length} lines (over {MAX_FUNCTION_LINES}, and no 'Long function:' reason)")
+    if longest:
+        for length, path, first, name in sorted(spans, reverse=True)[:longest]:
+            print(f"{length:5d}  {path}:{first}  {'a lambda' if name.startswith('__anon') else name}")
 
 
 def check_outside(root, problems):
@@ -134,10 +154,16 @@ def check_outside(root, problems):
 
 
 def main():
-    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent)
+    args = sys.argv[1:]
+    longest = 0
+    if "--longest" in args:
+        k = args.index("--longest")
+        longest = int(args[k + 1])
+        del args[k:k + 2]
+    root = pathlib.Path(args[0] if args else pathlib.Path(__file__).resolve().parent.parent)
     problems = []
     check_graph(root, problems)
-    check_sizes(root, problems)
+    check_sizes(root, problems, longest)
     check_outside(root, problems)
     for p in problems:
         print(p)

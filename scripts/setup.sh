@@ -11,7 +11,8 @@ build=${BUILD_DIR:-$here/build}
 packages=(build-essential cmake pkg-config libeigen3-dev libceres-dev libnlopt-cxx-dev
   libnlopt-dev libgsl-dev libsuitesparse-dev libhdf5-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev libssl-dev fonts-dejavu-core python3 hdf5-tools
-  pybind11-dev python3-dev python3-numpy python3-scipy libhwy-dev openmpi-bin libopenmpi-dev)
+  pybind11-dev python3-dev python3-numpy python3-scipy libhwy-dev openmpi-bin libopenmpi-dev
+  universal-ctags)
 # ParaView (about 600 MB) opens the frames in a test and renders the docs' picture; a user
 # without it sets GRANLAB_NO_PARAVIEW=1, and the ParaView test is then not registered.
 [ -z "${GRANLAB_NO_PARAVIEW:-}" ] && packages+=(paraview python3-paraview xvfb xauth)
