@@ -1,4 +1,5 @@
-// The bond force of one bond (docs/physics.md section 3), shared by the scalar loop
+// The bond force of one bond (the law of dem/bond_law.h, docs/physics.md section 3) on the
+// kernels' arrays, shared by the scalar loop
 // (dem/bond_kernel.cc) and the vector kernel's remainders and special lanes
 // (dem/bond_kernel_vector.cc), so that both give the same bits. Internal to dem.
 #pragma once
@@ -6,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "dem/bond_law.h"
 #include "dem/state.h"
 
 namespace granlab::dem::detail {
@@ -41,20 +43,8 @@ inline BondArrays bond_arrays(Particles& p, Bonds& b) {
           b.kn.data(), b.ks.data(), b.kr.data(),     b.theta.data(),  b.ux.data(), b.uy.data()};
 }
 
-// Bond k's law: the force on j (on i it is minus this) and the torques on i and j; its angle
-// and direction advanced. With d = |x_j - x_i|, n = (x_j - x_i)/d, t = n rotated by +90
-// degrees, r_s = r_i + r_j:
-//     u_n = d - d0,  u_s = r_s (theta - theta0) - (r_i phi_i + r_j phi_j),  dpsi = phi_j - phi_i,
-//     F_j = -k_n u_n n - k_s u_s (r_s / d) t = -F_i,
-//     T_i = k_s u_s r_i + k_r dpsi,  T_j = k_s u_s r_j - k_r dpsi.
-// One reciprocal and one square root per bond.
-struct BondLoad {
-  double Fx, Fy, Ti, Tj;
-};
-// The bond's kinematics at the current positions: its direction, 1/d, and its three strains.
-struct BondPose {
-  double nx, ny, inv_d, ri, rj, rs, u_n, u_s, dpsi;
-};
+// Bond k's pose (dem/bond_law.h) from the arrays, its angle and direction advanced: one
+// reciprocal and one square root per bond.
 inline BondPose bond_pose(const BondArrays& a, std::size_t k) {
   const int i = a.bi[k], j = a.bj[k];
   const double dx = a.x[j] - a.x[i], dy = a.y[j] - a.y[i];
@@ -69,14 +59,6 @@ inline BondPose bond_pose(const BondArrays& a, std::size_t k) {
   const double u_s = rs * (theta - a.theta0[k]) - (ri * a.phi[i] + rj * a.phi[j]);
   const double dpsi = a.phi[j] - a.phi[i];
   return {nx, ny, inv_d, ri, rj, rs, u_n, u_s, dpsi};
-}
-// The load of stiffnesses (kn, ks, kr) at that pose; linear in them, so the change of a
-// bond's load when its crack grows is the load of the stiffness change.
-inline BondLoad bond_load(const BondPose& q, double kn, double ks, double kr) {
-  const double fn = -kn * q.u_n;
-  const double ts = ks * q.u_s, ft = -ts * q.rs * q.inv_d;
-  const double tr = kr * q.dpsi;
-  return {fn * q.nx - ft * q.ny, fn * q.ny + ft * q.nx, ts * q.ri + tr, ts * q.rj - tr};
 }
 inline BondLoad bond_law(const BondArrays& a, std::size_t k) {
   return bond_load(bond_pose(a, k), a.kn[k], a.ks[k], a.kr[k]);

@@ -13,11 +13,7 @@ namespace granlab::dem {
 BondGradients bond_gradients(const Particles& p, const Bonds& b, std::size_t k) {
   const int i = b.i[k], j = b.j[k];
   const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
-  const double nx = dx / d, ny = dy / d, tx = -ny, ty = nx, rs = p.r[i] + p.r[j];
-  return {{3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2},
-          {-nx, -ny, 0, nx, ny, 0},
-          {-rs / d * tx, -rs / d * ty, -p.r[i], rs / d * tx, rs / d * ty, -p.r[j]},
-          {0, 0, -1, 0, 0, 1}};
+  return bond_gradients(i, j, dx / d, dy / d, (p.r[i] + p.r[j]) / d, p.r[i], p.r[j]);
 }
 
 BondStrain bond_strain(const Particles& p, const Bonds& b, std::size_t k) {
@@ -278,8 +274,7 @@ double bond_energy(const Particles& p, const Bonds& b) {
   double energy = 0.0;
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (b.broken[k]) continue;
-    const BondStrain s = bond_strain(p, b, k);
-    energy += 0.5 * (b.kn[k] * s.u_n * s.u_n + b.ks[k] * s.u_s * s.u_s + b.kr[k] * s.dpsi * s.dpsi);
+    energy += bond_energy(bond_strain(p, b, k), b.kn[k], b.ks[k], b.kr[k]);
   }
   return energy;
 }
@@ -290,8 +285,8 @@ void replace_bond_loads(Particles& p, Bonds& b, const std::vector<BondChange>& c
     const std::size_t k = c.bond;
     const double keep = b.broken[k] ? 0.0 : 1.0;
     // The pose at the current positions: the bond line has not turned since the forces.
-    const detail::BondLoad d =
-        detail::bond_load(detail::bond_pose(a, k), keep * b.kn[k] - c.kn, keep * b.ks[k] - c.ks, keep * b.kr[k] - c.kr);
+    const BondLoad d =
+        bond_load(detail::bond_pose(a, k), keep * b.kn[k] - c.kn, keep * b.ks[k] - c.ks, keep * b.kr[k] - c.kr);
     const int i = b.i[k], j = b.j[k];
     p.fx[j] += d.Fx, p.fy[j] += d.Fy, p.t[j] += d.Tj;
     p.fx[i] -= d.Fx, p.fy[i] -= d.Fy, p.t[i] += d.Ti;

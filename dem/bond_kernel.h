@@ -1,14 +1,5 @@
-// The co-rotational, exactly conservative bond (docs/physics.md section 3).
-//
-// For a bond (i, j): d = |x_j - x_i|, n = (x_j - x_i) / d, t = (-n_y, n_x), omega the
-// unwrapped bond-line angle. With Rs = R_i + R_j,
-//     u_n  = d - d0                                        stretch
-//     u_s  = Rs (omega - omega0) - (R_i phi_i + R_j phi_j) shear of the bond material
-//     dpsi = phi_j - phi_i                                 rolling
-//     U    = K_n u_n^2 / 2 + K_s u_s^2 / 2 + K_r dpsi^2 / 2
-// and forces and torques are minus the gradient of U:
-//     F_j = -K_n u_n n - K_s u_s Rs / d t,   F_i = -F_j
-//     T_i =  K_s u_s R_i + K_r dpsi,         T_j = K_s u_s R_j - K_r dpsi
+// The bond forces of a whole sample, their schedule over threads and their scratch: the law of
+// dem/bond_law.h (docs/physics.md section 3) applied to every intact bond.
 #pragma once
 #include <atomic>
 #include <cstddef>
@@ -16,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "dem/bond_law.h"
 #include "dem/state.h"
 
 namespace granlab::dem {
@@ -28,21 +20,6 @@ constexpr std::size_t kThreadedBonds = 20000, kThreadedParticles = 50000;
 inline bool runs_on_one_thread(std::size_t particles, std::size_t bonds) {
   return particles <= kThreadedParticles && bonds <= kThreadedBonds;
 }
-
-// Deformation measures of one bond at the current state (theta must be current).
-struct BondStrain {
-  double u_n = 0, u_s = 0, dpsi = 0;
-};
-BondStrain bond_strain(const Particles& p, const Bonds& b, std::size_t k);
-
-// Gradients of u_n, u_s and dpsi with respect to the six degrees of freedom
-// (x_i, y_i, phi_i, x_j, y_j, phi_j) at the current configuration: the rows of the bond's
-// linearised stiffness K_n g_n g_n^T + K_s g_s g_s^T + K_r g_r g_r^T.
-struct BondGradients {
-  int dof[6];
-  double gn[6], gs[6], gr[6];
-};
-BondGradients bond_gradients(const Particles& p, const Bonds& b, std::size_t k);
 
 // Adds every intact bond's forces and torques to p.fx, p.fy, p.t and advances the
 // unwrapped bond angles b.theta. Returns the total bond strain energy U.

@@ -80,7 +80,7 @@ GrowthOutcome evolve_bond(World& w, std::size_t k, const BondStrain& s, const Cr
   Bonds& b = w.bonds;
   const GrowthOutcome out = grow_crack(bond_geometry(w, k), w.material, s, law);
   if (out.kind == GrowthKind::None) return out;
-  auto energy = [&] { return 0.5 * (b.kn[k] * s.u_n * s.u_n + b.ks[k] * s.u_s * s.u_s + b.kr[k] * s.dpsi * s.dpsi); };
+  auto energy = [&] { return bond_energy(s, b.kn[k], b.ks[k], b.kr[k]); };
   const double before = energy();
   if (out.kind == GrowthKind::Broke) {
     b.broken[k] = 1;

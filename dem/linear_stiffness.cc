@@ -8,14 +8,7 @@
 namespace granlab::dem {
 
 BondBlock linear_bond_block(const Particles& p, const Bonds& b, std::size_t k) {
-  const BondGradients g = bond_gradients(p, b, k);
-  BondBlock B;
-  for (int a = 0; a < 6; ++a) {
-    B.dof[a] = g.dof[a];
-    for (int c = 0; c < 6; ++c)
-      B.K[a][c] = b.kn[k] * g.gn[a] * g.gn[c] + b.ks[k] * g.gs[a] * g.gs[c] + b.kr[k] * g.gr[a] * g.gr[c];
-  }
-  return B;
+  return bond_block(bond_gradients(p, b, k), b.kn[k], b.ks[k], b.kr[k]);
 }
 
 Eigen::SparseMatrix<double> scaled_bond_stiffness(const Particles& p, const Bonds& b) {

@@ -9,16 +9,10 @@
 
 #include <Eigen/SparseCore>
 
+#include "dem/bond_law.h"
 #include "dem/state.h"
 
 namespace granlab::dem {
-
-// One intact bond's 6 x 6 block of K and the global dofs of its rows and columns.
-struct BondBlock {
-  int dof[6];
-  double K[6][6];
-};
-BondBlock linear_bond_block(const Particles& p, const Bonds& b, std::size_t k);
 
 // Calls entry(row_dof, column_dof, K_rc) for every entry of every intact bond's block, bond
 // by bond and row by row (zero entries included: the caller decides what to keep).

@@ -109,17 +109,10 @@ BondOperator bond_operator(const Particles& p, const Bonds& b) {
   return op;
 }
 
-// The gradients of one bond over (x_i, y_i, phi_i, x_j, y_j, phi_j), as bond_gradients
-// (dem/bond_kernel.h) gives them, from the kept geometry.
-inline void gradients(const BondRecord& e, double gn[6], double gs[6], double gr[6]) {
-  const double nx = e.nx, ny = e.ny, q = e.q;
-  const double g[3][6] = {{-nx, -ny, 0, nx, ny, 0}, {q * ny, -q * nx, -e.ri, -q * ny, q * nx, -e.rj}, {0, 0, -1, 0, 0, 1}};
-  std::copy(g[0], g[0] + 6, gn), std::copy(g[1], g[1] + 6, gs), std::copy(g[2], g[2] + 6, gr);
-}
-
 // Y += K_b X for the bonds [lo, hi) of one colour, X = S x the scaled displacements. A
 // bond's strains are a_n = g_n . X, a_s = g_s . X, a_r = g_r . X, and it adds
-// K_n a_n g_n + K_s a_s g_s + K_r a_r g_r: the gradients written out (section 3).
+// K_n a_n g_n + K_s a_s g_s + K_r a_r g_r: the gradients of dem/bond_law.h written out, the
+// operator held to the assembled K by tests/dem/bond_law_test.cc.
 void apply_range(const BondOperator& op, const double* __restrict X, double* __restrict Y, std::size_t lo, std::size_t hi) {
   for (std::size_t k = lo; k < hi; ++k) {
     const BondRecord& e = op.bonds[k];
@@ -162,12 +155,11 @@ double gershgorin(const BondOperator& op) {
   const double* s = op.s.data();
   for (const BondRecord& e : op.bonds) {
     const int pa[2] = {e.i, e.j};
-    double gn[6], gs[6], gr[6];
-    gradients(e, gn, gs, gr);
+    const BondGradients g = bond_gradients(e.i, e.j, e.nx, e.ny, e.q, e.ri, e.rj);
     for (int a = 0; a < 6; ++a)
       for (int c = 0; c < 6; ++c) {
-        const int ra = 3 * pa[a / 3] + a % 3, rc = 3 * pa[c / 3] + c % 3;
-        const double v = s[ra] * s[rc] * (e.kn * gn[a] * gn[c] + e.ks * gs[a] * gs[c] + e.kr * gr[a] * gr[c]);
+        const int ra = g.dof[a], rc = g.dof[c];
+        const double v = s[ra] * s[rc] * bond_block_entry(g, e.kn, e.ks, e.kr, a, c);
         if (a / 3 == c / 3) own[9 * std::size_t(pa[a / 3]) + 3 * (a % 3) + c % 3] += v;
         else off[ra] += std::abs(v);
       }
@@ -253,6 +245,13 @@ void bond_eigenvalue(const Particles& p, const Bonds& b, std::size_t basis_free_
 }
 
 }  // namespace
+
+Eigen::VectorXd detail::apply_scaled_bond_operator(const Particles& p, const Bonds& b, const Eigen::VectorXd& x) {
+  const BondOperator op = bond_operator(p, b);
+  Eigen::VectorXd y(x.size()), X(x.size());
+  apply(op, x, y, X);
+  return y;
+}
 
 StableStep stable_step(const Particles& p, const Bonds& b, const ContactParams* contacts,
                        std::size_t basis_free_above_dofs) {

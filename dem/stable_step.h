@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "dem/contact.h"
 #include "dem/state.h"
 
@@ -44,5 +46,11 @@ inline constexpr double kConvergedBreakingFraction = 0.125;
 inline constexpr std::size_t kBasisFreeAboveDofs = 60000;
 StableStep stable_step(const Particles& p, const Bonds& b, const ContactParams* contacts = nullptr,
                        std::size_t basis_free_above_dofs = kBasisFreeAboveDofs);
+
+namespace detail {
+// A x by the matrix-free operator of the basis-free path (the bond law's gradients written
+// out, dem/bond_law.h), A = M^-1/2 K M^-1/2: what tests hold to scaled_bond_stiffness.
+Eigen::VectorXd apply_scaled_bond_operator(const Particles& p, const Bonds& b, const Eigen::VectorXd& x);
+}  // namespace detail
 
 }  // namespace granlab::dem

@@ -406,11 +406,7 @@ void StaticFactor::change_bond(const Particles& p, const Bonds& b, std::size_t k
                         (broken ? 0.0 : b.kr[k]) - kr0};
   const BondGradients G = bond_gradients(p, b, k);
   const double* g[3] = {G.gn, G.gs, G.gr};
-  BondBlock dK;
-  for (int r = 0; r < 6; ++r) {
-    dK.dof[r] = G.dof[r];
-    for (int c = 0; c < 6; ++c) dK.K[r][c] = dk[0] * g[0][r] * g[0][c] + dk[1] * g[1][r] * g[1][c] + dk[2] * g[2][r] * g[2][c];
-  }
+  const BondBlock dK = bond_block(G, dk[0], dk[1], dk[2]);
   add_block(a, f.K.Kx, dK);
   // dK = sum_t dk_t g_t g_t^T: one column sqrt|dk_t| g_t per term, an update or a downdate.
   for (int t = 0; t < 3; ++t) {
