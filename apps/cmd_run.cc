@@ -1,12 +1,12 @@
 // granlab run SCENE [--set key=value]... [--out FILE.h5] [--json] [--plan]
 //                   [--checkpoint-every N [--checkpoint F.h5]] [--resume F.h5]
-// Steps: parse, run the scene with its outputs (dem/run_scene.h), print the summary.
+// Steps: parse, run the scene with its outputs (dem/scene/run_scene.h), print the summary.
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
-#include "dem/run_scene.h"
+#include "dem/scene/run_scene.h"
 
 namespace granlab::app {
 

@@ -9,7 +9,7 @@ add_library(granlab_bench
   tradeoffs.cc)
 target_include_directories(granlab_bench PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_bench
-  PUBLIC granlab_dem nlohmann_json::nlohmann_json
+  PUBLIC granlab_dem granlab_dem_static granlab_dem_scene granlab_dem_labs nlohmann_json::nlohmann_json
   PRIVATE granlab_core granlab_continuum granlab_lab granlab_plot)
 
 # Speed, not correctness: Google Benchmark programs (never run by ctest).

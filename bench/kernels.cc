@@ -13,7 +13,7 @@
 #include "dem/bond_kernel.h"
 #include "dem/crack_growth.h"
 #include "dem/reorder.h"
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 
 namespace granlab::bench {
 

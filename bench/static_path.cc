@@ -9,9 +9,9 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
-#include "dem/griffith.h"
+#include "dem/labs/griffith.h"
 #include "dem/linear_stiffness.h"
-#include "dem/static_factor.h"
+#include "dem/static/static_factor.h"
 
 namespace granlab::bench {
 
@@ -28,7 +28,7 @@ double peak_rss_MB() {
 }
 
 // Minor page faults and system time of the process so far: fresh pages for every crack's copy
-// of the reference factor showed as both (dem/static_factor.h).
+// of the reference factor showed as both (dem/static/static_factor.h).
 struct Faults {
   double minor = 0, system_s = 0;
   static Faults now() {

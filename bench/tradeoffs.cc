@@ -8,10 +8,10 @@
 #include "continuum/bench.h"
 #include "continuum/material.h"
 #include "core/data_dir.h"
-#include "dem/griffith.h"
-#include "dem/scene.h"
+#include "dem/labs/griffith.h"
+#include "dem/scene/scene.h"
 #include "dem/stable_step.h"
-#include "dem/wave_lab.h"
+#include "dem/labs/wave_lab.h"
 #include "lab/griffith_sweep.h"
 #include "plot/plot.h"
 

@@ -24,7 +24,7 @@ constexpr calibrate::WaveReading kLawReading = calibrate::WaveReading::kSpectrum
 
 // The large Griffith sample of the strength checks, dem::large_spec(kLargeSampleScale): the
 // 150 x 301 array, whose strength at N = 25 moves by under 2 % when grown further
-// (dem/griffith.h).
+// (dem/labs/griffith.h).
 constexpr int kLargeSampleScale = 2;
 
 // The wave sample's scene overrides (CompareOptions::sets) followed by a step's own: the

@@ -13,8 +13,8 @@
 #include "core/data_dir.h"
 #include "core/output.h"
 #include "core/law.h"
-#include "dem/griffith.h"
-#include "dem/scene.h"
+#include "dem/labs/griffith.h"
+#include "dem/scene/scene.h"
 #include "lab/crack_list.h"
 
 namespace granlab::compare {

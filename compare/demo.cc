@@ -19,8 +19,8 @@
 #include "core/output.h"
 #include "core/parallel.h"
 #include "core/law.h"
-#include "dem/scene.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/scene.h"
+#include "dem/labs/wave_lab.h"
 #include "lab/table1.h"
 
 namespace granlab::compare {

@@ -132,7 +132,7 @@ std::string gauge_paragraph(const json& j) {
   std::string r;
   const json& g = st["gauge"];
   r += "Gauge stiffness (an extensometer: stress over the strain between the bands at a quarter and three quarters "
-       "of the grip separation, free of the grips' end zones; dem/uniaxial.h): along DEM " +
+       "of the grip separation, free of the grips' end zones; dem/labs/uniaxial.h): along DEM " +
        num(g["dem_Pa"], "%.4g") + " Pa, continuum " + pct(g["relative_error"]) + ", orthotropic law " +
        pct(g["orthotropic_law"]["relative_error"]);
   if (st.contains("horizontal") && st["horizontal"].contains("gauge")) {

@@ -11,7 +11,7 @@
 #include "continuum/scene.h"
 #include "core/data_dir.h"
 #include "core/elastic.h"
-#include "dem/uniaxial.h"
+#include "dem/labs/uniaxial.h"
 
 namespace granlab::compare {
 
@@ -29,7 +29,7 @@ continuum::StaticRun grip_run(const Law& l, double W, double H) {
                                                          continuum::integer_override("geometry.ny", ny)}));
 }
 
-// The extensometer reading (dem/uniaxial.h): the strain between the quarter-height bands,
+// The extensometer reading (dem/labs/uniaxial.h): the strain between the quarter-height bands,
 // from the same continuum runs as the grip stiffness.
 json gauge(const dem::UniaxialResult& dem_run, const continuum::StaticRun& c, const continuum::StaticRun& co) {
   const double dem_Pa = dem_run.gauge_stiffness_Pa;

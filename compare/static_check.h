@@ -1,5 +1,5 @@
 // Step 4 of the end-to-end check: the quasi-static uniaxial stiffness of the wave sample, an
-// experiment no law was fitted to. The DEM network between two grips (dem/uniaxial.h) against
+// experiment no law was fitted to. The DEM network between two grips (dem/labs/uniaxial.h) against
 // the continuum block between the grips' mean heights, with each law; along the deposition
 // and across it (the sample turned by -90 degrees, gripped at its side columns).
 #pragma once
@@ -7,7 +7,7 @@
 
 #include "compare/wave_check.h"
 #include "core/law.h"
-#include "dem/wave_lab.h"
+#include "dem/labs/wave_lab.h"
 
 namespace granlab::compare {
 

@@ -8,7 +8,7 @@
 #include "compare/common.h"
 #include "core/data_dir.h"
 #include "core/parallel.h"
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 #include "plot/plot.h"
 
 namespace granlab::compare {

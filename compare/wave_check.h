@@ -9,7 +9,7 @@
 
 #include "analysis/wave_estimators.h"
 #include "core/law.h"
-#include "dem/wave_lab.h"
+#include "dem/labs/wave_lab.h"
 
 namespace granlab::compare {
 

@@ -10,7 +10,7 @@
 #include "core/data_dir.h"
 #include "core/output.h"
 #include "core/parallel.h"
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 
 namespace granlab::compare {
 

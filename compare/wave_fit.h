@@ -15,7 +15,7 @@
 #include "calibrate/continuum_fit.h"
 #include "calibrate/orthotropic_fit.h"
 #include "core/law.h"
-#include "dem/wave_lab.h"
+#include "dem/labs/wave_lab.h"
 
 namespace granlab::compare {
 

@@ -1,5 +1,5 @@
 // Frames of a continuum wave run for ParaView (docs/cli.md, "granlab continuum"), the same way
-// as the DEM's (dem/frames.h), so a DEM run and its continuum twin open side by side: beside
+// as the DEM's (dem/scene/frames.h), so a DEM run and its continuum twin open side by side: beside
 // `--frames F.xmf`, the data F.frames.h5. Each frame is the mesh (triangles over the nodes'
 // reference positions) with the nodes' displacement and velocity (vectors; warp by the
 // displacement to see the deformed block) and the elements' stress sxx, syy, sxy. Written as

@@ -1,4 +1,4 @@
-// What granlab's sparse Cholesky factorisations (the DEM's static path, dem/static_factor.h,
+// What granlab's sparse Cholesky factorisations (the DEM's static path, dem/static/static_factor.h,
 // the continuum's static solves, continuum/fracture.h, the network model's exact estimate,
 // network/effective_elastic.h) need around CHOLMOD: its workspace with the settings granlab
 // uses, OpenMP and BLAS kept from oversubscribing the cores, low-rank modifications given as

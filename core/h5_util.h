@@ -1,4 +1,4 @@
-// The HDF5 calls granlab's outputs share (dem/hdf5_io.cc, dem/checkpoint.cc, dem/frames.cc, continuum/frames.cc): RAII handles,
+// The HDF5 calls granlab's outputs share (dem/scene/hdf5_io.cc, dem/scene/checkpoint.cc, dem/scene/frames.cc, continuum/frames.cc): RAII handles,
 // typed 1D and 2D datasets with their units and description, string and number attributes,
 // and the write-to-a-temporary-then-rename of every output file (core/output.h).
 //

@@ -3,7 +3,7 @@
 // A scene that would exceed one is bad input; the message gives the estimate and the key that
 // raises the limit, so a 1e10-particle lattice or a 1e13-step run is refused in milliseconds
 // instead of ending in std::bad_alloc after minutes. What a scene will hold is estimated by
-// its solver (dem/size_estimate.h, continuum/scene.h).
+// its solver (dem/scene/size_estimate.h, continuum/scene.h).
 #pragma once
 #include <string>
 

@@ -1,4 +1,4 @@
-// The XDMF 2 text that indexes granlab's frame files for ParaView (dem/frames.cc,
+// The XDMF 2 text that indexes granlab's frame files for ParaView (dem/scene/frames.cc,
 // continuum/frames.cc): data items that point into an HDF5 file, and attributes.
 #pragma once
 #include <sstream>

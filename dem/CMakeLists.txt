@@ -1,3 +1,11 @@
+# The DEM side in four libraries, each in its own folder, one way up:
+#   granlab_dem         (dem/)         the model: the state, the bond and contact laws, their
+#                                      kernels, samples (deposit, trim, reorder), the stable
+#                                      step and the step loop with its energy ledger;
+#   granlab_dem_static  (dem/static/)  the static path: the CHOLMOD factor and the events;
+#   granlab_dem_scene   (dem/scene/)   input and output: the scene reader, a scene's sample
+#                                      and run, HDF5 results, checkpoints and frames;
+#   granlab_dem_labs    (dem/labs/)    the laboratories: the wave, Griffith and uniaxial tests.
 add_library(granlab_dem
   # the sample's state and the bond and contact laws
   state.cc
@@ -7,43 +15,25 @@ add_library(granlab_dem
   integrator_vector.cc
   contact.cc
   world.cc
-  # the linearised network, the stable step and the static path
+  # the linearised network and the stable step
   linear_stiffness.cc
   stable_step.cc
-  static_factor.cc
-  static_network.cc
   crack_growth.cc
   # a run: the step loop and its energy ledger
   energy_ledger.cc
   simulation.cc
   run_plan.cc
-  # the scene path: parsing, sample, world, probes, prepared run
-  scene_file.cc
-  sample.cc
+  # samples: deposition, trimming, memory order, probes, porosity
   deposit.cc
-  deposit_cache.cc
   reorder.cc
-  build_world.cc
   probes.cc
-  run_options.cc
-  run_summary.cc
-  run_scene.cc
-  size_estimate.cc
   porosity.cc
-  trim.cc
-  hdf5_io.cc
-  checkpoint.cc
-  frames.cc
-  # the laboratories
-  wave_lab.cc
-  griffith.cc
-  uniaxial.cc)
+  trim.cc)
 target_include_directories(granlab_dem PUBLIC ${CMAKE_SOURCE_DIR})
-# Public: the headers include analysis/ and Eigen, and the functions throw core/'s error
+# Public: the headers include Eigen, and the functions throw core/'s error
 # kinds (InputError, UnstableError) to their callers. Private: GSL (the strip integrals,
-# the porosity window), HDF5 (outputs and the sample cache), CHOLMOD (the static path's
-# factor), Highway (the vector bond kernel) and OpenMP (the kernels' pragmas).
-target_link_libraries(granlab_dem PUBLIC granlab_core granlab_analysis Eigen3::Eigen PRIVATE GSL::gsl hdf5::hdf5 SuiteSparse::CHOLMOD hwy::hwy)
+# the porosity window), Highway (the vector bond kernel) and OpenMP (the kernels' pragmas).
+target_link_libraries(granlab_dem PUBLIC granlab_core Eigen3::Eigen PRIVATE GSL::gsl hwy::hwy)
 if(GRANLAB_OPENMP)
   target_link_libraries(granlab_dem PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -56,3 +46,7 @@ set_source_files_properties(bond_kernel.cc PROPERTIES COMPILE_OPTIONS -ffp-contr
 # GCC 12 still fuses an SLP-vectorised (a b - c d, a d + c b) into vfmaddsub under
 # -ffp-contract=off (seen in the scalar lanes of this file on the AVX2 target).
 set_source_files_properties(bond_kernel_vector.cc integrator_vector.cc PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-slp-vectorize")
+
+add_subdirectory(static)
+add_subdirectory(scene)
+add_subdirectory(labs)

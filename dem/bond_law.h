@@ -6,7 +6,7 @@
 //   the vector kernel (dem/bond_kernel_vector.cc)        bit for bit (tests/dem/bond_kernel_vector_test.cc)
 //   the stable step's matrix-free operator               to 1e-13 of the assembled K
 //     (dem/stable_step.cc)                               (tests/dem/bond_law_test.cc)
-//   the static factor's rank updates (dem/static_factor.cc)  bond_block of the stiffness change
+//   the static factor's rank updates (dem/static/static_factor.cc)  bond_block of the stiffness change
 //
 // For a bond (i, j): d = |x_j - x_i|, n = (x_j - x_i) / d, t = (-n_y, n_x), theta the
 // unwrapped bond-line angle, Rs = R_i + R_j, q = Rs / d:

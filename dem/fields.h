@@ -16,8 +16,8 @@ namespace granlab::dem {
 // Where an array goes, as bits of Field::use.
 enum FieldUse : unsigned {
   kRestart = 1,  // changes during a run: a checkpoint writes it and a resume restores it
-  kOutput = 2,   // written to the run's HDF5 file (dem/hdf5_io.h)
-  kFrame = 4,    // written to every ParaView frame (dem/frames.h)
+  kOutput = 2,   // written to the run's HDF5 file (dem/scene/hdf5_io.h)
+  kFrame = 4,    // written to every ParaView frame (dem/scene/frames.h)
 };
 
 struct Field {

@@ -2,7 +2,7 @@
 //     K = sum_bonds K_n g_n g_n^T + K_s g_s g_s^T + K_r g_r g_r^T,
 // g the gradients of u_n, u_s and dpsi with respect to (x_i, y_i, phi_i, x_j, y_j, phi_j)
 // (dem/bond_kernel.h), over 3 dofs (x, y, phi) per particle. The stable step
-// (dem/stable_step.h) takes its largest eigenvalue, the static path (dem/static_network.h)
+// (dem/stable_step.h) takes its largest eigenvalue, the static path (dem/static/static_network.h)
 // solves with it; both assemble it here.
 #pragma once
 #include <cstddef>

@@ -1,6 +1,6 @@
 // What a scene asks of its sample, as plain data: a lattice or a deposit, the named
-// particle groups and their drives. Read by the scene parser (dem/scene_file.h), used by
-// the sample builders (dem/sample.h, dem/deposit.h); neither needs the other.
+// particle groups and their drives. Read by the scene parser (dem/scene/scene_file.h), used by
+// the sample builders (dem/scene/sample.h, dem/deposit.h); neither needs the other.
 #pragma once
 #include <array>
 #include <cstdint>

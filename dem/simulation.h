@@ -37,7 +37,7 @@ struct BondEvolution {
 struct RunResult;
 
 // The step loop's state between two steps beyond the world: what a checkpoint keeps so that
-// a resumed run continues bit for bit (dem/checkpoint.h). The forces of the last step are in
+// a resumed run continues bit for bit (dem/scene/checkpoint.h). The forces of the last step are in
 // the world's particles (F_n, needed by the next first kick); the damping forces of the last
 // evaluation and the kinematic particles' internal forces are needed for the work terms.
 struct LoopState {
@@ -53,7 +53,7 @@ struct LoopState {
 using CheckpointWriter = std::function<void(const World&, const LoopState&, const RunResult&)>;
 
 struct RunOptions {
-  double dt_s = 0;            // the step, a fraction of the stable step (dem/run_options.h)
+  double dt_s = 0;            // the step, a fraction of the stable step (dem/scene/run_options.h)
   std::size_t steps = 0;
   std::size_t sample_every = 1;
   RegionProbe region_probe;   // empty: off
@@ -62,7 +62,7 @@ struct RunOptions {
   bool progress = false;      // progress lines on stderr
   std::size_t energy_check_every = 64;
   double ledger_tolerance = kDefaultLedgerTolerance;  // of the energy throughput; 0: unchecked
-  std::size_t frame_every = 0;       // 0: no frames from the loop (dem/frames.h)
+  std::size_t frame_every = 0;       // 0: no frames from the loop (dem/scene/frames.h)
   std::function<void(const World&, std::size_t step)> frame;
   std::size_t checkpoint_every = 0;  // 0: no checkpoints
   CheckpointWriter checkpoint;

@@ -20,7 +20,7 @@
 // bond path to the largest bonded cluster (a loose cluster makes the static network
 // singular and rattles in a wave test). The remaining bonds keep their bonding geometry, so
 // the sample is at rest and unstressed. The cut is made after the deposit cache
-// (dem/deposit_cache.h), which holds the untrimmed settled disks only.
+// (dem/scene/deposit_cache.h), which holds the untrimmed settled disks only.
 #pragma once
 #include <cstddef>
 #include <string>

@@ -1,5 +1,5 @@
 // A world is everything one run integrates: the sample, the bond law, the boundary
-// conditions and the scene options. It is built from a scene (dem/build_world.h) or by hand.
+// conditions and the scene options. It is built from a scene (dem/scene/build_world.h) or by hand.
 #pragma once
 #include <cstdint>
 #include <limits>

@@ -1,7 +1,7 @@
 # libFuzzer harnesses over every parser, in their own configuration (clang, with
 # AddressSanitizer and UndefinedBehaviorSanitizer); scripts/fuzz.sh builds and runs them.
 set(harnesses
-  scene_fuzzer:granlab_dem
+  scene_fuzzer:granlab_dem_scene
   continuum_scene_fuzzer:granlab_continuum
   csv_fuzzer:granlab_calibrate
   crack_list_fuzzer:granlab_lab

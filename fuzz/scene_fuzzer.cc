@@ -2,7 +2,7 @@
 // input either loads or ends in InputError (anything else escapes and libFuzzer reports it).
 #include "core/data_dir.h"
 #include "core/errors.h"
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 #include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -16,4 +16,4 @@ add_library(granlab_inverse
 target_include_directories(granlab_inverse PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_inverse
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE granlab_core granlab_ensemble granlab_dem granlab_calibrate granlab_lab granlab_network NLopt::nlopt hdf5::hdf5)
+  PRIVATE granlab_core granlab_ensemble granlab_dem granlab_dem_scene granlab_dem_labs granlab_calibrate granlab_lab granlab_network NLopt::nlopt hdf5::hdf5)

@@ -6,10 +6,10 @@
 
 #include "calibrate/griffith.h"
 #include "core/format.h"
-#include "dem/griffith.h"
+#include "dem/labs/griffith.h"
 #include "ensemble/ensemble.h"
-#include "dem/scene.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/scene.h"
+#include "dem/labs/wave_lab.h"
 #include "inverse/wall_clock.h"
 
 namespace granlab::inverse {

@@ -1,7 +1,7 @@
 // The laboratories behind an inverse study (inverse.h): the wave laboratory averaged over a
 // seed block and, for a K_Ic target, the Griffith laboratory, read into one vector of outputs.
 //
-// K_Ic (only when the study has a K_Ic target): the Griffith laboratory (dem/griffith.h) on a
+// K_Ic (only when the study has a K_Ic target): the Griffith laboratory (dem/labs/griffith.h) on a
 // regular square array with the evaluation's bond material, flat cracks of the study's lengths,
 // and fit_griffith (with a0 and the finite-width correction). Up to the first new break the
 // static network is linear and the growth criterion is K_tip >= K_Ic_b, so every strength,

@@ -7,8 +7,8 @@
 #include <iostream>
 
 #include "dem/bond_kernel.h"
-#include "dem/scene_file.h"
-#include "dem/size_estimate.h"
+#include "dem/scene/scene_file.h"
+#include "dem/scene/size_estimate.h"
 #include "ensemble/ensemble.h"
 #include "inverse/inverse.h"
 #include "inverse/laboratories.h"

@@ -9,7 +9,7 @@
 
 #include "core/errors.h"
 #include "core/toml_input.h"
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 
 namespace granlab::inverse {
 

@@ -64,7 +64,7 @@ struct Target {
   double tolerance = -1;         // relative; < 0: none (reported, not required)
 };
 
-// The Griffith laboratory run for a K_Ic target (dem/griffith.h): a regular square array of
+// The Griffith laboratory run for a K_Ic target (dem/labs/griffith.h): a regular square array of
 // rows x columns disks of the scene's radius, the given surface gap, the scene's bond
 // material, flat centre cracks of `cracks` severed bonds, static (event-driven) strengths.
 struct GriffithLabSettings {

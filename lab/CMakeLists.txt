@@ -10,5 +10,5 @@ add_library(granlab_lab
   griffith_sweep.cc
   griffith_figures.cc)
 target_include_directories(granlab_lab PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_lab PUBLIC granlab_core granlab_dem granlab_plot nlohmann_json::nlohmann_json
+target_link_libraries(granlab_lab PUBLIC granlab_core granlab_dem granlab_dem_scene granlab_dem_labs granlab_plot nlohmann_json::nlohmann_json
   PRIVATE NLopt::nlopt)

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/griffith.h"
+#include "dem/labs/griffith.h"
 #include "lab/griffith_sweep.h"
 
 namespace granlab::lab {

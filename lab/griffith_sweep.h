@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dem/griffith.h"
+#include "dem/labs/griffith.h"
 
 namespace granlab::lab {
 

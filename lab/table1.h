@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 
 namespace granlab::lab {
 

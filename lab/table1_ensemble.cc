@@ -8,8 +8,8 @@
 
 #include "core/errors.h"
 #include "core/parallel.h"
-#include "dem/scene.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/scene.h"
+#include "dem/labs/wave_lab.h"
 #include "lab/table1.h"
 
 namespace granlab::lab {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 #include "plot/plot.h"
 
 namespace granlab::lab {

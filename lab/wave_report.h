@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dem/wave_lab.h"
+#include "dem/labs/wave_lab.h"
 
 namespace granlab::lab {
 

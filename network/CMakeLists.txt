@@ -6,4 +6,4 @@ add_library(granlab_network
   effective_elastic.cc
   report.cc)
 target_include_directories(granlab_network PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_network PUBLIC granlab_core granlab_dem Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(granlab_network PUBLIC granlab_core granlab_dem granlab_dem_scene granlab_dem_labs Eigen3::Eigen nlohmann_json::nlohmann_json)

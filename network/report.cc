@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "dem/build_world.h"
-#include "dem/scene_file.h"
-#include "dem/uniaxial.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/build_world.h"
+#include "dem/scene/scene_file.h"
+#include "dem/labs/uniaxial.h"
+#include "dem/labs/wave_lab.h"
 
 namespace granlab::network {
 

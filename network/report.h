@@ -2,7 +2,7 @@
 // wave laboratory builds it, a window (the deposit's bulk window, dem/porosity.h, or the
 // whole box), the three estimates of network/effective_elastic.h with their moduli, wave
 // speeds and ratios to the exact one, and beside them the static DEM uniaxial test along and
-// across the deposition (dem/uniaxial.h) on the whole sample.
+// across the deposition (dem/labs/uniaxial.h) on the whole sample.
 #pragma once
 #include <string>
 #include <vector>

@@ -11,11 +11,11 @@
 #include "core/output.h"
 #include "core/result_check.h"
 #include "dem/crack_growth.h"
-#include "dem/run_options.h"
-#include "dem/run_summary.h"
-#include "dem/scene_file.h"
+#include "dem/scene/run_options.h"
+#include "dem/scene/run_summary.h"
+#include "dem/scene/scene_file.h"
 #include "dem/simulation.h"
-#include "dem/wave_lab.h"
+#include "dem/labs/wave_lab.h"
 #include "inverse/run.h"
 #include "lab/wave_report.h"
 #include "python/convert.h"
@@ -47,7 +47,7 @@ dem::Scene resolve_scene(const py::object& scene_or_path, const Sets& overrides)
   return dem::load_scene(path, overrides);
 }
 
-// What `granlab run --json` prints (dem/run_summary.h), and what a script also wants to know.
+// What `granlab run --json` prints (dem/scene/run_summary.h), and what a script also wants to know.
 nlohmann::json run_summary(const dem::Scene& sc, const dem::PreparedRun& pr, const dem::RunResult& r) {
   nlohmann::json j = dem::run_summary(sc, pr.world, pr.stable, pr.options, r);
   j["stopped_on_break"] = r.stopped_on_break;

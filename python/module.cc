@@ -14,8 +14,8 @@
 
 #include "core/data_dir.h"
 #include "core/errors.h"
-#include "dem/scene_file.h"
-#include "dem/size_estimate.h"
+#include "dem/scene/scene_file.h"
+#include "dem/scene/size_estimate.h"
 #include "python/labs.h"
 
 namespace py = pybind11;
@@ -55,7 +55,7 @@ void register_scene(py::module_& m) {
       .def_property_readonly(
           "n_particles_estimate",
           [](const Scene& sc) { return static_cast<long long>(std::llround(granlab::dem::estimate_setup(sc).particles)); },
-          "particles the sample will hold, estimated before it is built (dem/size_estimate.h)")
+          "particles the sample will hold, estimated before it is built (dem/scene/size_estimate.h)")
       .def("__repr__", [](const Scene& sc) {
         return "<granlab.Scene '" + sc.title + "' from " + sc.path + " with " +
                std::to_string(sc.overrides.size()) + " override(s)>";

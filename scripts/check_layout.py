@@ -20,18 +20,21 @@ import shutil
 import subprocess
 import sys
 
-LIBRARIES = ["core", "ensemble", "analysis", "plot", "dem", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "sweep", "network",
+LIBRARIES = ["core", "ensemble", "analysis", "plot", "dem", "dem/static", "dem/scene", "dem/labs", "lab", "continuum", "calibrate", "inverse", "compare", "bench", "sweep", "network",
              "apps", "python"]
-TARGET_OF = {lib: "granlab_" + lib for lib in LIBRARIES}
+TARGET_OF = {lib: "granlab_" + lib.replace("/", "_") for lib in LIBRARIES}
 TARGET_OF["apps"] = "granlab"
 MAX_FILE_LINES = 500
 MAX_FUNCTION_LINES = 80
 OUTSIDE = re.compile(r"\.\./shared|[Ii]ssue #?[0-9]|[Ss]ession [0-9]")
-INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.M)
+INCLUDE = re.compile(r'^\s*#\s*include\s+"((?:[a-z_]+/)*[a-z_]+)/[^/"]+"', re.M)
 
 
 def sources(folder):
-    return sorted(p for p in folder.rglob("*") if p.suffix in (".cc", ".h", ".cpp", ".hpp"))
+    """The folder's own sources: those of a sub-folder that is a library of its own are its."""
+    own = [folder / lib.split("/", 1)[1] for lib in LIBRARIES if lib.startswith(folder.name + "/")]
+    return sorted(p for p in folder.rglob("*") if p.suffix in (".cc", ".h", ".cpp", ".hpp")
+                  and not any(o in p.parents for o in own))
 
 
 def cmake_links(folder):
@@ -41,7 +44,7 @@ def cmake_links(folder):
     links = set()
     for target, body in re.findall(r"target_link_libraries\(\s*([A-Za-z0-9_]+)([^)]*)\)", text):
         if target in own:
-            links |= set(re.findall(r"\bgranlab_[a-z]+\b", body))
+            links |= set(re.findall(r"\bgranlab_[a-z_]+\b", body))
     return links - own
 
 

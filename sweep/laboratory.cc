@@ -4,15 +4,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dem/run_scene.h"
-#include "dem/scene_file.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/run_scene.h"
+#include "dem/scene/scene_file.h"
+#include "dem/labs/wave_lab.h"
 
 namespace granlab::sweep {
 
 namespace {
 
-// granlab run's summary (dem/run_summary.h) at these JSON pointers; the wall time is left out,
+// granlab run's summary (dem/scene/run_summary.h) at these JSON pointers; the wall time is left out,
 // so a table is the same on every machine load and rank count.
 const std::vector<std::string> kRunPointers = {
     "/n_particles", "/n_bonds", "/porosity", "/height_m", "/dt_s", "/stable_step/dt_s", "/steps", "/bonds_broken",

@@ -1,5 +1,5 @@
-// What one job of a sweep runs and records: the wave laboratory (dem/wave_lab.h) or the scene
-// as `granlab run` runs it (dem/run_scene.h), reduced to a fixed list of numbers.
+// What one job of a sweep runs and records: the wave laboratory (dem/labs/wave_lab.h) or the scene
+// as `granlab run` runs it (dem/scene/run_scene.h), reduced to a fixed list of numbers.
 #pragma once
 #include <string>
 #include <vector>

@@ -13,8 +13,8 @@
 #include "core/interrupt.h"
 #include "core/output.h"
 #include "dem/bond_kernel.h"
-#include "dem/scene_file.h"
-#include "dem/size_estimate.h"
+#include "dem/scene/scene_file.h"
+#include "dem/scene/size_estimate.h"
 #include "ensemble/ensemble.h"
 #include "sweep/laboratory.h"
 

@@ -8,7 +8,7 @@
 #include "core/input_file.h"
 #include "core/sha256.h"
 #include "core/toml_input.h"
-#include "dem/scene.h"
+#include "dem/scene/scene.h"
 
 namespace granlab::sweep {
 

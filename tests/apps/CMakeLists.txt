@@ -15,7 +15,7 @@ add_executable(test_apps
   result_checks_test.cc)
 # granlab_core: the data folder (core/data_dir.h) the commands read; granlab_dem: the HDF5
 # outputs the restart tests compare.
-target_link_libraries(test_apps PRIVATE granlab_test_cli granlab_core granlab_dem hdf5::hdf5 nlohmann_json::nlohmann_json
+target_link_libraries(test_apps PRIVATE granlab_test_cli granlab_core granlab_dem_scene hdf5::hdf5 nlohmann_json::nlohmann_json
   GTest::gtest_main)
 target_compile_definitions(test_apps PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_apps granlab)

@@ -8,7 +8,7 @@
 
 #include <hdf5.h>
 
-#include "dem/hdf5_io.h"
+#include "dem/scene/hdf5_io.h"
 #include "tests/apps/command_test.h"
 
 using granlab::cli_test::CommandTest;

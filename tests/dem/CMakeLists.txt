@@ -21,7 +21,7 @@ add_executable(test_dem
   energy_ledger_test.cc
   fields_test.cc
   bond_law_test.cc)
-target_link_libraries(test_dem PRIVATE granlab_dem hwy::hwy GTest::gtest_main)
+target_link_libraries(test_dem PRIVATE granlab_dem granlab_dem_static granlab_dem_scene granlab_dem_labs hwy::hwy GTest::gtest_main)
 target_compile_definitions(test_dem PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>")
 add_dependencies(test_dem granlab)
 gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60)

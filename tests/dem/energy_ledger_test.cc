@@ -11,7 +11,7 @@
 #include "core/data_dir.h"
 #include "core/errors.h"
 #include "dem/bond_kernel.h"
-#include "dem/run_scene.h"
+#include "dem/scene/run_scene.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
 #include "test_util.h"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "dem/griffith.h"
+#include "dem/labs/griffith.h"
 #include "dem/stable_step.h"
 
 using namespace granlab::dem;

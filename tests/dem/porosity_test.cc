@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "dem/scene_file.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/scene_file.h"
+#include "dem/labs/wave_lab.h"
 
 namespace granlab::dem {
 namespace {

@@ -10,8 +10,8 @@
 #include "dem/bond_kernel.h"
 #include "core/errors.h"
 #include "dem/reorder.h"
-#include "dem/build_world.h"
-#include "dem/scene_file.h"
+#include "dem/scene/build_world.h"
+#include "dem/scene/scene_file.h"
 #include "test_util.h"
 
 namespace granlab::dem {

@@ -12,9 +12,9 @@
 #include "core/errors.h"
 #include "core/sha256.h"
 #include "core/data_dir.h"
-#include "dem/hdf5_io.h"
-#include "dem/build_world.h"
-#include "dem/scene_file.h"
+#include "dem/scene/hdf5_io.h"
+#include "dem/scene/build_world.h"
+#include "dem/scene/scene_file.h"
 
 using namespace granlab::dem;
 namespace fs = std::filesystem;

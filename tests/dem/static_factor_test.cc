@@ -1,4 +1,4 @@
-// The static path's factor (dem/static_factor.h): its low-rank updates, the shared reference
+// The static path's factor (dem/static/static_factor.h): its low-rank updates, the shared reference
 // factor and the singularity test, each against a factorisation made afresh.
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <random>
 
 #include "core/threads.h"
-#include "dem/griffith.h"
-#include "dem/static_factor.h"
-#include "dem/static_network.h"
+#include "dem/labs/griffith.h"
+#include "dem/static/static_factor.h"
+#include "dem/static/static_network.h"
 
 using namespace granlab::dem;
 

@@ -2,7 +2,7 @@
 #pragma once
 #include <random>
 
-#include "dem/sample.h"
+#include "dem/scene/sample.h"
 #include "dem/simulation.h"
 #include "dem/stable_step.h"
 #include "dem/world.h"

@@ -19,12 +19,12 @@
 #include "core/data_dir.h"
 #include "core/errors.h"
 #include "dem/bond_kernel.h"
-#include "dem/build_world.h"
+#include "dem/scene/build_world.h"
 #include "dem/porosity.h"
-#include "dem/sample.h"
-#include "dem/scene_file.h"
-#include "dem/uniaxial.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/sample.h"
+#include "dem/scene/scene_file.h"
+#include "dem/labs/uniaxial.h"
+#include "dem/labs/wave_lab.h"
 
 using namespace granlab::dem;
 

@@ -1,10 +1,10 @@
-// Quasi-static uniaxial stiffness between grips (dem/uniaxial.h) against the square
+// Quasi-static uniaxial stiffness between grips (dem/labs/uniaxial.h) against the square
 // lattice's analytic C22 = k_n (calibrate/lattice.h: each column is a chain of rows - 1
 // bonds in series and the horizontal bonds neither stretch nor shear under uniform stretch).
 #include <gtest/gtest.h>
 
-#include "dem/griffith.h"
-#include "dem/uniaxial.h"
+#include "dem/labs/griffith.h"
+#include "dem/labs/uniaxial.h"
 
 using namespace granlab::dem;
 

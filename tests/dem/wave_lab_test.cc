@@ -1,7 +1,7 @@
 // The wave laboratory (docs/physics.md section 6.1): dimensional scaling, conservation of the
 // ringing, reproducible samples, and the estimators on a lattice with known speeds.
-#include "dem/build_world.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/build_world.h"
+#include "dem/labs/wave_lab.h"
 #include "core/data_dir.h"
 
 #include "dem/bond_kernel.h"

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
-#include "dem/scene.h"
-#include "dem/wave_lab.h"
+#include "dem/scene/scene.h"
+#include "dem/labs/wave_lab.h"
 #include "lab/table1.h"
 #include "lab/table1_ensemble.h"
 #include "lab/table1_fit.h"

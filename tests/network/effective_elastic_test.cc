@@ -10,7 +10,7 @@
 
 #include "calibrate/lattice.h"
 #include "core/errors.h"
-#include "dem/sample.h"
+#include "dem/scene/sample.h"
 #include "dem/world.h"
 #include "network/effective_elastic.h"
 
