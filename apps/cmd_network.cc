@@ -38,9 +38,13 @@ void print_row(const char* name, const nlohmann::json& e) {
 }
 
 void print_summary(const nlohmann::json& j) {
-  std::fprintf(stderr, "window %s: %d disks inside (%d boundary, %d free, %d floating), %.1f bonds, coordination %.3f\n",
+  std::fprintf(stderr,
+               "window %s: %d disks own its cells (%d boundary, %d free, %d floating; %d surface cells %s), %.4g mm2, "
+               "%.1f bonds, coordination %.3f\n",
                j["window"].get<std::string>().c_str(), j["n_inside"].get<int>(), j["n_boundary"].get<int>(),
-               j["n_free"].get<int>(), j["n_floating"].get<int>(), j["weighted_bonds"].get<double>(),
+               j["n_free"].get<int>(), j["n_floating"].get<int>(), j["n_on_box"].get<int>(),
+               j["window"] == "full" ? "kept" : "left out",
+               j["window_m"]["area_m2"].get<double>() * 1e6, j["weighted_bonds"].get<double>(),
                j["coordination"].get<double>());
   print_row("affine", j["affine"]);
   print_row("local", j["local"]);
@@ -59,7 +63,9 @@ void register_network(CLI::App& app) {
   auto* cmd = app.add_subcommand("network", "Analytic elastic model of the bond network: affine, Rayleigh-Ritz and exact stiffness");
   cmd->add_option("scene", a->scene, "scene file (TOML)")->required();
   cmd->add_option("--set", a->sets, "override a scene key: dotted.key=value");
-  cmd->add_option("--window", a->window, "the measuring window: bulk (the deposit's bulk window) or full (the whole box)");
+  cmd->add_option("--window", a->window,
+                  "the measuring window: bulk (the cells of the particles in the deposit's bulk window) or full (the whole "
+                  "sample as a body)");
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
   cmd->add_flag("--no-uniaxial", a->no_uniaxial, "skip the static DEM uniaxial tests printed beside the model");
   cmd->callback([a] {

@@ -4,6 +4,7 @@
 # workspace); and the scene-level report the command prints.
 add_library(granlab_network
   effective_elastic.cc
+  power_cells.cc
   report.cc)
 target_include_directories(granlab_network PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_network PUBLIC granlab_core granlab_dem Eigen3::Eigen nlohmann_json::nlohmann_json)

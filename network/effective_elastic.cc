@@ -10,6 +10,7 @@
 #include "dem/clusters.h"
 #include "dem/linear_stiffness.h"
 #include "core/cholmod_util.h"
+#include "network/power_cells.h"
 
 namespace granlab::network {
 
@@ -128,27 +129,57 @@ double segment_fraction_in_window(double ax, double ay, double bx, double by, co
   return t1 > t0 ? t1 - t0 : 0.0;
 }
 
-WindowNetwork window_network(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w) {
+dem::Window disks_extent(const dem::Particles& p) {
+  dem::Window e{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (std::size_t q = 0; q < p.size(); ++q) {
+    e.x0 = std::min(e.x0, p.x[q] - p.r[q]), e.x1 = std::max(e.x1, p.x[q] + p.r[q]);
+    e.y0 = std::min(e.y0, p.y[q] - p.r[q]), e.y1 = std::max(e.y1, p.y[q] + p.r[q]);
+  }
+  return e;
+}
+
+// The window's region is the union of the inside particles' power cells (docs/physics.md
+// section 10.1): A their area, w_k the fraction of bond k's segment in them. On a lattice
+// the cells of particles clear of the surface are the unit cells, so A and the bond line
+// count exactly one periodic cell per inside particle, wherever the rectangle's edges fall.
+WindowNetwork window_network(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w,
+                             const dem::Window& box, SurfaceCells surface) {
   WindowNetwork net;
   net.window = w;
-  net.area_m2 = (w.x1 - w.x0) * (w.y1 - w.y0);
-  if (!(net.area_m2 > 0)) throw ResultError("network model: the window is empty");
+  net.box = box;
+  net.window_area_m2 = (w.x1 - w.x0) * (w.y1 - w.y0);
+  if (!(net.window_area_m2 > 0)) throw ResultError("network model: the window is empty");
   const std::size_t n = p.size();
   net.inside.assign(n, 0);
+  for (std::size_t q = 0; q < n; ++q)
+    net.inside[q] = p.x[q] >= w.x0 && p.x[q] <= w.x1 && p.y[q] >= w.y0 && p.y[q] <= w.y1;
+  PowerCells cells = power_cells(p, net.inside, box);
+  for (std::size_t q = 0; q < n; ++q) {
+    net.n_on_box += net.inside[q] && cells.on_box[q];
+    if (net.inside[q] && cells.on_box[q] && surface == SurfaceCells::kLeaveOut)
+      net.inside[q] = 0, cells.cell[q] = {}, cells.area_m2[q] = 0.0;
+  }
+  net.cell_area_m2 = cells.area_m2;
   std::vector<std::uint8_t> boundary(n, 0);
   for (std::size_t q = 0; q < n; ++q) {
-    net.inside[q] = p.x[q] >= w.x0 && p.x[q] <= w.x1 && p.y[q] >= w.y0 && p.y[q] <= w.y1;
-    boundary[q] = net.inside[q] && distance_to_edge(p.x[q], p.y[q], w) < 2.0 * p.r[q];
+    if (!net.inside[q]) continue;
+    net.area_m2 += cells.area_m2[q];
+    net.solid_area_m2 += M_PI * p.r[q] * p.r[q];
+    boundary[q] = distance_to_edge(p.x[q], p.y[q], w) < 2.0 * p.r[q];
   }
-  net.weight.assign(b.size(), 0.0);
+  if (!(net.area_m2 > 0))
+    throw ResultError("network model: no particle owns a cell in the window (no centre in it, or only the surface's)");
+  net.weight = bond_fractions_in_cells(p, b, cells);
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (b.broken[k]) continue;
     const std::size_t i = b.i[k], j = b.j[k];
-    net.weight[k] = segment_fraction_in_window(p.x[i], p.y[i], p.x[j], p.y[j], w);
     net.weighted_bonds += net.weight[k];
     if (net.inside[i] && net.inside[j]) ++net.n_bonds_inside;
-    if (net.inside[i] && !net.inside[j]) boundary[i] = 1;
-    if (net.inside[j] && !net.inside[i]) boundary[j] = 1;
+    // Bonds that reach outside the cells join prescribed particles only: the weights never
+    // enter a free particle's equilibrium.
+    const bool partial = net.weight[k] < 1.0;
+    if (net.inside[i] && (!net.inside[j] || partial)) boundary[i] = 1;
+    if (net.inside[j] && (!net.inside[i] || partial)) boundary[j] = 1;
   }
   net.free.assign(n, 0);
   for (std::size_t q = 0; q < n; ++q) {
@@ -232,8 +263,13 @@ Eigen::Matrix3d love_weber_stress(const dem::Particles& p, const dem::Bonds& b, 
 }
 
 ElasticEstimates effective_elastic(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w) {
+  return effective_elastic(p, b, w, disks_extent(p));
+}
+
+ElasticEstimates effective_elastic(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w,
+                                   const dem::Window& box, SurfaceCells surface) {
   ElasticEstimates e;
-  e.net = window_network(p, b, w);
+  e.net = window_network(p, b, w, box, surface);
   const WindowNetwork& net = e.net;
   if (!(net.weighted_bonds > 0))
     throw ResultError("network model: no intact bond crosses the window");

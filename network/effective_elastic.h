@@ -14,9 +14,13 @@
 //            in equilibrium (CHOLMOD):  C_ex = X^T K X / A.
 //
 // K is the project's assembled bond stiffness (dem/linear_stiffness.h), each bond's block
-// weighted by the fraction of its branch segment inside the window; U, D, X hold one field
-// per strain mode (columns), 3 dofs (x, y, phi) per particle. Every field is kinematically
-// admissible for the same boundary, so C_aff >= C_RR >= C_ex (positive semidefinite order).
+// weighted by the fraction of its branch segment inside the window's cells (the power cells
+// of the particles whose centre is in the window's rectangle, network/power_cells.h), and A
+// is those cells' area: on a regular lattice every such cell is a unit cell and C is the
+// lattice's, whatever the rectangle, once it is clear of the sample's surface. U, D, X hold
+// one field per strain mode (columns), 3 dofs (x, y, phi) per particle. Every field is
+// kinematically admissible for the same boundary, so C_aff >= C_RR >= C_ex (positive
+// semidefinite order).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -30,29 +34,57 @@
 
 namespace granlab::network {
 
-// Who is where in a window (docs/physics.md section 10.1):
-//   inside    centre in the window (closed rectangle);
-//   boundary  inside, and bonded (intact bond) to a particle outside, or centre within one
-//             own diameter of the window's edge: prescribed the affine field;
+// What a window does with the particles of the sample's surface whose centre is in its
+// rectangle: their power cells are not closed by neighbours but by the box (docs/physics.md
+// section 10.1).
+//   kLeaveOut   they are not the window's (the bulk: a cell the box closes is the box's
+//               choice, not the material's); the window's region is the cells the network
+//               closes;
+//   kCloseByBox they own their cells closed by the box (the whole sample as a body, surface
+//               included: A is then the box, and every bond counts whole).
+enum class SurfaceCells { kLeaveOut, kCloseByBox };
+
+// Who is where in a window (docs/physics.md section 10.1). The rectangle only picks the
+// particles; the window's region is their own cells (network/power_cells.h):
+//   inside    centre in the rectangle (closed), and a cell the network closes unless
+//             SurfaceCells::kCloseByBox: these particles own their power cells;
+//   area_m2   A, the area of the inside particles' cells (each clipped to the sample's box);
+//   boundary  inside, and bonded (intact bond) to a particle outside, or with a bond only in
+//             part inside the cells, or centre within one own diameter of the rectangle's
+//             edge: prescribed the affine field;
 //   free      inside and not boundary; floating: free, but in a cluster of free particles
 //             with no bond to a prescribed one (it carries no load and stays at u = 0 in the
 //             exact field);
 //   weight    per bond: the fraction of its branch segment (centre to centre) inside the
-//             window, 0 for a broken bond.
+//             inside particles' cells, 0 for a broken bond.
 struct WindowNetwork {
-  dem::Window window;
-  double area_m2 = 0;
+  dem::Window window;         // the rectangle that picks the particles
+  dem::Window box;            // the sample's extent, which closes the cells of its surface
+  double area_m2 = 0;         // A: the inside particles' cells
+  double window_area_m2 = 0;  // the rectangle's area (it only picks the particles)
+  double solid_area_m2 = 0;   // sum pi r^2 over the inside particles
   std::vector<std::uint8_t> inside, free, floating;
   std::vector<double> weight;
+  std::vector<double> cell_area_m2;  // per inside particle, 0 for the others
   std::size_t n_inside = 0, n_boundary = 0, n_free = 0, n_floating = 0;
+  std::size_t n_on_box = 0;        // centres in the rectangle whose cell the box closes
   std::size_t n_bonds_inside = 0;  // intact bonds with both ends inside
   double weighted_bonds = 0;       // sum of the weights
   double coordination = 0;         // 2 weighted_bonds / n_inside
 };
 
-WindowNetwork window_network(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w);
+// The disks' bounding box [min(x - r), max(x + r)] x [min(y - r), max(y + r)]: the box of a
+// lattice sample; a deposit's is its walls, floor and highest top (network::sample_window's
+// "full").
+dem::Window disks_extent(const dem::Particles& p);
 
-// Fraction of the segment (ax, ay) -> (bx, by) inside the window (Liang-Barsky clipping).
+// box: the sample's extent, which closes the cells of its surface particles.
+WindowNetwork window_network(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w,
+                             const dem::Window& box, SurfaceCells surface = SurfaceCells::kLeaveOut);
+
+// Fraction of the segment (ax, ay) -> (bx, by) inside the rectangle (Liang-Barsky clipping):
+// the bonds' weights when the rectangle was the window's region; the cells' weights are
+// network::bond_fractions_in_cells.
 double segment_fraction_in_window(double ax, double ay, double bx, double by, const dem::Window& w);
 
 // K over all 3 n dofs, bond k's block (dem::linear_bond_block) times weight[k].
@@ -84,8 +116,12 @@ struct ElasticEstimates {
   double exact_residual = 0;  // |K_ff x - f| / |f| of the exact solve
 };
 
-// The three estimates on window w. ResultError when the window holds no bond or no free
-// particle, when K over the free particles is singular, or when a result is not finite.
+// The three estimates on window w of the sample whose extent is box. ResultError when the
+// window holds no particle, no bond or no free particle, when K over the free particles is
+// singular, or when a result is not finite.
+ElasticEstimates effective_elastic(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w,
+                                   const dem::Window& box, SurfaceCells surface = SurfaceCells::kLeaveOut);
+// The same with box = disks_extent(p), surface cells left out.
 ElasticEstimates effective_elastic(const dem::Particles& p, const dem::Bonds& b, const dem::Window& w);
 
 // Uniaxial-stress constants of a plane stiffness (S = C^-1): E_x = 1/S11, E_y = 1/S22,

@@ -15,9 +15,12 @@ using nlohmann::json;
 
 namespace {
 
+// area_m2 is the area C is averaged over, the inside particles' cells (docs/physics.md
+// section 10.1); rectangle_area_m2 the rectangle's, which only picks the particles.
 json window_json(const WindowNetwork& n) {
   return json{{"x0_m", n.window.x0}, {"x1_m", n.window.x1}, {"y0_m", n.window.y0}, {"y1_m", n.window.y1},
-              {"area_m2", n.area_m2}};
+              {"area_m2", n.area_m2}, {"rectangle_area_m2", n.window_area_m2},
+              {"box_m", {{"x0_m", n.box.x0}, {"x1_m", n.box.x1}, {"y0_m", n.box.y0}, {"y1_m", n.box.y1}}}};
 }
 
 json matrix_json(const Eigen::Matrix3d& C) {
@@ -91,11 +94,18 @@ NetworkReport network_report(const std::string& scene, const std::vector<std::st
   const dem::World w = dem::build_world(sc);
   const dem::Window win = sample_window(w, window_kind);
   NetworkReport out;
-  out.estimates = effective_elastic(w.p, w.bonds, win);
+  // bulk: the material, the surface's cells left out; full: the sample as a body, its
+  // surface cells closed by the box (docs/physics.md section 10.1).
+  const SurfaceCells surface = window_kind == "full" ? SurfaceCells::kCloseByBox : SurfaceCells::kLeaveOut;
+  out.estimates = effective_elastic(w.p, w.bonds, win, sample_window(w, "full"), surface);
   const ElasticEstimates& e = out.estimates;
   const WindowNetwork& n = e.net;
+  // The density over the same cells as C, so that sqrt(C / rho) is the homogenised medium's
+  // long-wave speed (on a lattice: rho pi R^2 over the unit cell); the rectangle's porosity,
+  // the wave laboratory's bulk measure, is kept beside it.
   const double porosity = dem::window_porosity(w.p, win);
-  out.rho_bulk_kg_m3 = sc.density_kg_m3 * (1.0 - porosity);
+  const double porosity_cells = 1.0 - n.solid_area_m2 / n.area_m2;
+  out.rho_bulk_kg_m3 = sc.density_kg_m3 * (1.0 - porosity_cells);
   const double rho = out.rho_bulk_kg_m3;
   out.json = {{"scene", scene},
               {"window", window_kind},
@@ -109,8 +119,11 @@ NetworkReport network_report(const std::string& scene, const std::vector<std::st
               {"n_bonds_inside", n.n_bonds_inside},
               {"weighted_bonds", n.weighted_bonds},
               {"coordination", n.coordination},
+              {"n_on_box", n.n_on_box},
               {"porosity_window", porosity},
+              {"porosity_cells", porosity_cells},
               {"rho_bulk_kg_m3", rho},
+              {"rho_window_kg_m3", sc.density_kg_m3 * (1.0 - porosity)},
               {"ritz_rank", e.ritz_rank},
               {"exact_residual", e.exact_residual}};
   out.json["affine"] = estimate_json(e.affine, rho, &e.exact);

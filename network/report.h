@@ -15,13 +15,15 @@
 
 namespace granlab::network {
 
-// "bulk": dem::bulk_window of the box [0, box width]; "full": the box [0, box width] x
-// [0, highest top]. InputError (naming --window) for another name.
+// The rectangle that picks a window's particles: "bulk": dem::bulk_window of the box
+// [0, box width]; "full": the box [0, box width] x [0, highest top], which is also the box that
+// closes the surface's cells (docs/physics.md section 10.1). InputError (naming --window) for
+// another name.
 dem::Window sample_window(const dem::World& w, const std::string& kind);
 
 struct NetworkReport {
   ElasticEstimates estimates;
-  double rho_bulk_kg_m3 = 0;  // disk material density times the window's solid fraction
+  double rho_bulk_kg_m3 = 0;  // disk material density times the window's cells' solid fraction
   nlohmann::json json;
 };
 

@@ -1,6 +1,8 @@
 # tests for network: the analytic elastic model of a bond network
 add_executable(test_network
   effective_elastic_test.cc
+  lattice_window_test.cc
+  power_cells_test.cc
   command_test.cc)
 target_link_libraries(test_network PRIVATE granlab_network granlab_calibrate GTest::gtest_main)
 target_compile_definitions(test_network PRIVATE GRANLAB_BINARY="$<TARGET_FILE:granlab>"
