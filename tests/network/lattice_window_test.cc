@@ -12,9 +12,9 @@
 #include <string>
 
 #include "calibrate/lattice.h"
-#include "dem/build_world.h"
-#include "dem/sample.h"
-#include "dem/scene_file.h"
+#include "dem/scene/build_world.h"
+#include "dem/scene/sample.h"
+#include "dem/scene/scene_file.h"
 #include "dem/world.h"
 #include "network/effective_elastic.h"
 #include "network/report.h"
@@ -29,7 +29,7 @@ constexpr double kR = 1.5e-3, kGap = 0.18e-3, kS = 2 * kR + kGap;
 // of about 1e5 of room and is far below the 0.3-1 % the rectangle's area used to miss by.
 constexpr double kTol = 1e-9;
 
-// Built as the scene's lattice sample is (dem/sample.cc): the box as wide as the disks reach.
+// Built as the scene's lattice sample is (dem/scene/sample.cc): the box as wide as the disks reach.
 dem::World lattice(const char* kind, int rows, int cols) {
   dem::World w;
   dem::build_lattice(w, {kind, rows, cols, kGap}, kR, 2650.0);

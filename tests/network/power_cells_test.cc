@@ -9,7 +9,7 @@
 
 #include <Eigen/Dense>
 
-#include "dem/sample.h"
+#include "dem/scene/sample.h"
 #include "dem/world.h"
 #include "network/effective_elastic.h"
 #include "network/power_cells.h"
