@@ -57,6 +57,7 @@ RunPlan plan_run(const World& w, const RunOptions& o) {
 
 StepNeeds step_needs(const RunOptions& o, const RunPlan& plan, std::size_t step) {
   StepNeeds n;
+  n.evolution = plan.evolution;
   n.sample = step % o.sample_every == 0;
   n.energy = n.sample || step % o.energy_check_every == 0 || step == o.steps;
   n.reaction = plan.reaction_probe;

@@ -26,7 +26,7 @@ struct Loop {
   const RunOptions& o;
   const StableStep& stable;
   RunResult& res;
-  std::vector<Stage> stages;                  // the force stages of this run, in order
+  std::vector<Stage> stages;                  // the force stages of this run, in order, after the clearing
   ContactState contacts;
   BondSchedule schedule;
   EnergyTerms energy;
@@ -39,7 +39,6 @@ struct Loop {
   std::size_t broken = 0;
   std::size_t progress_every = 0;             // 0: no progress lines
   bool big = false;                           // per-particle loops over threads
-  bool forces_cleared = false;                // the fused kick-drift already zeroed the force arrays
   bool bonds_only = false;                    // every particle free and bonds the only force
   bool advance_in_bonds = false;              // this step's bond stage also advances each block
   std::size_t first_step = 1;                 // after a resume, the step after the checkpoint's
@@ -80,12 +79,7 @@ void restore(Loop& L, const LoopState& s, const RunResult& r) {
 
 // ---- force stages ----
 
-void stage_clear(Loop& L) {
-  if (L.forces_cleared) {
-    L.forces_cleared = false;
-    return;
-  }
-  Particles& p = L.w.p;
+void clear_forces(Particles& p) {
   std::fill(p.fx.begin(), p.fx.end(), 0.0);
   std::fill(p.fy.begin(), p.fy.end(), 0.0);
   std::fill(p.t.begin(), p.t.end(), 0.0);
@@ -106,7 +100,6 @@ void stage_bonds(Loop& L) {
   const double dt = L.o.dt_s;
   add_bond_forces_then(L.w.p, L.w.bonds, L.schedule,
                        [&](std::size_t lo, std::size_t hi) { detail::kick_kick_drift_clear_vector(a, dt, lo, hi); });
-  L.forces_cleared = true;
 }
 void stage_contacts(Loop& L) { add_contact_forces(L.w.p, L.contacts, L.w.contact, L.o.dt_s); }
 void stage_gravity(Loop& L) {
@@ -137,7 +130,10 @@ void stage_damping(Loop& L) {
   }
 }
 
-void forces(Loop& L) {
+// The forces at the current positions. `clear`: zero the force arrays first; the fused first
+// half step (kick_drift_clear, or a block's pass inside the bond stage) has zeroed them already.
+void forces(Loop& L, bool clear) {
+  if (clear) clear_forces(L.w.p);
   for (Stage s : L.stages) s(L);
 }
 
@@ -170,7 +166,7 @@ void split_particles(Loop& L) {
 
 // The plan: the force stages of this run, in order. Nothing else runs per evaluation.
 void choose_stages(Loop& L, const RunPlan& plan) {
-  L.stages = {stage_clear};
+  L.stages.clear();
   if (plan.bonds) L.stages.push_back(stage_bonds);
   if (plan.contacts) L.stages.push_back(stage_contacts);
   if (plan.gravity) L.stages.push_back(stage_gravity);
@@ -271,7 +267,6 @@ void drift(Loop& L) {
 void kick_drift_clear(Loop& L, bool last_kick = false) {
   Particles& p = L.w.p;
   const double dt = L.o.dt_s;
-  L.forces_cleared = true;
   const detail::VerletArrays a = verlet_arrays(p);
   over(L, std::ptrdiff_t(p.size()), [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
     (last_kick ? detail::kick_kick_drift_clear_vector : detail::kick_drift_clear_vector)(a, dt, std::size_t(lo),
@@ -340,10 +335,13 @@ bool evolve(Loop& L, std::size_t step) {
   return true;
 }
 
-// The samples, the energy check and the progress line at the end of a step.
-void end_of_step(Loop& L, std::size_t step) {
+// What the end of a step serves, in the order StepNeeds lists it: crack growth (which may end
+// the run: then true), the samples, the energy check, the progress line, frames, checkpoints
+// and a pending signal.
+bool end_of_step(Loop& L, std::size_t step) {
   const double t = double(step) * L.o.dt_s;
   const StepNeeds n = step_needs(L.o, L.res.plan, step);
+  if (n.evolution && evolve(L, step)) return true;
   if (n.sample) sample(L, t);
   if (n.reaction) L.res.reaction_peak.update(group_reaction(L.w.p, L.w.groups[L.o.reaction_group].members), t);
   if (n.energy) {
@@ -367,6 +365,7 @@ void end_of_step(Loop& L, std::size_t step) {
   // Stop here, between steps, so the outputs unwind cleanly (core/interrupt.h).
   if (n.stop)
     interrupt::raise_pending(("step " + std::to_string(step) + " of " + std::to_string(L.o.steps)).c_str());
+  return false;
 }
 
 // The end of a quiet step: its progress line (a signal is taken at the next step that
@@ -377,23 +376,23 @@ void end_of_quiet_step(Loop& L, std::size_t step) {
 }
 
 // One instantiation per plan: Fused is the one-pass first half step (every particle free,
-// no damping; without crack growth its quiet steps' last kicks join the next step's pass),
-// Kinematics sets the drives' velocities, Damping accounts its work, Evolution grows cracks.
-// The plan is chosen once (step_loop_for); the loop itself never asks.
-template <bool Fused, bool Kinematics, bool Damping, bool Evolution>
+// no damping; its quiet steps' last kicks join the next step's pass), Kinematics sets the
+// drives' velocities, Damping accounts its work. The plan is chosen once (step_loop_for); the
+// loop itself never asks. A step is quiet when nothing of StepNeeds reads its state (never
+// with crack growth, which needs every step).
+template <bool Fused, bool Kinematics, bool Damping>
 void step_loop(Loop& L) {
   const double dt = L.o.dt_s;
-  // Fused without crack growth: a quiet step's last kick waits and joins the next step's
-  // first pass, with the same two roundings; with bonds the only force, that pass runs
-  // block by block inside the bond stage (advanced: the next step's first pass is done).
-  constexpr bool kDefer = Fused && !Evolution;
+  // Fused: a quiet step's last kick waits and joins the next step's first pass, with the same
+  // two roundings (deferred); with bonds the only force, that pass runs block by block inside
+  // the bond stage (advanced: the next step's first pass is done).
   bool deferred = false, advanced = false;
   for (std::size_t step = L.first_step; step <= L.o.steps; ++step) {
     if constexpr (Fused) {
-      if (kDefer && advanced)
+      if (advanced)
         advanced = false;
       else
-        kick_drift_clear(L, kDefer && deferred);
+        kick_drift_clear(L, deferred);
     } else {
       // Kick (free), set (kinematic), drift (all).
       kick(L);
@@ -401,13 +400,13 @@ void step_loop(Loop& L) {
       if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
       drift(L);
     }
-    const bool quiet = kDefer && !step_needs(L.o, L.res.plan, step).any();
+    const bool quiet = Fused && !step_needs(L.o, L.res.plan, step).any();
     L.advance_in_bonds = quiet && L.bonds_only;
-    forces(L);
+    forces(L, !Fused);
     if constexpr (Damping) add_damping_work(L.energy.damping, L.w.p, L.free, L.damp_fx, L.damp_fy, L.damp_t, dt);
     if constexpr (Kinematics)
       add_drive_work(L.energy.drive_work, L.w.p, L.kinematic, L.kin_vx, L.kin_vy, L.kin_fx, L.kin_fy, dt);
-    if constexpr (kDefer) {
+    if constexpr (Fused) {
       if (quiet) {
         (L.advance_in_bonds ? advanced : deferred) = true;
         end_of_quiet_step(L, step);
@@ -417,26 +416,18 @@ void step_loop(Loop& L) {
     }
     kick(L);
     if constexpr (Kinematics) set_kinematic_velocity(L, double(step) * dt);
-    if constexpr (Evolution)
-      if (evolve(L, step)) break;
-    end_of_step(L, step);
+    if (end_of_step(L, step)) break;
   }
 }
 
 using StepLoop = void (*)(Loop&);
 
-template <bool Fused, bool Kinematics, bool Damping>
-StepLoop with_evolution(bool evolution) {
-  return evolution ? step_loop<Fused, Kinematics, Damping, true> : step_loop<Fused, Kinematics, Damping, false>;
-}
-
-StepLoop step_loop_for(const RunPlan& plan, bool all_free) {
-  if (!plan.kinematics && all_free && !plan.damping) return with_evolution<true, false, false>(plan.evolution);
-  if (plan.kinematics)
-    return plan.damping ? with_evolution<false, true, true>(plan.evolution)
-                        : with_evolution<false, true, false>(plan.evolution);
-  return plan.damping ? with_evolution<false, false, true>(plan.evolution)
-                      : with_evolution<false, false, false>(plan.evolution);
+// The fused loop where every particle is free and nothing damps (unless the reference path is
+// asked for); otherwise the plain loop with the kinematics and damping the plan has.
+StepLoop step_loop_for(const RunPlan& plan, bool all_free, bool reference) {
+  if (!plan.kinematics && all_free && !plan.damping && !reference) return step_loop<true, false, false>;
+  if (plan.kinematics) return plan.damping ? step_loop<false, true, true> : step_loop<false, true, false>;
+  return plan.damping ? step_loop<false, false, true> : step_loop<false, false, false>;
 }
 
 }  // namespace
@@ -462,7 +453,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
     set_kinematic_velocity(L, double(o.resume_loop->step) * o.dt_s);
   } else {
     set_kinematic_velocity(L, 0.0);
-    forces(L);
+    forces(L, true);
     take_kinematic_forces(L);
     sample(L, 0.0);
     L.energy_scale0 = initial_energy_scale(res.ledger, L.energy, L.contacts);
@@ -472,7 +463,7 @@ RunResult run(World& w, const RunOptions& o, const StableStep& stable) {
   // Per-particle loops go parallel where the bond forces do (each is trivially deterministic).
   L.big = res.plan.blocks > 1;
   const auto t_loop = std::chrono::steady_clock::now();
-  step_loop_for(res.plan, L.free.size() == w.p.size())(L);
+  step_loop_for(res.plan, L.free.size() == w.p.size(), o.reference_loop)(L);
   check_step_was_stable(res.steps_done ? res.steps_done : o.steps, o.dt_s, stable);
   if (res.plan.bonds) L.energy.bond = bond_energy(w.p, w.bonds);
   record_energy(res.final_energy, w.p, L.free, o.dt_s, L.energy, L.contacts);

@@ -70,6 +70,9 @@ struct RunOptions {
   // these its loop state and the samples so far. The step count stays the options' total.
   const LoopState* resume_loop = nullptr;
   const RunResult* resume_result = nullptr;
+  // The reference path: every step as the plain kick, drift, forces, kick over the particles,
+  // none fused, none deferred. The default fused path is held to it bit for bit by tests.
+  bool reference_loop = false;
 };
 
 // What a run computes, decided once from the world and the options.
@@ -84,17 +87,19 @@ struct RunPlan {
 };
 RunPlan plan_run(const World& w, const RunOptions& o);
 
-// What reads the state at the end of a step, each at its own cadence in the options, declared
-// once: the loop asks this alone whether a step is quiet (nothing reads it: its last kick may
-// join the next step's pass), and the end of a step serves exactly what it lists.
+// What reads the state at the end of a step, each at its own cadence in the options (as
+// LAMMPS's fixes and computes declare their nevery), declared once: the loop asks this alone
+// whether a step is quiet (nothing reads it: its last kick may join the next step's pass),
+// and the end of a step serves exactly what it lists, in this order.
 struct StepNeeds {
+  bool evolution = false;   // crack growth and breakage: every step (they change the forces)
   bool sample = false;      // every sample_every steps
   bool energy = false;      // the ledger's checks: every energy_check_every steps, at samples, the last step
   bool reaction = false;    // a reaction probe's extremes: every step
   bool frame = false;       // every frame_every steps
   bool checkpoint = false;  // every checkpoint_every steps, and before a stop
   bool stop = false;        // SIGINT or SIGTERM pending (core/interrupt.h)
-  bool any() const { return sample || energy || reaction || frame || checkpoint || stop; }
+  bool any() const { return evolution || sample || energy || reaction || frame || checkpoint || stop; }
 };
 StepNeeds step_needs(const RunOptions& o, const RunPlan& plan, std::size_t step);
 
