@@ -118,6 +118,7 @@ add_subdirectory(continuum)
 add_subdirectory(bench)
 add_subdirectory(compare)
 add_subdirectory(network)
+add_subdirectory(results)
 add_subdirectory(apps)
 if(GRANLAB_PYTHON)
   add_subdirectory(python)  # lands in build/python/: PYTHONPATH=build/python /usr/bin/python3

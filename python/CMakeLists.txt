@@ -10,5 +10,5 @@ set_target_properties(granlab_python PROPERTIES
   OUTPUT_NAME granlab
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(granlab_python PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(granlab_python PRIVATE granlab_core granlab_dem granlab_dem_scene granlab_dem_labs granlab_lab granlab_calibrate
+target_link_libraries(granlab_python PRIVATE granlab_core granlab_dem granlab_dem_scene granlab_dem_labs granlab_results granlab_lab granlab_calibrate
   granlab_continuum granlab_inverse nlohmann_json::nlohmann_json)

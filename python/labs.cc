@@ -13,6 +13,7 @@
 #include "dem/crack_growth.h"
 #include "dem/scene/run_options.h"
 #include "dem/scene/run_summary.h"
+#include "results/run.h"
 #include "dem/scene/scene_file.h"
 #include "dem/simulation.h"
 #include "dem/labs/wave_lab.h"
@@ -49,7 +50,7 @@ dem::Scene resolve_scene(const py::object& scene_or_path, const Sets& overrides)
 
 // What `granlab run --json` prints (dem/scene/run_summary.h), and what a script also wants to know.
 nlohmann::json run_summary(const dem::Scene& sc, const dem::PreparedRun& pr, const dem::RunResult& r) {
-  nlohmann::json j = dem::run_summary(sc, pr.world, pr.stable, pr.options, r);
+  nlohmann::json j = results::to_json(dem::run_summary(sc, pr.world, pr.stable, pr.options, r));
   j["stopped_on_break"] = r.stopped_on_break;
   j["plan"] = r.plan.describe();
   return j;

@@ -1,8 +1,8 @@
 #include "sweep/laboratory.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "dem/scene/run_scene.h"
 #include "dem/scene/scene_file.h"
@@ -12,58 +12,70 @@ namespace granlab::sweep {
 
 namespace {
 
-// granlab run's summary (dem/scene/run_summary.h) at these JSON pointers; the wall time is left out,
-// so a table is the same on every machine load and rank count.
-const std::vector<std::string> kRunPointers = {
-    "/n_particles", "/n_bonds", "/porosity", "/height_m", "/dt_s", "/stable_step/dt_s", "/steps", "/bonds_broken",
-    "/contact_builds", "/energy_J_m/kinetic", "/energy_J_m/bond", "/energy_J_m/contact", "/energy_J_m/gravity",
-    "/energy_J_m/drive_work", "/energy_J_m/damping", "/energy_J_m/contact_loss", "/energy_J_m/contact_onset", "/energy_J_m/released",
-    "/energy_J_m/released_shadow", "/energy_J_m/balance_error"};
-
-std::vector<std::string> run_columns() {
-  std::vector<std::string> out;
-  for (std::string p : kRunPointers) {
-    p.erase(0, 1);
-    for (char& c : p)
-      if (c == '/') c = '.';
-    out.push_back(p);
-  }
-  return out;
-}
+// The entries of granlab run's summary a table records (dem/scene/run_summary.h, by their
+// dotted names); the wall times are left out, so a table is the same on every machine load and
+// rank count. An entry a run does not have (no ledger) is NaN.
+const std::vector<std::string> kRunColumns = {
+    "n_particles", "n_bonds", "porosity", "height_m", "dt_s", "stable_step.dt_s", "steps", "bonds_broken",
+    "contact_builds", "energy_J_m.kinetic", "energy_J_m.bond", "energy_J_m.contact", "energy_J_m.gravity",
+    "energy_J_m.drive_work", "energy_J_m.damping", "energy_J_m.contact_loss", "energy_J_m.contact_onset",
+    "energy_J_m.released", "energy_J_m.released_shadow", "energy_J_m.balance_error"};
 
 std::vector<double> run_scene_job(const SweepTable& t, const Job& j) {
   dem::SceneRunRequest req;
   req.scene = t.scene;
   req.sets = overrides_of(t, j);
-  req.progress = false;
-  req.describe = false;
-  const nlohmann::json s = dem::run_scene(req);
-  std::vector<double> out;
-  for (const auto& p : kRunPointers) {
-    const nlohmann::json::json_pointer ptr(p);
-    out.push_back(s.contains(ptr) ? s.at(ptr).get<double>() : std::nan(""));
-  }
+  const dem::RunSummary s = *dem::run_scene(req);
+  std::vector<double> out(kRunColumns.size(), std::nan(""));
+  dem::for_each_entry(s, [&](const char* name, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_arithmetic_v<T>) {
+      const auto at = std::find(kRunColumns.begin(), kRunColumns.end(), name);
+      if (at != kRunColumns.end()) out[std::size_t(at - kRunColumns.begin())] = double(v);
+    }
+  });
   return out;
 }
 
+// The wave laboratory's numbers a table records, each with its column name once.
+struct WaveColumn {
+  const char* name;
+  double (*value)(const dem::WaveLabResult&);
+};
+const WaveColumn kWaveColumns[] = {
+    {"n_particles", [](const dem::WaveLabResult& r) { return double(r.n_particles); }},
+    {"n_bonds", [](const dem::WaveLabResult& r) { return double(r.n_bonds); }},
+    {"porosity", [](const dem::WaveLabResult& r) { return r.porosity; }},
+    {"porosity_bulk", [](const dem::WaveLabResult& r) { return r.porosity_bulk; }},
+    {"rho_bulk_kg_m3", [](const dem::WaveLabResult& r) { return r.rho_bulk_kg_m3; }},
+    {"c_l_paper_m_s", [](const dem::WaveLabResult& r) { return r.paper.c_l_m_s; }},
+    {"c_s_paper_m_s", [](const dem::WaveLabResult& r) { return r.paper.c_s_m_s; }},
+    {"nu_paper", [](const dem::WaveLabResult& r) { return r.paper.nu; }},
+    {"E_over_rho_paper_m2_s2", [](const dem::WaveLabResult& r) { return r.paper.E_over_rho_m2_s2; }},
+    {"c_l_physical_m_s", [](const dem::WaveLabResult& r) { return r.physical.c_l_m_s; }},
+    {"c_s_physical_m_s", [](const dem::WaveLabResult& r) { return r.physical.c_s_m_s; }},
+    {"nu_physical", [](const dem::WaveLabResult& r) { return r.physical.nu; }},
+    {"E_physical_Pa", [](const dem::WaveLabResult& r) { return r.E_Pa; }},
+    {"dt_s", [](const dem::WaveLabResult& r) { return r.dt_s; }},
+    {"steps", [](const dem::WaveLabResult& r) { return double(r.steps); }},
+};
+
 std::vector<double> wave_job(const SweepTable& t, const Job& j) {
   const dem::WaveLabResult r = dem::run_wave_lab(dem::load_scene(t.scene, overrides_of(t, j)));
-  return {double(r.n_particles),      double(r.n_bonds),         r.porosity,
-          r.porosity_bulk,            r.rho_bulk_kg_m3,          r.paper.c_l_m_s,
-          r.paper.c_s_m_s,            r.paper.nu,                r.paper.E_over_rho_m2_s2,
-          r.physical.c_l_m_s,         r.physical.c_s_m_s,        r.physical.nu,
-          r.E_Pa,                     r.dt_s,                    double(r.steps)};
+  std::vector<double> out;
+  for (const WaveColumn& c : kWaveColumns) out.push_back(c.value(r));
+  return out;
 }
 
 }  // namespace
 
 const std::vector<std::string>& columns_of(Laboratory l) {
-  static const std::vector<std::string> wave = {
-      "n_particles",      "n_bonds",          "porosity",    "porosity_bulk",          "rho_bulk_kg_m3",
-      "c_l_paper_m_s",    "c_s_paper_m_s",    "nu_paper",    "E_over_rho_paper_m2_s2", "c_l_physical_m_s",
-      "c_s_physical_m_s", "nu_physical",      "E_physical_Pa", "dt_s",                 "steps"};
-  static const std::vector<std::string> run = run_columns();
-  return l == Laboratory::kRun ? run : wave;
+  static const std::vector<std::string> wave = [] {
+    std::vector<std::string> names;
+    for (const WaveColumn& c : kWaveColumns) names.push_back(c.name);
+    return names;
+  }();
+  return l == Laboratory::kRun ? kRunColumns : wave;
 }
 
 std::vector<double> run_job(const SweepTable& t, const Job& j) {

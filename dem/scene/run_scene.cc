@@ -6,45 +6,21 @@
 #include <optional>
 
 #include "core/errors.h"
-#include "core/output.h"
-#include "core/result_check.h"
 #include "dem/scene/checkpoint.h"
 #include "dem/crack_growth.h"
 #include "dem/scene/frames.h"
 #include "dem/scene/hdf5_io.h"
 #include "dem/scene/run_options.h"
-#include "dem/scene/run_summary.h"
 #include "dem/scene/scene_file.h"
 #include "dem/simulation.h"
-#include "dem/scene/size_estimate.h"
 
 namespace granlab::dem {
-
-namespace {
 
 std::string checkpoint_path(const SceneRunRequest& a) {
   return a.checkpoint.empty() ? std::filesystem::path(a.scene).stem().string() + ".checkpoint.h5" : a.checkpoint;
 }
 
-// Every output before any work: not an input, a place that takes the file. The checkpoint may
-// be the file resumed from (it is read whole before the first step, then rewritten).
-void check_outputs(const SceneRunRequest& a) {
-  std::vector<std::string> inputs = {a.scene};
-  if (!a.resume.empty()) inputs.push_back(a.resume);
-  if (!a.out.empty()) {
-    output::check_file("--out", a.out, inputs);
-    output::check_file("--out (its ParaView frames)", frames_path(a.out), inputs);
-    output::check_file("--out (its XDMF index)", xdmf_path(a.out), inputs);
-  }
-  if (a.checkpoint_every) output::check_file("--checkpoint", checkpoint_path(a), {a.scene});
-  if (!a.checkpoint.empty() && !a.checkpoint_every)
-    throw InputError("--checkpoint '" + a.checkpoint + "': given without --checkpoint-every N");
-}
-
-}  // namespace
-
-nlohmann::json run_scene(const SceneRunRequest& a) {
-  check_outputs(a);
+std::optional<RunSummary> run_scene(const SceneRunRequest& a, const BeforeFirstStep& before) {
   const Scene sc = load_scene(a.scene, a.sets);
   std::optional<Checkpoint> ck;
   if (!a.resume.empty()) {
@@ -76,23 +52,7 @@ nlohmann::json run_scene(const SceneRunRequest& a) {
       write_checkpoint(path, sc, world, loop, r, crack ? &breaks : nullptr);
     };
   }
-  o.progress = a.progress && o.steps >= 100000;
-  if (a.describe || a.plan_only) {
-    const RunPlan plan = plan_run(w, o);
-    std::cerr << plan.describe();
-    std::cerr << "stable step " << st.dt_stable_s << " s (" << st.method << "), dt = " << o.dt_s << " s, "
-              << o.steps << " steps\n";
-    std::cerr << "estimate: setup " << describe(estimate_setup(sc)) << "; run "
-              << describe(estimate_run(w, o)) << "\n";
-    // Measured on the shipped breaking scenes (docs/convergence.md): above this fraction the
-    // peak reaction and the released energy of a breaking run still move with the step.
-    if (sc.crack_growth && sc.dt_fraction > kConvergedBreakingFraction)
-      std::cerr << "warning: crack growth at time.dt_fraction = " << sc.dt_fraction << ": breaking runs converge in "
-                << "the step at " << kConvergedBreakingFraction << " and below (peak reaction within 1 %, released "
-                << "energy within 5 % on the shipped lattice; a disordered deposit's released energy needs 1/16, "
-                << "docs/convergence.md); check yours with a smaller step\n";
-  }
-  if (a.plan_only) return nullptr;
+  if (before && !before(sc, w, o, st)) return std::nullopt;
   std::unique_ptr<FrameWriter> frames;
   if (!a.out.empty()) {
     frames = std::make_unique<FrameWriter>(a.out, w);
@@ -115,9 +75,9 @@ nlohmann::json run_scene(const SceneRunRequest& a) {
     write_run_h5(a.out, initial, w, r, scene_provenance(sc), sc.crack_growth ? &breaks : nullptr);
     std::cerr << "wrote " << a.out << "\n";
   }
-  nlohmann::json j = run_summary(sc, w, st, o, r);
-  result::check_finite(j, "run");
-  return j;
+  RunSummary summary = run_summary(sc, w, st, o, r);
+  check_finite(summary);
+  return summary;
 }
 
 }  // namespace granlab::dem

@@ -1,13 +1,19 @@
 // `granlab run` as a library call: a scene run with its outputs (docs/cli.md, "granlab run"):
-// the HDF5 result, the ParaView frames beside it (dem/scene/frames.h), checkpoints and a resume
-// (dem/scene/checkpoint.h). Every output is checked before the scene is even read, and the plan,
-// the stable step and the size estimates go to stderr before the run starts.
+// the HDF5 result, the ParaView frames beside it (dem/scene/frames.h), checkpoints and a
+// resume (dem/scene/checkpoint.h). The caller checks the output files before (apps/cmd_run.cc
+// names them by its options) and may look at the prepared run before its first step.
 #pragma once
 #include <cstddef>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "dem/scene/run_summary.h"
+#include "dem/scene/scene_file.h"
+#include "dem/simulation.h"
+#include "dem/stable_step.h"
+#include "dem/world.h"
 
 namespace granlab::dem {
 
@@ -15,15 +21,18 @@ struct SceneRunRequest {
   std::string scene;
   std::vector<std::string> sets;
   std::string out;                   // F.h5, with F.frames.h5 and F.xmf beside it; "": none
-  bool plan_only = false;            // print the plan and estimates, and stop
-  bool progress = true;              // progress lines on stderr for long runs
-  bool describe = true;              // the plan, stable step and estimates on stderr
   std::size_t checkpoint_every = 0;  // 0: no checkpoints
-  std::string checkpoint;            // "": ./STEM.checkpoint.h5
+  std::string checkpoint;            // "": ./STEM.checkpoint.h5 (checkpoint_path)
   std::string resume;                // a checkpoint to continue from; "": none
 };
 
-// The run's summary (dem/scene/run_summary.h), checked for non-finite numbers; empty after a plan.
-nlohmann::json run_scene(const SceneRunRequest& request);
+std::string checkpoint_path(const SceneRunRequest& request);
+
+// Called once the run is prepared (resumed, if asked), before its first step: to describe it
+// or to set its options' progress; false stops there (nothing is run or written).
+using BeforeFirstStep = std::function<bool(const Scene&, const World&, RunOptions&, const StableStep&)>;
+
+// The run's summary, checked for non-finite numbers; nullopt when `before` stopped it.
+std::optional<RunSummary> run_scene(const SceneRunRequest& request, const BeforeFirstStep& before = {});
 
 }  // namespace granlab::dem

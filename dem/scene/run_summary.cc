@@ -1,41 +1,51 @@
 #include "dem/scene/run_summary.h"
 
+#include <cmath>
 #include <string>
+
+#include "core/errors.h"
+#include "core/format.h"
 
 namespace granlab::dem {
 
-nlohmann::json run_summary(const Scene& sc, const World& w, const StableStep& st, const RunOptions& o,
-                           const RunResult& r) {
-  nlohmann::json j;
-  j["scene"] = sc.path;
-  j["n_particles"] = w.p.size();
-  j["n_bonds"] = w.bonds.count_intact();
-  j["porosity"] = w.porosity;
-  j["height_m"] = w.height_m;
-  j["dt_s"] = o.dt_s;
-  j["dt_fraction"] = sc.dt_fraction;
-  j["stable_step"] = {{"dt_s", st.dt_stable_s}, {"omega_max_rad_s", st.omega_max},
-                      {"omega_gershgorin_rad_s", st.omega_gershgorin}, {"method", st.method}};
-  j["steps"] = r.steps_done;
-  j["wall_s"] = r.wall_s;
-  j["loop_wall_s"] = r.loop_wall_s;  // the step loop alone, without the run's setup
-  j["bonds_broken"] = r.bonds_broken;
-  j["contact_builds"] = r.contact_builds;
-  if (r.plan.reaction_probe) {
-    ReactionPeak q = r.reaction_peak;  // every step's, not only the samples'
-    nlohmann::json& peak = j["reaction_peak"];
-    q.each([&](const char* name, const ReactionExtreme& e) {
-      peak[std::string(name).substr(4)][std::string(name).substr(0, 3)] = {{"N_m", e.N_m}, {"time_s", e.time_s}};
-    });
-  }
+RunSummary run_summary(const Scene& sc, const World& w, const StableStep& st, const RunOptions& o,
+                       const RunResult& r) {
+  RunSummary s;
+  s.scene = sc.path;
+  s.n_particles = w.p.size();
+  s.n_bonds = w.bonds.count_intact();
+  s.porosity = w.porosity;
+  s.height_m = w.height_m;
+  s.dt_s = o.dt_s;
+  s.dt_fraction = sc.dt_fraction;
+  s.stable = st;
+  s.steps = r.steps_done;
+  s.wall_s = r.wall_s;
+  s.loop_wall_s = r.loop_wall_s;
+  s.bonds_broken = r.bonds_broken;
+  s.contact_builds = r.contact_builds;
+  s.stopped_on_break = r.stopped_on_break;
+  s.has_reaction = r.plan.reaction_probe;
+  s.reaction_peak = r.reaction_peak;
   const Ledger& l = r.final_energy;  // the state at the end, whether or not a sample fell there
-  if (!l.kinetic.empty() && !r.ledger.shadow.empty()) {
-    nlohmann::json& e = j["energy_J_m"];
-    for (const LedgerField& field : kLedgerFields)
-      if (std::string(field.name) != "shadow") e[field.name] = (l.*field.series)[0];
-    e["balance_error"] = l.balance_error(0, r.ledger.shadow[0]);
+  s.has_energy = !l.kinetic.empty() && !r.ledger.shadow.empty();
+  if (s.has_energy) {
+    s.final_energy = l;
+    s.balance_error = l.balance_error(0, r.ledger.shadow[0]);
   }
-  return j;
+  return s;
+}
+
+void check_finite(const RunSummary& s) {
+  for_each_entry(s, [](const char* name, const auto& v) {
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(v)>>)
+      if (!std::isfinite(v)) {
+        std::string at = std::string("/") + name;
+        for (char& c : at)
+          if (c == '.') c = '/';
+        throw ResultError("run: the result " + at + " is " + short_number(v) + ", not a finite number; nothing is reported");
+      }
+  });
 }
 
 }  // namespace granlab::dem

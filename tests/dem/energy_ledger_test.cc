@@ -21,22 +21,22 @@ using namespace granlab::dem::testing;
 
 namespace {
 
-nlohmann::json run_shipped(const std::string& scene, std::vector<std::string> sets) {
+RunSummary run_shipped(const std::string& scene, std::vector<std::string> sets) {
   SceneRunRequest r;
   r.scene = granlab::data_path("scenes/" + scene);
   r.sets = std::move(sets);
-  r.progress = false;
-  r.describe = false;
-  return run_scene(r);
+  return *run_scene(r);
 }
 
+double final_term(const RunSummary& s, std::vector<double> Ledger::*series) { return (s.final_energy.*series)[0]; }
+
 // |balance error| / drive work of a run's summary, after checking that it broke bonds.
-double relative_balance(const nlohmann::json& j) {
-  EXPECT_GT(j["bonds_broken"].get<int>(), 0);
-  const nlohmann::json& e = j["energy_J_m"];
-  EXPECT_GT(e["released"].get<double>(), 0);
-  EXPECT_GT(e["drive_work"].get<double>(), 0);
-  return std::abs(e["balance_error"].get<double>()) / e["drive_work"].get<double>();
+double relative_balance(const RunSummary& s) {
+  EXPECT_GT(s.bonds_broken, 0u);
+  EXPECT_TRUE(s.has_energy);
+  EXPECT_GT(final_term(s, &Ledger::released), 0);
+  EXPECT_GT(final_term(s, &Ledger::drive_work), 0);
+  return std::abs(s.balance_error) / final_term(s, &Ledger::drive_work);
 }
 
 // The bound: 1e-3 of the work. The terms close to round-off (about 1e-11 of the work
@@ -50,7 +50,7 @@ constexpr double kClosure = 1e-3;
 TEST(LedgerThroughBreaks, LatticeTensionClosesDampedAndUndampedAtEveryStep) {
   for (const char* damping : {"damping.local=0.7", "damping.local=0"})
     for (const char* f : {"0.9", "0.5", "0.125"}) {
-      const nlohmann::json j =
+      const RunSummary j =
           run_shipped("lattice_tension.toml", {damping, std::string("time.dt_fraction=") + f, "time.steps=6000"});
       EXPECT_LT(relative_balance(j), kClosure) << damping << ", dt_fraction " << f;
     }
@@ -60,10 +60,10 @@ TEST(LedgerThroughBreaks, LatticeTensionClosesDampedAndUndampedAtEveryStep) {
 // damping, each term of the ledger at work.
 TEST(LedgerThroughBreaks, DepositedSampleWithContactsCloses) {
   for (const char* f : {"0.5", "0.125"}) {
-    const nlohmann::json j = run_shipped("deposit_compression.toml", {std::string("time.dt_fraction=") + f,
+    const RunSummary j = run_shipped("deposit_compression.toml", {std::string("time.dt_fraction=") + f,
                                                                       "time.steps=0", "time.duration_s=2.88e-4"});
-    EXPECT_GT(j["energy_J_m"]["contact_loss"].get<double>(), 0) << f;
-    EXPECT_GT(j["energy_J_m"]["damping"].get<double>(), 0) << f;
+    EXPECT_GT(final_term(j, &Ledger::contact_loss), 0) << f;
+    EXPECT_GT(final_term(j, &Ledger::damping), 0) << f;
     EXPECT_LT(relative_balance(j), kClosure) << "dt_fraction " << f;
   }
 }
@@ -73,10 +73,10 @@ TEST(LedgerThroughBreaks, DepositedSampleWithContactsCloses) {
 // trapezoid of the friction force, missed by 0.8 % of the work here at 0.5.
 TEST(LedgerThroughBreaks, CrushedDepositSlidingForLongCloses) {
   for (const char* f : {"0.5", "0.25"}) {
-    const nlohmann::json j = run_shipped("deposit_compression.toml", {std::string("time.dt_fraction=") + f,
+    const RunSummary j = run_shipped("deposit_compression.toml", {std::string("time.dt_fraction=") + f,
                                                                       "time.steps=0", "time.duration_s=4.6e-3"});
-    EXPECT_GT(j["bonds_broken"].get<int>(), 200) << f;  // of 266: crushed
-    EXPECT_GT(j["energy_J_m"]["contact_onset"].get<double>(), 0) << f;
+    EXPECT_GT(j.bonds_broken, 200u) << f;  // of 266: crushed
+    EXPECT_GT(final_term(j, &Ledger::contact_onset), 0) << f;
     EXPECT_LT(relative_balance(j), kClosure) << "dt_fraction " << f;  // measured 4e-5
   }
 }
@@ -84,9 +84,9 @@ TEST(LedgerThroughBreaks, CrushedDepositSlidingForLongCloses) {
 // released_shadow is the jump of -dt^2/8 sum |F|^2/m at the breaks: second order in the step.
 TEST(LedgerThroughBreaks, ShadowJumpFallsAsTheSquareOfTheStep) {
   auto jump = [](const char* f) {
-    const nlohmann::json j = run_shipped("lattice_tension.toml", {std::string("time.dt_fraction=") + f,
+    const RunSummary j = run_shipped("lattice_tension.toml", {std::string("time.dt_fraction=") + f,
                                                                   "time.steps=0", "time.duration_s=6.158e-4"});
-    return j["energy_J_m"]["released_shadow"].get<double>() / j["energy_J_m"]["drive_work"].get<double>();
+    return final_term(j, &Ledger::released_shadow) / final_term(j, &Ledger::drive_work);
   };
   const double coarse = jump("0.125"), fine = jump("0.0625");
   ASSERT_GT(fine, 0);

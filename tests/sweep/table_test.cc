@@ -1,13 +1,16 @@
 // Sweep tables (sweep/table.h) and the sweep's log (sweep/sweep.h): parsing, the jobs, bad
-// input named before any run, a log that belongs to another table refused.
+// input named before any run, a log that belongs to another table refused, the columns.
 #include "sweep/table.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "dem/scene/run_summary.h"
+#include "sweep/laboratory.h"
 #include "sweep/sweep.h"
 #include "tests/calibrate/temp_file.h"
 
@@ -91,3 +94,15 @@ TEST(SweepLog, ALogOfAnotherTableIsRefusedAndFreshOverwritesIt) {
 
 }  // namespace
 }  // namespace granlab::sweep
+
+// Every column of a run table is an entry of granlab run's summary, so that a renamed entry
+// fails here instead of leaving a column of NaN.
+TEST(SweepColumns, EveryRunColumnIsAnEntryOfTheRunSummary) {
+  granlab::dem::RunSummary s;
+  s.has_reaction = s.has_energy = true;
+  for (const granlab::dem::LedgerField& f : granlab::dem::kLedgerFields) (s.final_energy.*f.series).assign(1, 0.0);
+  std::vector<std::string> entries;
+  granlab::dem::for_each_entry(s, [&](const char* name, const auto&) { entries.push_back(name); });
+  for (const std::string& c : granlab::sweep::columns_of(granlab::sweep::Laboratory::kRun))
+    EXPECT_NE(std::find(entries.begin(), entries.end(), c), entries.end()) << c;
+}
