@@ -1,5 +1,6 @@
 #include "inverse/inverse_log.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <hdf5.h>
@@ -87,6 +88,32 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+// Where each column of /outputs goes among output_names(), read from the names the log wrote
+// beside them, so that a log stays readable when outputs are added, reordered or retired.
+// Logs without the names fall back to the column count: logs from
+// before the K_Ic outputs (kRhoBulk was the last of 11) or the bulk porosity (kA0 the last)
+// hold a prefix of today's outputs, the others NaN.
+std::vector<std::size_t> output_columns(hid_t file, hsize_t columns) {
+  const std::vector<std::string> names = split(read_attr(file, "outputs", "names"));
+  std::vector<std::size_t> where;
+  if (names.empty()) {
+    if (columns != kNumOutputs && columns != kRhoBulk + 1 && columns != kA0 + 1)
+      throw std::runtime_error("/outputs has " + std::to_string(columns) + " columns and no names");
+    for (hsize_t j = 0; j < columns; ++j) where.push_back(std::size_t(j));
+    return where;
+  }
+  if (names.size() != columns)
+    throw std::runtime_error("/outputs has " + std::to_string(columns) + " columns and " + std::to_string(names.size()) +
+                             " names");
+  const auto& known = output_names();
+  for (const std::string& name : names) {
+    const auto at = std::find(known.begin(), known.end(), name);
+    if (at == known.end()) throw std::runtime_error("/outputs names an output '" + name + "' this version does not have");
+    where.push_back(std::size_t(at - known.begin()));
+  }
+  return where;
+}
+
 }  // namespace
 
 // Written through a TempFile (core/output.h): an interruption leaves the previous log whole.
@@ -169,12 +196,10 @@ InverseLog read_inverse_log(const std::string& path) {
     const auto y = read_matrix(file, "outputs", m, mc);
     const auto f = read_matrix(file, "objective", k, kc);
     const auto w = read_matrix(file, "wall_s", k, kc);
-    // Logs written before the K_Ic outputs (kRhoBulk was the last of 11) are read with those
-    // outputs NaN: they come from studies without a K_Ic target (its fingerprint says so);
-    // likewise logs from before the bulk porosity (kA0 the last).
-    const bool known_width = mc == kNumOutputs || mc == kRhoBulk + 1 || mc == kA0 + 1;
-    if (m != n || k != n || !known_width || (n && p != log.keys.size()))
-      throw std::runtime_error("inconsistent dataset shapes");
+    // Outputs a log does not hold are NaN: it comes from a study without such a target (its
+    // fingerprint says so).
+    const std::vector<std::size_t> column = output_columns(file, mc);
+    if (m != n || k != n || (n && p != log.keys.size())) throw std::runtime_error("inconsistent dataset shapes");
     // Logs written before the validation stage have no stage, seeds or standard errors: all
     // their rows are training evaluations (seeds filled in by the objective), errors unknown.
     const bool staged = H5Lexists(file, "stage", H5P_DEFAULT) > 0;
@@ -204,13 +229,13 @@ InverseLog read_inverse_log(const std::string& path) {
       e.failure = reasons[i];
       e.x.assign(x.begin() + i * p, x.begin() + (i + 1) * p);
       e.y.fill(std::nan(""));
-      for (hsize_t j = 0; j < mc; ++j) e.y[j] = y[i * mc + j];
+      for (hsize_t j = 0; j < mc; ++j) e.y[column[j]] = y[i * mc + j];
       e.objective = f[i];
       e.wall_s = w[i];
       e.se.fill(std::nan(""));
       e.seeds = {1, 0};  // unknown
       if (staged) {
-        for (hsize_t j = 0; j < mc; ++j) e.se[j] = se[i * mc + j];
+        for (hsize_t j = 0; j < mc; ++j) e.se[column[j]] = se[i * mc + j];
         e.stage = stage[i] == 1 ? Stage::kValidation : Stage::kTraining;
         e.seeds = {int(seeds[2 * i]), int(seeds[2 * i + 1])};
       }

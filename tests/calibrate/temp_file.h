@@ -1,4 +1,4 @@
-// A file under the system temp directory that is removed when the test ends.
+// A file in the test's own temporary directory (tests/temp_dir.h), removed when the test ends.
 #pragma once
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "tests/temp_dir.h"
 
 namespace granlab::calibrate::testing {
 
@@ -15,10 +16,8 @@ class TempFile {
  public:
   explicit TempFile(const std::string& contents, const std::string& suffix = ".csv") {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = (std::filesystem::temp_directory_path() /
-             ("granlab_calib_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-              std::to_string(counter_++) + suffix))
-                .string();
+    path_ = granlab::testing::test_dir().file(std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+                                              std::to_string(counter_++) + suffix);
     std::ofstream(path_) << contents;
   }
   ~TempFile() { std::remove(path_.c_str()); }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include "tests/temp_dir.h"
 
 namespace granlab {
 namespace {
@@ -18,7 +19,7 @@ TEST(Sha256, KnownVectors) {
 
 TEST(Sha256, FileDigestIsTheDigestOfItsBytes) {
   const std::string text(200000, 'x');  // several read buffers
-  const std::filesystem::path f = std::filesystem::temp_directory_path() / "granlab_sha256_test.txt";
+  const std::filesystem::path f = granlab::testing::test_dir().file("bytes.txt");
   std::ofstream(f, std::ios::binary) << text;
   EXPECT_EQ(sha256_file(f.string()), sha256_hex(text));
   std::filesystem::remove(f);

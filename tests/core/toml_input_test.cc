@@ -8,12 +8,13 @@
 #include <fstream>
 
 #include "core/errors.h"
+#include "tests/temp_dir.h"
 
 namespace granlab::input {
 namespace {
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("granlab_core_" + name)).string();
+  const std::string path = granlab::testing::test_dir().file(name);
   std::ofstream(path) << text;
   return path;
 }

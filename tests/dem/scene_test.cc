@@ -15,6 +15,7 @@
 #include "dem/scene/hdf5_io.h"
 #include "dem/scene/build_world.h"
 #include "dem/scene/scene_file.h"
+#include "tests/temp_dir.h"
 
 using namespace granlab::dem;
 namespace fs = std::filesystem;
@@ -41,8 +42,7 @@ steps = 100
 )";
 
 std::string write_scene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "granlab_scene_test";
-  fs::create_directories(dir);
+  const fs::path dir = granlab::testing::test_dir().path();
   const fs::path p = dir / name;
   std::ofstream(p) << text;
   return p.string();
@@ -127,7 +127,7 @@ TEST(Scene, SetOverridesAreValidatedLikeTheFile) {
 }
 
 TEST(Cli, BadInputExitsWith2AndWritesNoOutput) {
-  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "bad.h5").string();
+  const std::string out = (granlab::testing::test_dir().path() / "bad.h5").string();
   std::remove(out.c_str());
   EXPECT_EQ(exit_code("run /nonexistent.toml"), 2);
   EXPECT_EQ(exit_code("run " + write_scene("cli_unknown.toml", replace(kValid, "alpha = 0.5", "alpah = 0.5")) +
@@ -149,7 +149,7 @@ TEST(Cli, GriffithCrackListAndLargeScaleAreValidated) {
 }
 
 TEST(Cli, UnstableRunExitsWith3AndWritesNoOutput) {
-  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "unstable.h5").string();
+  const std::string out = (granlab::testing::test_dir().path() / "unstable.h5").string();
   std::remove(out.c_str());
   const std::string scene = write_scene(
       "unstable.toml", replace(replace(kValid, "dt_fraction = 0.5", "dt_fraction = 1.05\nabove_stable_reason = \"the instability check's test\""), "steps = 100", "steps = 20000") +
@@ -161,7 +161,7 @@ TEST(Cli, UnstableRunExitsWith3AndWritesNoOutput) {
 }
 
 TEST(Cli, RunWritesHdf5WithProbesAndLedger) {
-  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "ok.h5").string();
+  const std::string out = (granlab::testing::test_dir().path() / "ok.h5").string();
   std::remove(out.c_str());
   const std::string scene = write_scene("ok.toml", std::string(kValid) + "[initial]\nrandom_velocity_m_s = 1e-3\n");
   ASSERT_EQ(exit_code("run " + scene + " --out " + out), 0);
@@ -169,7 +169,7 @@ TEST(Cli, RunWritesHdf5WithProbesAndLedger) {
 }
 
 TEST(Cli, CrackGrowthRunKeepsEveryBreakInTheHdf5Output) {
-  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "tension.h5").string();
+  const std::string out = (granlab::testing::test_dir().path() / "tension.h5").string();
   fs::create_directories(fs::path(out).parent_path());
   std::remove(out.c_str());
   ASSERT_EQ(exit_code("run " + granlab::data_path("scenes/lattice_tension.toml") + " --out " + out), 0);
@@ -183,7 +183,7 @@ TEST(Cli, CrackGrowthRunKeepsEveryBreakInTheHdf5Output) {
 // h5dump -A tells a stranger what every number is: each dataset its units and description,
 // the file the scene as read, its overrides, their hash, the version and the command line.
 TEST(Cli, RunHdf5IsSelfDescribing) {
-  const std::string out = (fs::temp_directory_path() / "granlab_scene_test" / "described.h5").string();
+  const std::string out = (granlab::testing::test_dir().path() / "described.h5").string();
   fs::create_directories(fs::path(out).parent_path());
   std::remove(out.c_str());
   const std::string scene = granlab::data_path("scenes/lattice_tension.toml");

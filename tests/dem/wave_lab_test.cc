@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include "tests/temp_dir.h"
 
 using namespace granlab::dem;
 
@@ -127,7 +128,7 @@ TEST(WaveLab, Table1DirectionsOfChangeAreThePapers) {
 
 TEST(WaveLab, CachedSampleIsTheFreshSampleBitForBit) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "granlab_cache_test";
+  const fs::path dir = granlab::testing::test_dir().path() / "cache";
   fs::remove_all(dir);
   const Scene sc = load_scene(kPaper);
   setenv("GRANLAB_CACHE_DIR", "off", 1);

@@ -13,6 +13,7 @@
 #include "inverse/packings.h"
 #include "inverse/study.h"
 #include "tests/calibrate/temp_file.h"
+#include "tests/temp_dir.h"
 
 namespace granlab::inverse {
 namespace {
@@ -44,8 +45,7 @@ PackingModel unstable_above_50_GPa(std::atomic<int>* calls) {
 TEST(FailedEvaluation, IsRecordedPenalisedLoggedAndReplayed) {
   TempFile f(study_text(), ".toml");
   const Study s = load_study(f.path());
-  const std::string log = (std::filesystem::temp_directory_path() / "granlab_inverse_failed.h5").string();
-  std::filesystem::remove(log);
+  const std::string log = granlab::testing::test_dir().file("failed.h5");
   std::atomic<int> calls{0};
   {
     Objective objective(s, unstable_above_50_GPa(&calls), log);

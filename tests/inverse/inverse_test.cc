@@ -13,6 +13,7 @@
 #include "inverse/inverse_log.h"
 #include "inverse/study.h"
 #include "tests/calibrate/temp_file.h"
+#include "tests/temp_dir.h"
 
 namespace granlab::inverse {
 namespace {
@@ -43,9 +44,9 @@ Outputs surrogate(const std::vector<double>& x) {
 constexpr double kEAnswer = 1.48 * 1.48 * 1e10, kAlphaAnswer = 830.0 / 1200.0;
 
 std::string temp_log(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("granlab_inverse_" + name + ".h5");
+  const std::string p = granlab::testing::test_dir().file(name + ".h5");
   std::filesystem::remove(p);
-  return p.string();
+  return p;
 }
 
 TEST(StudyParser, ReadsAValidStudyAndTheShippedOnes) {

@@ -13,6 +13,7 @@
 #include "sweep/laboratory.h"
 #include "sweep/sweep.h"
 #include "tests/calibrate/temp_file.h"
+#include "tests/temp_dir.h"
 
 namespace granlab::sweep {
 namespace {
@@ -77,7 +78,7 @@ TEST(SweepTable, RejectsBadInputNamingTheRowAndKey) {
 }
 
 TEST(SweepLog, ALogOfAnotherTableIsRefusedAndFreshOverwritesIt) {
-  const auto out = std::filesystem::temp_directory_path() / "granlab_sweep_log_test";
+  const auto out = granlab::testing::test_dir().path() / "sweep";
   std::filesystem::remove_all(out);
   TempFile a(toml_table(), ".toml"), b(toml_table().replace(toml_table().find("2e10"), 4, "3e10"), ".toml");
   SweepRequest req;
