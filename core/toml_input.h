@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 #include <vector>
+#include "core/enum_names.h"
 
 namespace granlab::input {
 
@@ -41,6 +42,11 @@ class TableReader {
   bool boolean(const std::string& key, bool def);
   std::string string(const std::string& key, const std::string& def);
   std::string choice(const std::string& key, const std::string& def, const std::vector<std::string>& allowed);
+  // choice over an enumeration's words (core/enum_names.h), as the enum.
+  template <class E, std::size_t N>
+  E choice_of(const std::string& key, E def, const char* const (&names)[N]) {
+    return enum_of<E>(choice(key, name_of(def, names), words_of(names)), names);
+  }
   std::vector<double> reals(const std::string& key, std::size_t count, std::vector<double> def);
   template <std::size_t N>
   std::array<double, N> reals(const std::string& key, std::array<double, N> def) {

@@ -8,11 +8,18 @@
 
 namespace granlab::dem {
 
+enum class LatticeKind { kSquare, kHexagonal };
+inline constexpr const char* kLatticeKindNames[] = {"square", "hexagonal"};
+
 struct LatticeSpec {
-  std::string kind = "square";  // square | hexagonal
+  LatticeKind kind = LatticeKind::kSquare;
   int rows = 0, columns = 0;
   double gap_m = 0;             // surface gap between nearest neighbours
 };
+
+// The part of the bonded deposit kept (dem/trim.h).
+enum class Trim { kNone, kTop, kBulk };
+inline constexpr const char* kTrimNames[] = {"none", "top", "bulk"};
 
 // Gravity deposition of disks into a box, then bonding (dem/deposit.h).
 struct DepositSpec {
@@ -23,12 +30,17 @@ struct DepositSpec {
   double inflate_m = 0;         // contact radius = R + inflate/2: no two disks come closer
   double friction = 0.3;
   double settle_time_s = 0;     // 0: chosen from the drop height
-  std::string trim = "none";    // none | top | bulk: the part of the bonded deposit kept (dem/trim.h)
+  Trim trim = Trim::kNone;
 };
+
+// How a group picks its particles: the `count` lowest or highest, the bottom or top row, those
+// inside `box_m`, or all.
+enum class Select { kLowest, kHighest, kBottomRow, kTopRow, kBox, kAll };
+inline constexpr const char* kSelectNames[] = {"lowest", "highest", "bottom_row", "top_row", "box", "all"};
 
 struct GroupSpec {
   std::string name;
-  std::string select;           // lowest | highest | bottom_row | top_row | box | all
+  Select select = Select::kAll;
   int count = 0;
   std::array<double, 4> box_m{};  // x0, y0, x1, y1
 };

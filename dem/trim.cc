@@ -55,13 +55,11 @@ std::vector<char> largest_bonded_cluster(const World& w) {
   return keep;
 }
 
-TrimReport trim_deposit(World& w, const std::string& mode) {
-  if (mode != "none" && mode != "top" && mode != "bulk")
-    throw std::invalid_argument("trim_deposit: mode '" + mode + "' (allowed: none, top, bulk)");
+TrimReport trim_deposit(World& w, Trim mode) {
   TrimReport rep;
-  if (mode == "none") return rep;
+  if (mode == Trim::kNone) return rep;
   const Window win = bulk_window(w.p, w.box_width_m);
-  const bool sides = mode == "bulk";
+  const bool sides = mode == Trim::kBulk;
   std::vector<char> keep(w.p.size());
   for (std::size_t k = 0; k < w.p.size(); ++k) {
     const double x = w.p.x[k], y = w.p.y[k];

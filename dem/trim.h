@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/sample_spec.h"
 #include "dem/world.h"
 
 namespace granlab::dem {
@@ -39,7 +40,7 @@ struct TrimReport {
 // Cuts a deposit in the box [0, box_width_m] x [0, ...] (bonded, before groups are chosen)
 // as `mode` says ("none", "top" or "bulk"), and sets its packing measures again.
 // std::invalid_argument for another mode.
-TrimReport trim_deposit(World& w, const std::string& mode);
+TrimReport trim_deposit(World& w, Trim mode);
 
 // Keeps the particles with keep[k] != 0 (in their order) and the bonds between two kept
 // particles, renumbered; returns the number of bonds removed. Groups must not be chosen yet.

@@ -43,7 +43,9 @@ void register_scene(py::module_& m) {
       .def_readonly("title", &Scene::title)
       .def_readonly("overrides", &Scene::overrides, "the overrides applied to the file, in order")
       .def_readonly("text", &Scene::text, "the file as read")
-      .def_readonly("source", &Scene::source, "lattice or deposit")
+      .def_property_readonly(
+          "source", [](const Scene& s) { return std::string(granlab::name_of(s.source, granlab::dem::kSourceNames)); },
+          "lattice or deposit")
       .def_readonly("radius_m", &Scene::radius_m)
       .def_readonly("density_kg_m3", &Scene::density_kg_m3)
       .def_readonly("dt_fraction", &Scene::dt_fraction)

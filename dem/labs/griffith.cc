@@ -48,7 +48,7 @@ World build_tensile_sample(const GriffithSpec& s, double pull_m_s) {
   if (s.rows < 4 || s.columns < 3) throw InputError("griffith sample: need at least 4 rows and 3 columns");
   World w;
   w.material = s.material;
-  build_lattice(w, {"square", s.rows, s.columns, s.gap_m}, s.radius_m, s.density_kg_m3);
+  build_lattice(w, {LatticeKind::kSquare, s.rows, s.columns, s.gap_m}, s.radius_m, s.density_kg_m3);
   bond_pairs_within(w, 1.5 * s.gap_m);
   Group bottom{"bottom", {}}, top{"top", {}};
   for (int c = 0; c < s.columns; ++c) {

@@ -121,19 +121,19 @@ WaveLabResult run_wave_lab(const Scene& scene_in, bool progress, const std::stri
     throw InputError(sc.path + ": a wave test needs a [[drive]] on the base group (speed and until_s)");
   if (sc.drives.front().until_s <= 0)
     throw InputError(sc.path + ": key 'drive[0].until_s': a wave test drives the base for a short time; give until_s > 0");
-  if (progress) std::fprintf(stderr, "  building the sample (%s)\n", sc.source.c_str());
+  if (progress) std::fprintf(stderr, "  building the sample (%s)\n", name_of(sc.source, kSourceNames));
   World w = build_world(sc);
   if (w.bonds.count_intact() == 0) {
     std::string why = sc.path + ": key 'bond.bonding_gap_m': value " + std::to_string(sc.bonding_gap_m) +
                       " m bonds no pair of this sample";
-    if (sc.source == "deposit")
+    if (sc.source == Source::kDeposit)
       why += " (deposition with sample.deposit.inflate_m = " + std::to_string(sc.deposit.inflate_m) +
              " m leaves settled neighbours about that far apart); allowed: a gap above the inflation";
     throw InputError(why);
   }
   WaveLabResult res = run_wave_tests(std::move(w), sc, progress, frames);
-  res.porosity_bulk = sc.source == "deposit" ? bulk_porosity(res.world.p, res.world.box_width_m) : std::nan("");
-  if (sc.source == "deposit") res.porosity_profile = porosity_profile(res.world.p, res.world.box_width_m, 4e-3);
+  res.porosity_bulk = sc.source == Source::kDeposit ? bulk_porosity(res.world.p, res.world.box_width_m) : std::nan("");
+  if (sc.source == Source::kDeposit) res.porosity_profile = porosity_profile(res.world.p, res.world.box_width_m, 4e-3);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -63,7 +63,7 @@ RunOptions build_run_options(const Scene& sc, const World& w, const StableStep& 
            !sc.above_stable_reason.empty());
   o.sample_every = sc.sample_every;
   o.ledger_tolerance = sc.ledger_tolerance;
-  o.region_probe = horizontal_regions(w, sc.regions, sc.region_component == "x" ? 0 : 1);
+  o.region_probe = horizontal_regions(w, sc.regions, sc.region_component == Component::kX ? 0 : 1);
   require_filled_regions(o.region_probe, sc);
   check_run(estimate_run(w, o), sc.limits, sc.path + ": the scene");
   o.reaction_group = sc.reaction_group.empty() ? -1 : w.group_index(sc.reaction_group);

@@ -13,7 +13,7 @@ namespace granlab::dem {
 
 void build_lattice(World& w, const LatticeSpec& spec, double R, double rho) {
   const double s = 2.0 * R + spec.gap_m;  // centre spacing
-  if (spec.kind == "square") {
+  if (spec.kind == LatticeKind::kSquare) {
     for (int r = 0; r < spec.rows; ++r)
       for (int c = 0; c < spec.columns; ++c) w.p.add(R + c * s, R + r * s, R, rho);
   } else {
@@ -61,9 +61,9 @@ void sever_pairs(World& w, const Scene& sc) {
 
 // Memory order, decided once: Hilbert curve for large samples (dem/reorder.h).
 void order_memory(World& w, const Scene& sc) {
-  if (sc.reorder == "hilbert" || (sc.reorder == "auto" && w.p.size() >= kReorderFromParticles)) {
+  if (sc.reorder == Reorder::kHilbert || (sc.reorder == Reorder::kAuto && w.p.size() >= kReorderFromParticles)) {
     reorder_world(w, hilbert_order(w.p));
-    w.memory_order = sc.reorder == "auto" ? "hilbert curve (auto: " + std::to_string(w.p.size()) + " particles)"
+    w.memory_order = sc.reorder == Reorder::kAuto ? "hilbert curve (auto: " + std::to_string(w.p.size()) + " particles)"
                                           : "hilbert curve (scene)";
   }
 }
@@ -72,7 +72,7 @@ void order_memory(World& w, const Scene& sc) {
 
 void build_sample(World& w, const Scene& sc) {
   w.material = sc.bond;
-  if (sc.source == "lattice") lattice_sample(w, sc);
+  if (sc.source == Source::kLattice) lattice_sample(w, sc);
   else deposited_sample(w, sc);
   // The severed pairs before the reordering, which renumbers the particles; the groups
   // after it, since they are chosen by position.
@@ -85,22 +85,22 @@ std::vector<std::int32_t> select_group(const World& w, const GroupSpec& g, const
   const std::size_t n = p.size();
   std::vector<std::int32_t> idx(n);
   for (std::size_t k = 0; k < n; ++k) idx[k] = std::int32_t(k);
-  if (g.select == "all") return idx;
-  if (g.select == "lowest" || g.select == "highest") {
+  if (g.select == Select::kAll) return idx;
+  if (g.select == Select::kLowest || g.select == Select::kHighest) {
     if (std::size_t(g.count) > n)
       throw InputError(file + ": group '" + g.name + "': count " + std::to_string(g.count) + " exceeds the " +
                        std::to_string(n) + " particles");
-    const bool low = g.select == "lowest";
+    const bool low = g.select == Select::kLowest;
     std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return low ? p.y[a] < p.y[b] : p.y[a] > p.y[b]; });
     idx.resize(std::size_t(g.count));
     std::sort(idx.begin(), idx.end());
     return idx;
   }
   std::vector<std::int32_t> out;
-  if (g.select == "bottom_row" || g.select == "top_row") {
+  if (g.select == Select::kBottomRow || g.select == Select::kTopRow) {
     const auto [lo, hi] = std::minmax_element(p.y.begin(), p.y.end());
     double rmin = *std::min_element(p.r.begin(), p.r.end());
-    const double ref = g.select == "bottom_row" ? *lo : *hi;
+    const double ref = g.select == Select::kBottomRow ? *lo : *hi;
     for (std::size_t k = 0; k < n; ++k)
       if (std::abs(p.y[k] - ref) < 0.5 * rmin) out.push_back(std::int32_t(k));
     return out;

@@ -23,12 +23,12 @@ void read_lattice(TableReader& r, Scene& sc) {
   const std::string& path = r.file();
   if (const toml::table* lt = r.table("lattice")) {
     TableReader l(path, lt, "sample.lattice");
-    sc.lattice.kind = l.choice("kind", "square", {"square", "hexagonal"});
+    sc.lattice.kind = l.choice_of("kind", LatticeKind::kSquare, kLatticeKindNames);
     sc.lattice.rows = int(l.integer("rows", 2, 1, 100000));
     sc.lattice.columns = int(l.integer("columns", 2, 1, 100000));
     sc.lattice.gap_m = l.real("gap_m", 0.1 * sc.radius_m, 0, sc.radius_m, true);
     l.finish();
-  } else if (sc.source == "lattice") {
+  } else if (sc.source == Source::kLattice) {
     r.fail("lattice", "source = \"lattice\" needs a [sample.lattice] table (kind, rows, columns, gap_m)");
   }
 }
@@ -44,9 +44,9 @@ void read_deposit(TableReader& r, Scene& sc) {
     sc.deposit.inflate_m = d.real("inflate_m", 0.05e-3, 0, sc.radius_m);
     sc.deposit.friction = d.real("friction", 0.3, 0, 10);
     sc.deposit.settle_time_s = d.real("settle_time_s", 0.0, 0, 1e3);
-    sc.deposit.trim = d.choice("trim", "none", {"none", "top", "bulk"});
+    sc.deposit.trim = d.choice_of("trim", Trim::kNone, kTrimNames);
     d.finish();
-  } else if (sc.source == "deposit") {
+  } else if (sc.source == Source::kDeposit) {
     r.fail("deposit", "source = \"deposit\" needs a [sample.deposit] table (count, width_m, seed, ...)");
   }
 }
@@ -56,10 +56,10 @@ void read_sample(TableReader& top, Scene& sc) {
     top.fail("sample", "missing; a scene needs a [sample] table (source, radius_m, density_kg_m3) with its "
                        "[sample.lattice] or [sample.deposit]");
   TableReader r(top.file(), top.table("sample"), "sample");
-  sc.source = r.choice("source", "lattice", {"lattice", "deposit"});
+  sc.source = r.choice_of("source", Source::kLattice, kSourceNames);
   sc.radius_m = r.real("radius_m", 1e-3, 0, 1, true);
   sc.density_kg_m3 = r.real("density_kg_m3", 2650, 0, 1e6, true);
-  sc.reorder = r.choice("reorder", "auto", {"auto", "hilbert", "none"});
+  sc.reorder = r.choice_of("reorder", Reorder::kAuto, kReorderNames);
   read_lattice(r, sc);
   read_deposit(r, sc);
   r.finish();
@@ -161,10 +161,12 @@ void read_groups(TableReader& top, Scene& sc) {
     GroupSpec g;
     g.name = r.string("name", "");
     if (g.name.empty()) r.fail("name", "every group needs a name");
-    g.select = r.choice("select", "", {"lowest", "highest", "bottom_row", "top_row", "box", "all"});
-    if (g.select.empty()) r.fail("select", "missing; allowed: lowest, highest, bottom_row, top_row, box, all");
+    const std::string select = r.choice("select", "", words_of(kSelectNames));
+    if (select.empty()) r.fail("select", "missing; allowed: lowest, highest, bottom_row, top_row, box, all");
+    g.select = enum_of<Select>(select, kSelectNames);
     g.count = int(r.integer("count", 0, 0, 100000000));
-    if ((g.select == "lowest" || g.select == "highest") && g.count == 0) r.fail("count", "needed (> 0) for select = " + g.select);
+    if ((g.select == Select::kLowest || g.select == Select::kHighest) && g.count == 0)
+      r.fail("count", "needed (> 0) for select = " + select);
     g.box_m = r.reals<4>("box_m", {0, 0, 0, 0});
     r.finish();
     sc.groups.push_back(g);
@@ -193,7 +195,7 @@ void read_probes(TableReader& top, Scene& sc) {
   if (!pt) return;
   TableReader r(top.file(), pt, "probes");
   sc.regions = int(r.integer("regions", 0, 1, 1000));  // absent: no probe
-  sc.region_component = r.choice("component", "y", {"x", "y"});
+  sc.region_component = r.choice_of("component", Component::kY, kComponentNames);
   sc.reaction_group = r.string("reaction_group", "");
   if (!sc.reaction_group.empty() && !has_group(sc, sc.reaction_group))
     r.fail("reaction_group", "'" + sc.reaction_group + "' is not a group defined by [[group]]");

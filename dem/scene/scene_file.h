@@ -16,13 +16,22 @@
 
 namespace granlab::dem {
 
+// Where the sample comes from, how its particles are ordered in memory, and which velocity
+// component the region probe averages: each with its words in scene files (core/enum_names.h).
+enum class Source { kLattice, kDeposit };
+inline constexpr const char* kSourceNames[] = {"lattice", "deposit"};
+enum class Reorder { kAuto, kHilbert, kNone };
+inline constexpr const char* kReorderNames[] = {"auto", "hilbert", "none"};
+enum class Component { kX, kY };
+inline constexpr const char* kComponentNames[] = {"x", "y"};
+
 struct Scene {
   std::string path;
   std::string text;                    // the file as read, for the provenance of outputs
   std::vector<std::string> overrides;  // the --set overrides applied to it, in order
   std::string title;
-  std::string source = "lattice";  // lattice | deposit
-  std::string reorder = "auto";    // auto | hilbert | none (dem/reorder.h)
+  Source source = Source::kLattice;
+  Reorder reorder = Reorder::kAuto;  // the memory order (dem/reorder.h)
   double radius_m = 1e-3;
   double density_kg_m3 = 2650;
   LatticeSpec lattice;
@@ -48,7 +57,7 @@ struct Scene {
   std::vector<GroupSpec> groups;
   std::vector<DriveSpec> drives;
   int regions = 0;
-  std::string region_component = "y";
+  Component region_component = Component::kY;
   std::string reaction_group;
   // initial velocities (verification scenes)
   double random_velocity_m_s = 0;

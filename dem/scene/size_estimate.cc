@@ -32,9 +32,9 @@ double stable_step_bytes(double particles, double bonds) {
 
 SetupEstimate estimate_setup(const Scene& sc) {
   SetupEstimate e;
-  if (sc.source == "lattice") {
+  if (sc.source == Source::kLattice) {
     e.particles = double(sc.lattice.rows) * double(sc.lattice.columns);
-    e.bonds = (sc.lattice.kind == "hexagonal" ? 3.0 : 2.0) * e.particles;
+    e.bonds = (sc.lattice.kind == LatticeKind::kHexagonal ? 3.0 : 2.0) * e.particles;
   } else {
     // A disk packing has a mean coordination below 6: at most 3 bonds per particle.
     e.particles = double(sc.deposit.count);

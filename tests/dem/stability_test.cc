@@ -45,7 +45,7 @@ TEST(StabilitySweep, StableBelowTheLimitAndStoppedAbove) {
 TEST(ExtremeInputs, BondPoissonRatioNearOneHalf) {
   World w;
   w.material.nu = 0.499;
-  build_lattice(w, {"square", 5, 5, 1e-4}, 1e-3, 2650);
+  build_lattice(w, {LatticeKind::kSquare, 5, 5, 1e-4}, 1e-3, 2650);
   bond_pairs_within(w, 1.5e-4);
   randomise_velocities(w, 1e-3, 1.0, 1);
   run_at(w, 0.9, 20000);
@@ -56,7 +56,7 @@ TEST(ExtremeInputs, CrackAlmostAsWideAsTheBond) {
   World w;
   w.material.alpha = 0.5;
   w.material.beta = 0.4999;
-  build_lattice(w, {"square", 5, 5, 1e-4}, 1e-3, 2650);
+  build_lattice(w, {LatticeKind::kSquare, 5, 5, 1e-4}, 1e-3, 2650);
   bond_pairs_within(w, 1.5e-4);
   EXPECT_GT(w.bonds.kn[0], 0.0);
   randomise_velocities(w, 1e-3, 1.0, 1);
@@ -66,7 +66,7 @@ TEST(ExtremeInputs, CrackAlmostAsWideAsTheBond) {
 
 TEST(ExtremeInputs, NearlyTouchingDisksGiveVeryStiffButFiniteBonds) {
   World w;
-  build_lattice(w, {"square", 4, 4, 1e-9}, 1e-3, 2650);
+  build_lattice(w, {LatticeKind::kSquare, 4, 4, 1e-9}, 1e-3, 2650);
   bond_pairs_within(w, 1.5e-9);
   // Bounded by the crack: K_n / E_b ~ 2 / theta_c (docs/physics.md section 2).
   EXPECT_NEAR(w.bonds.kn[0] / w.material.E_Pa * std::asin(w.material.beta) / 2.0, 1.0, 0.05);

@@ -11,14 +11,14 @@ namespace granlab::dem::testing {
 
 inline World square_lattice(int rows, int cols, double R = 1e-3, double gap = 0.1e-3) {
   World w;
-  build_lattice(w, {"square", rows, cols, gap}, R, 2650.0);
+  build_lattice(w, {granlab::dem::LatticeKind::kSquare, rows, cols, gap}, R, 2650.0);
   bond_pairs_within(w, 1.5 * gap);
   return w;
 }
 
 inline World hex_lattice(int rows, int cols, double R = 1e-3, double gap = 0.1e-3) {
   World w;
-  build_lattice(w, {"hexagonal", rows, cols, gap}, R, 2650.0);
+  build_lattice(w, {granlab::dem::LatticeKind::kHexagonal, rows, cols, gap}, R, 2650.0);
   bond_pairs_within(w, 1.5 * gap);
   return w;
 }

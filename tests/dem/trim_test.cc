@@ -150,7 +150,7 @@ TEST(Trim, TopRemovesOnlyTheRoughSurfaceAndMovesNothing) {
 TEST(Trim, LooseClustersGoWithTheirBonds) {
   // Two square patches joined by nothing: 3 x 4 and 2 x 2, then one lone disk.
   World w;
-  build_lattice(w, {"square", 3, 4, 0.1e-3}, 1e-3, 2650.0);
+  build_lattice(w, {granlab::dem::LatticeKind::kSquare, 3, 4, 0.1e-3}, 1e-3, 2650.0);
   for (double x : {20e-3, 22.1e-3})
     for (double y : {1e-3, 3.1e-3}) w.p.add(x, y, 1e-3, 2650.0);
   w.p.add(40e-3, 1e-3, 1e-3, 2650.0);
@@ -220,7 +220,6 @@ TEST(Trim, ABadValueIsNamedWithWhatIsAllowed) {
     for (const char* part : {"paper_wave.toml", "sample.deposit.trim", "\"walls\"", "allowed", "none", "top", "bulk"})
       EXPECT_NE(msg.find(part), std::string::npos) << part << " in: " << msg;
   }
-  EXPECT_THROW(trim_deposit(*std::make_unique<World>(), "walls"), std::invalid_argument);
   const std::string cmd = std::string(GRANLAB_BINARY) + " wave " + kPaper + " --set sample.deposit.trim=walls >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);

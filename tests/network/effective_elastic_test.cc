@@ -21,7 +21,7 @@ constexpr double kR = 1e-3, kGap = 1e-4, kS = 2 * kR + kGap;
 
 dem::World lattice(const char* kind, int rows, int cols) {
   dem::World w;
-  dem::build_lattice(w, {kind, rows, cols, kGap}, kR, 2650.0);
+  dem::build_lattice(w, {granlab::enum_of<dem::LatticeKind>(kind, dem::kLatticeKindNames), rows, cols, kGap}, kR, 2650.0);
   dem::bond_pairs_within(w, 1.5 * kGap);
   return w;
 }

@@ -32,7 +32,7 @@ constexpr double kTol = 1e-9;
 // Built as the scene's lattice sample is (dem/scene/sample.cc): the box as wide as the disks reach.
 dem::World lattice(const char* kind, int rows, int cols) {
   dem::World w;
-  dem::build_lattice(w, {kind, rows, cols, kGap}, kR, 2650.0);
+  dem::build_lattice(w, {granlab::enum_of<dem::LatticeKind>(kind, dem::kLatticeKindNames), rows, cols, kGap}, kR, 2650.0);
   for (std::size_t k = 0; k < w.p.size(); ++k) w.box_width_m = std::max(w.box_width_m, w.p.x[k] + w.p.r[k]);
   dem::bond_pairs_within(w, 1.5 * kGap + 1e-12);
   return w;

@@ -81,7 +81,7 @@ TEST(NetworkCells, LatticeCellsAreTheUnitCells) {
   const double R = 1e-3, gap = 0.1e-3, s = 2 * R + gap, h = s * std::sqrt(3.0) / 2.0;
   for (const char* kind : {"square", "hexagonal"}) {
     dem::World w;
-    dem::build_lattice(w, {kind, 9, 9, gap}, R, 2650.0);
+    dem::build_lattice(w, {granlab::enum_of<dem::LatticeKind>(kind, dem::kLatticeKindNames), 9, 9, gap}, R, 2650.0);
     const PowerCells cells = power_cells(w.p, std::vector<std::uint8_t>(w.p.size(), 1), disks_extent(w.p));
     const double unit = std::string(kind) == "square" ? s * s : s * h;
     for (int r = 1; r < 8; ++r)
@@ -120,7 +120,7 @@ TEST(NetworkCells, APolydispersePairSplitsAtTheContact) {
 
 TEST(NetworkCells, BondsAcrossTheOwnedCellsCountByHalf) {
   dem::World w;
-  dem::build_lattice(w, {"square", 8, 8, 0.1e-3}, 1e-3, 2650.0);
+  dem::build_lattice(w, {granlab::dem::LatticeKind::kSquare, 8, 8, 0.1e-3}, 1e-3, 2650.0);
   dem::bond_pairs_within(w, 0.15e-3);
   std::vector<std::uint8_t> owned(w.p.size(), 0);
   for (int r = 2; r < 5; ++r)
