@@ -5,7 +5,6 @@
 
 #include "apps/commands.h"
 #include "compare/compare.h"
-#include "core/output.h"
 #include "core/result_check.h"
 
 namespace granlab::app {
@@ -18,10 +17,10 @@ void register_compare(CLI::App& app) {
   cmd->add_option("--out", opt->out, "output directory (default out/compare)");
   cmd->add_flag("--json", *json, "print one JSON object on stdout");
   cmd->add_option("--seeds", opt->seeds, "packings of the wave sample for the E, nu fit (default 3)")
-      ->check(CLI::Range(1, 20));
+      ->check(CLI::Range(1, compare::kMaxSeeds));
   CLI::Option* large = cmd->add_option("--large-cracks", *cracks, "crack lengths (bonds) of the large-sample sweep for K_Ic, a0");
   cmd->add_option("--paper-max-crack", opt->paper_max_crack, "8 x 59 sweep N = 1..this (default 25)")
-      ->check(CLI::Range(1, 57));
+      ->check(CLI::Range(1, compare::kMaxPaperCrack));
   cmd->add_option("--set", opt->sets,
                   "override a key of the wave sample's scene (data/scenes/paper_wave.toml), dotted.key=value; "
                   "steps 1-4 run on that sample");
@@ -31,7 +30,7 @@ void register_compare(CLI::App& app) {
   cmd->add_flag("--no-griffith", [opt](std::int64_t) { opt->griffith = false; },
                 "the wave sample's checks only (steps 1-4): no square array, no strengths");
   cmd->callback([opt, json, cracks, large] {
-    output::check_dir("--out", opt->out);
+    compare::check_options(*opt);
     if (*large) opt->large_cracks = compare::parse_large_cracks("--large-cracks", *cracks);
     const nlohmann::json j = compare::run_compare(*opt);
     result::check_finite(j, "compare");

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "core/errors.h"
 #include "core/result_check.h"
 #include "network/report.h"
 
@@ -69,8 +68,6 @@ void register_network(CLI::App& app) {
   cmd->add_flag("--json", a->json, "print one JSON object on stdout");
   cmd->add_flag("--no-uniaxial", a->no_uniaxial, "skip the static DEM uniaxial tests printed beside the model");
   cmd->callback([a] {
-    if (a->window != "bulk" && a->window != "full")
-      throw InputError("--window: '" + a->window + "' is not a window; allowed: \"bulk\", \"full\"");
     const network::NetworkReport r = network::network_report(a->scene, a->sets, a->window, !a->no_uniaxial);
     result::check_finite(r.json, "network");
     if (a->json) std::cout << r.json.dump(2) << "\n";

@@ -28,7 +28,7 @@ void register_sweep(CLI::App& app) {
   cmd->add_option("--seeds", o->table_options.seeds, "a CSV table's seeds (default: the scene's own)")->delimiter(',');
   cmd->add_flag("--json", *json, "print one JSON object on stdout");
   cmd->callback([o, json] {
-    const nlohmann::json j = sweep::run_sweep(*o);
+    const nlohmann::json j = sweep::run_sweep(*o).summary;
     if (!ensemble::is_root()) return;
     if (*json) std::cout << j.dump(2) << "\n";
     std::cerr << "sweep: " << j["jobs"].get<std::size_t>() << " jobs (" << j["ran"].get<std::size_t>() << " run, "

@@ -11,6 +11,7 @@
 #include "compare/wave_check.h"
 #include "compare/wave_fit.h"
 #include "core/data_dir.h"
+#include "core/errors.h"
 #include "core/output.h"
 #include "core/law.h"
 #include "dem/labs/griffith.h"
@@ -66,6 +67,12 @@ void put_agreement(const StrengthAgreement& s, json& j) {
 constexpr std::size_t kFewestLargeCracks = 3;
 
 }  // namespace
+
+void check_options(const CompareOptions& opt) {
+  check_option_range("--seeds", opt.seeds, 1, kMaxSeeds);
+  check_option_range("--paper-max-crack", opt.paper_max_crack, 1, kMaxPaperCrack);
+  output::check_dir("--out", opt.out);
+}
 
 std::vector<int> parse_large_cracks(const std::string& option, const std::string& list) {
   // A crack of N bonds fits in the large sample's row of columns with a bond either side.

@@ -32,6 +32,14 @@ struct CompareOptions {
   std::vector<std::string> sets;       // overrides of the wave sample's scene (steps 1-4), key=value
 };
 
+// The bounds of --seeds and --paper-max-crack (the command line's parser holds them too).
+constexpr int kMaxSeeds = 20;
+constexpr int kMaxPaperCrack = 57;
+
+// Every option in range and the output folder writable, before any work; InputError names
+// the option as the command line spells it.
+void check_options(const CompareOptions& opt);
+
 // The large-sample sweep named by an option ("1:4,6,9", lab/crack_list.h): each crack within
 // the large sample compare sweeps, and at least the 3 lengths the K_Ic, a0 fit needs.
 std::vector<int> parse_large_cracks(const std::string& option, const std::string& list);

@@ -23,4 +23,13 @@ struct ResultError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An integer option outside [lo, hi], worded as granlab's own checks word it. The command
+// line's option parser holds most ranges first, in its words; this is for the callers no
+// parser has seen (the Python module).
+inline void check_option_range(const std::string& option, long long v, long long lo, long long hi) {
+  if (v < lo || v > hi)
+    throw InputError(option + ": value " + std::to_string(v) + " is out of range; allowed: " + std::to_string(lo) +
+                     " to " + std::to_string(hi));
+}
+
 }  // namespace granlab

@@ -6,6 +6,7 @@ add_library(granlab_lab
   table1_ensemble.cc
   table1_fit.cc
   table1_scan.cc
+  table1_request.cc
   crack_list.cc
   griffith_sweep.cc
   griffith_figures.cc)

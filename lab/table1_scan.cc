@@ -222,6 +222,7 @@ nlohmann::json run_table1_scan(const Table1Scan& s, const std::string& out_dir, 
                  {"bonds_test1", kPaperBonds1}, {"bonds_test3", kPaperBonds3}}},
       {"recipes", recipes}};
   if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);  // --out may name a folder still to be made (core/output.h)
     output::write_text(out_dir + "/table1_scan.csv", scan_csv(s, readings));
     output::write_text(out_dir + "/table1_scan.json", out.dump(2) + "\n");
     pareto_png(out_dir + "/table1_pareto.png", readings);

@@ -54,14 +54,17 @@ double ratio_or_null_guard(double v, double ref, double scale) {
 
 }  // namespace
 
+void check_window_kind(const std::string& kind) {
+  if (kind != "bulk" && kind != "full")
+    throw InputError("--window: '" + kind + "' is not a window; allowed: \"bulk\", \"full\"");
+}
+
 dem::Window sample_window(const dem::World& w, const std::string& kind) {
+  check_window_kind(kind);
   if (kind == "bulk") return dem::bulk_window(w.p, w.box_width_m);
-  if (kind == "full") {
-    double top = 0.0;
-    for (std::size_t k = 0; k < w.p.size(); ++k) top = std::max(top, w.p.y[k] + w.p.r[k]);
-    return {0.0, w.box_width_m, 0.0, top};
-  }
-  throw InputError("--window: '" + kind + "' is not a window; allowed: \"bulk\", \"full\"");
+  double top = 0.0;
+  for (std::size_t k = 0; k < w.p.size(); ++k) top = std::max(top, w.p.y[k] + w.p.r[k]);
+  return {0.0, w.box_width_m, 0.0, top};
 }
 
 json estimate_json(const Eigen::Matrix3d& C, double rho, const Eigen::Matrix3d* exact) {
@@ -90,6 +93,7 @@ json estimate_json(const Eigen::Matrix3d& C, double rho, const Eigen::Matrix3d* 
 
 NetworkReport network_report(const std::string& scene, const std::vector<std::string>& sets,
                              const std::string& window_kind, bool uniaxial) {
+  check_window_kind(window_kind);  // before the sample is built: a bad name costs nothing
   const dem::Scene sc = dem::load_scene(scene, sets);
   const dem::World w = dem::build_world(sc);
   const dem::Window win = sample_window(w, window_kind);

@@ -15,10 +15,12 @@
 
 namespace granlab::network {
 
+// InputError (naming --window) for a window that is neither "bulk" nor "full".
+void check_window_kind(const std::string& kind);
+
 // The rectangle that picks a window's particles: "bulk": dem::bulk_window of the box
 // [0, box width]; "full": the box [0, box width] x [0, highest top], which is also the box that
-// closes the surface's cells (docs/physics.md section 10.1). InputError (naming --window) for
-// another name.
+// closes the surface's cells (docs/physics.md section 10.1). InputError for another name.
 dem::Window sample_window(const dem::World& w, const std::string& kind);
 
 struct NetworkReport {
@@ -27,7 +29,8 @@ struct NetworkReport {
   nlohmann::json json;
 };
 
-// uniaxial: also run the static DEM uniaxial test along and across (two sparse solves).
+// `granlab network`: the window's name is checked before the scene is read. uniaxial: also
+// run the static DEM uniaxial test along and across (two sparse solves).
 NetworkReport network_report(const std::string& scene, const std::vector<std::string>& sets,
                              const std::string& window_kind, bool uniaxial = true);
 

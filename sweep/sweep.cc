@@ -22,15 +22,6 @@ namespace granlab::sweep {
 
 namespace {
 
-// One job done: where it stands in the table, and what it gave.
-struct Done {
-  Job job;
-  bool ok = true;
-  std::string reason;          // "kind: message" when it failed
-  std::vector<double> values;  // NaN when it failed
-  double wall_s = 0;
-};
-
 std::string one_line(std::string s) {
   std::replace(s.begin(), s.end(), '\n', ' ');
   return s;
@@ -43,12 +34,12 @@ std::string join_lines(const std::vector<std::string>& v) {
 }
 
 void write_log(const std::string& path, const SweepTable& t, const std::string& fingerprint,
-               const std::vector<Done>& done) {
+               const std::vector<JobDone>& done) {
   const auto& cols = columns_of(t.laboratory);
   std::vector<double> values, wall;
   std::vector<std::int32_t> row, seed, status;
   std::vector<std::string> reasons;
-  for (const Done& d : done) {
+  for (const JobDone& d : done) {
     values.insert(values.end(), d.values.begin(), d.values.end());
     row.push_back(std::int32_t(d.job.row));
     seed.push_back(d.job.seed);
@@ -81,7 +72,7 @@ std::vector<std::string> split_lines(const std::string& s, std::size_t n) {
 }
 
 // The jobs a log holds: a prefix of the table's jobs, or an InputError.
-std::vector<Done> read_log(const std::string& path, const SweepTable& t, const std::string& fingerprint) {
+std::vector<JobDone> read_log(const std::string& path, const SweepTable& t, const std::string& fingerprint) {
   const h5::File f{h5::open_read(path)};
   if (h5::read_text_attr(f.id, "fingerprint") != fingerprint)
     throw InputError(path + ": this log belongs to another table (its fingerprint:\n" +
@@ -95,7 +86,7 @@ std::vector<Done> read_log(const std::string& path, const SweepTable& t, const s
   const auto reasons = split_lines(h5::read_text_attr(f.id, "reasons"), n);
   const std::size_t m = columns_of(t.laboratory).size();
   const auto jobs = jobs_of(t);
-  std::vector<Done> out;
+  std::vector<JobDone> out;
   for (std::size_t i = 0; i < n; ++i) {
     if (i >= jobs.size() || std::size_t(row[i]) != jobs[i].row || seed[i] != jobs[i].seed)
       throw InputError(path + ": row " + std::to_string(i) + " is not job " + std::to_string(i) + " of the table");
@@ -105,12 +96,12 @@ std::vector<Done> read_log(const std::string& path, const SweepTable& t, const s
   return out;
 }
 
-std::string csv_text(const SweepTable& t, const std::vector<Done>& done) {
+std::string csv_text(const SweepTable& t, const std::vector<JobDone>& done) {
   std::string s = "job,row,name,seed,status,reason";
   for (const auto& c : columns_of(t.laboratory)) s += "," + c;
   s += "\n";
   for (std::size_t i = 0; i < done.size(); ++i) {
-    const Done& d = done[i];
+    const JobDone& d = done[i];
     std::string why = one_line(d.reason);
     std::replace(why.begin(), why.end(), ',', ';');
     s += std::to_string(i) + "," + std::to_string(d.job.row) + "," + t.rows[d.job.row].name + "," +
@@ -122,7 +113,7 @@ std::string csv_text(const SweepTable& t, const std::vector<Done>& done) {
 }
 
 // Runs jobs [first, first + count) one per rank; every rank gets them all, in job order.
-std::vector<Done> run_round(const SweepTable& t, const std::vector<Job>& jobs, std::size_t first, std::size_t count,
+std::vector<JobDone> run_round(const SweepTable& t, const std::vector<Job>& jobs, std::size_t first, std::size_t count,
                             const ensemble::Options& threads) {
   const auto results = ensemble::run_all(
       count,
@@ -133,11 +124,11 @@ std::vector<Done> run_round(const SweepTable& t, const std::vector<Job>& jobs, s
         return v;
       },
       threads);
-  std::vector<Done> out;
+  std::vector<JobDone> out;
   const std::size_t m = columns_of(t.laboratory).size();
   for (std::size_t i = 0; i < count; ++i) {
     const auto& r = results[i];
-    Done d{jobs[first + i], r.ok, r.ok ? "" : r.kind + ": " + r.message, std::vector<double>(m, std::nan("")), 0};
+    JobDone d{jobs[first + i], r.ok, r.ok ? "" : r.kind + ": " + r.message, std::vector<double>(m, std::nan("")), 0};
     if (r.ok) {
       std::copy(r.values.begin(), r.values.begin() + long(m), d.values.begin());
       d.wall_s = r.values.back();
@@ -147,7 +138,7 @@ std::vector<Done> run_round(const SweepTable& t, const std::vector<Job>& jobs, s
   return out;
 }
 
-nlohmann::json summary(const SweepRequest& req, const SweepTable& t, const std::vector<Done>& done,
+nlohmann::json summary(const SweepRequest& req, const SweepTable& t, const std::vector<JobDone>& done,
                        std::size_t resumed) {
   nlohmann::json failed = nlohmann::json::array();
   for (std::size_t i = 0; i < done.size(); ++i)
@@ -181,12 +172,12 @@ ensemble::Options plan_threads(const SweepTable& t, std::string& words) {
 std::string log_path(const std::string& out) { return (std::filesystem::path(out) / "sweep.h5").string(); }
 std::string csv_path(const std::string& out) { return (std::filesystem::path(out) / "sweep.csv").string(); }
 
-nlohmann::json run_sweep(const SweepRequest& req) {
+SweepResult run_sweep(const SweepRequest& req) {
   output::check_dir("--out", req.out, {req.table});
   const SweepTable t = load_sweep_table(req.table, req.table_options);
   const std::string fingerprint = table_fingerprint(t);
   const std::vector<Job> jobs = jobs_of(t);
-  std::vector<Done> done;
+  std::vector<JobDone> done;
   if (!req.fresh && std::filesystem::exists(log_path(req.out))) done = read_log(log_path(req.out), t, fingerprint);
   const std::size_t resumed = done.size();
   ensemble::require_same(std::to_string(resumed) + " jobs of " + fingerprint,
@@ -211,7 +202,7 @@ nlohmann::json run_sweep(const SweepRequest& req) {
     if (!root) continue;
     write_log(log_path(req.out), t, fingerprint, done);
     output::write_text(csv_path(req.out), csv_text(t, done));
-    for (const Done& d : round)
+    for (const JobDone& d : round)
       std::cerr << "sweep: job " << &d - &round.front() + first << " (" << t.rows[d.job.row].name << ", seed "
                 << d.job.seed << ") " << (d.ok ? "ran" : "FAILED: " + d.reason) << "\n";
   }
@@ -219,7 +210,8 @@ nlohmann::json run_sweep(const SweepRequest& req) {
     write_log(log_path(req.out), t, fingerprint, done);
     output::write_text(csv_path(req.out), csv_text(t, done));
   }
-  return summary(req, t, done, resumed);
+  nlohmann::json j = summary(req, t, done, resumed);
+  return {t, std::move(done), std::move(j)};
 }
 
 }  // namespace granlab::sweep

@@ -13,6 +13,7 @@
 // the failure (--fresh reruns everything).
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,7 +31,23 @@ struct SweepRequest {
 std::string log_path(const std::string& out);  // OUT/sweep.h5
 std::string csv_path(const std::string& out);  // OUT/sweep.csv
 
-// Checks the outputs and the table, runs what the log does not hold, returns the summary.
-nlohmann::json run_sweep(const SweepRequest& request);
+// One job done: where it stands in the table, and what it gave (a line of sweep.csv).
+struct JobDone {
+  Job job;
+  bool ok = true;
+  std::string reason;          // "kind: message" when it failed
+  std::vector<double> values;  // one per column (sweep/laboratory.h); NaN when it failed
+  double wall_s = 0;
+};
+
+struct SweepResult {
+  SweepTable table;           // as read
+  std::vector<JobDone> done;  // every job, in job order: those of the log, then those run
+  nlohmann::json summary;     // granlab sweep --json
+};
+
+// Checks the outputs and the table, runs what the log does not hold, returns the summary and
+// the table's rows as sweep.h5 and sweep.csv hold them.
+SweepResult run_sweep(const SweepRequest& request);
 
 }  // namespace granlab::sweep

@@ -80,12 +80,12 @@ TEST(SweepLog, ALogOfAnotherTableIsRefusedAndFreshOverwritesIt) {
   SweepRequest req;
   req.table = a.path();
   req.out = out.string();
-  EXPECT_EQ(run_sweep(req)["ran"], 2);
-  EXPECT_EQ(run_sweep(req)["resumed_from_log"], 2);
+  EXPECT_EQ(run_sweep(req).summary["ran"], 2);
+  EXPECT_EQ(run_sweep(req).summary["resumed_from_log"], 2);
   req.table = b.path();
   EXPECT_NE(input_error_of([&] { run_sweep(req); }).find("belongs to another table"), std::string::npos);
   req.fresh = true;
-  EXPECT_EQ(run_sweep(req)["ran"], 2);
+  EXPECT_EQ(run_sweep(req).summary["ran"], 2);
   std::filesystem::remove_all(out);
 }
 
