@@ -6,6 +6,8 @@
 
 namespace granlab::python {
 
+using namespace pybind11::literals;
+
 py::object to_python(const nlohmann::json& j) {
   switch (j.type()) {
     case nlohmann::json::value_t::null:
@@ -51,6 +53,12 @@ py::array_t<bool> bool_array(const std::vector<std::uint8_t>& v) {
   bool* out = a.mutable_data();
   for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[k] != 0;
   return a;
+}
+
+py::array text_array(const std::vector<std::string>& v) {
+  py::list items;
+  for (const std::string& s : v) items.append(py::str(s));
+  return py::module_::import("numpy").attr("array")(items, "dtype"_a = "str");
 }
 
 py::array_t<double> matrix(const std::vector<std::vector<double>>& rows) {

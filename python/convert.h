@@ -3,6 +3,7 @@
 // sampled histories become numpy arrays.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,8 @@ py::object to_python(const nlohmann::json& j);
 py::array_t<double> array(const std::vector<double>& v);
 py::array_t<std::int32_t> array(const std::vector<std::int32_t>& v);
 py::array_t<bool> bool_array(const std::vector<std::uint8_t>& v);
+// A numpy array of str (dtype '<U', as numpy.array(v, dtype=str) makes it).
+py::array text_array(const std::vector<std::string>& v);
 // rows[r][k] -> a (rows, samples) array; ragged rows are a std::logic_error (the probes sample
 // every row at once, so it cannot happen but would otherwise read past an end).
 py::array_t<double> matrix(const std::vector<std::vector<double>>& rows);

@@ -18,34 +18,12 @@
 #include "dem/labs/wave_lab.h"
 #include "inverse/run.h"
 #include "lab/wave_report.h"
+#include "python/call.h"
 #include "python/convert.h"
 
 namespace granlab::python {
 
 namespace {
-
-// The C++ work runs without the GIL so that other Python threads go on meanwhile; it touches
-// no Python object, and the GIL is back (also when it throws) before the result is built.
-template <typename F>
-auto without_gil(F&& work) {
-  py::gil_scoped_release release;
-  return work();
-}
-
-dem::Scene resolve_scene(const py::object& scene_or_path, const Sets& overrides) {
-  if (py::isinstance<dem::Scene>(scene_or_path)) {
-    const auto& sc = scene_or_path.cast<const dem::Scene&>();
-    if (overrides.empty()) return sc;
-    Sets sets = sc.overrides;  // the scene's own first, then these: a later one wins
-    sets.insert(sets.end(), overrides.begin(), overrides.end());
-    return dem::load_scene(sc.path, sets);
-  }
-  if (!py::isinstance<py::str>(scene_or_path) && !py::hasattr(scene_or_path, "__fspath__"))
-    throw py::type_error("expected a granlab.Scene or a path to a scene file, got " +
-                         py::repr(scene_or_path).cast<std::string>());
-  const auto path = py::module_::import("os").attr("fspath")(scene_or_path).cast<std::string>();
-  return dem::load_scene(path, overrides);
-}
 
 // What `granlab run --json` prints (dem/scene/run_summary.h), and what a script also wants to know.
 nlohmann::json run_summary(const dem::Scene& sc, const dem::PreparedRun& pr, const dem::RunResult& r) {
@@ -140,8 +118,7 @@ py::dict wave(const py::object& scene_or_path, const Sets& overrides, bool progr
 
 py::object griffith(const lab::GriffithSweepOptions& o) {
   // The command line's option parser holds --large-scale to 1-8; here the library call must.
-  if (o.large_scale < 1 || o.large_scale > 8)
-    throw InputError("--large-scale: value " + std::to_string(o.large_scale) + " is out of range; allowed: 1 to 8");
+  check_option_range("--large-scale", o.large_scale, 1, 8);
   if (!o.out.empty()) output::check_dir("--out", o.out);
   if (!o.plot.empty()) output::check_file("--plot", o.plot);
   return to_python(without_gil([&] { return lab::run_griffith_sweep(o); }));

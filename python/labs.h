@@ -10,11 +10,9 @@
 #include <pybind11/pybind11.h>
 
 #include "lab/griffith_sweep.h"
+#include "python/call.h"
 
 namespace granlab::python {
-
-namespace py = pybind11;
-using Sets = std::vector<std::string>;
 
 // A Scene object (with `overrides` applied on top of its own) or a path to a scene file.
 py::dict run(const py::object& scene_or_path, const Sets& overrides, bool progress);

@@ -17,6 +17,7 @@
 #include "dem/scene/scene_file.h"
 #include "dem/scene/size_estimate.h"
 #include "python/labs.h"
+#include "python/studies.h"
 
 namespace py = pybind11;
 using granlab::dem::Scene;
@@ -60,6 +61,76 @@ void register_scene(py::module_& m) {
         return "<granlab.Scene '" + sc.title + "' from " + sc.path + " with " +
                std::to_string(sc.overrides.size()) + " override(s)>";
       });
+}
+
+// The studies' bindings: arguments by the commands' option names, defaults the commands'.
+void register_studies(py::module_& m) {
+  namespace gp = granlab::python;
+  using OptionalPath = std::optional<std::filesystem::path>;
+  const auto text = [](const OptionalPath& p) { return p ? p->string() : std::string(); };
+  m.def("network", &gp::network, py::arg("scene"), py::arg("overrides") = gp::Sets{}, py::arg("window") = "bulk",
+        py::arg("uniaxial") = true,
+        "`granlab network`: the bond network's affine, Rayleigh-Ritz and exact stiffness. The --json dict.");
+  const granlab::lab::Table1Request t1;
+  m.def(
+      "table1",
+      [text](const OptionalPath& scene, const gp::Sets& overrides, std::optional<int> packings, int first_seed,
+             const std::optional<std::string>& fit, int max_evaluations, const OptionalPath& scan,
+             const OptionalPath& out) {
+        granlab::lab::Table1Request r;
+        if (scene) r.scene = scene->string();
+        r.sets = overrides;
+        r.packings = packings;
+        r.first_seed = first_seed;
+        r.fit = fit.value_or("");
+        r.max_evaluations = max_evaluations;
+        r.scan = text(scan);
+        r.out = text(out);
+        return gp::table1(r);
+      },
+      py::arg("scene") = py::none(), py::arg("overrides") = gp::Sets{}, py::kw_only(), py::arg("packings") = py::none(),
+      py::arg("first_seed") = t1.first_seed, py::arg("fit") = py::none(),
+      py::arg("max_evaluations") = t1.max_evaluations,
+      py::arg("scan") = py::none(), py::arg("out") = py::none(),
+      "`granlab table1`: the six cases of the paper's Table 1 (the baseline's packing, over packings, fitted, or a "
+      "scan of recipes). The --json dict.");
+  m.def(
+      "sweep",
+      [text](const std::filesystem::path& table, const std::filesystem::path& out, bool fresh,
+             const OptionalPath& scene, const std::optional<std::string>& laboratory,
+             const std::optional<std::vector<int>>& seeds) {
+        granlab::sweep::SweepRequest r;
+        r.table = table.string();
+        r.out = out.string();
+        r.fresh = fresh;
+        r.table_options = {text(scene), laboratory.value_or(""), seeds.value_or(std::vector<int>{})};
+        return gp::sweep(r);
+      },
+      py::arg("table"), py::arg("out") = granlab::sweep::SweepRequest{}.out, py::kw_only(), py::arg("fresh") = false,
+      py::arg("scene") = py::none(), py::arg("laboratory") = py::none(), py::arg("seeds") = py::none(),
+      "`granlab sweep`: a table of scene overrides times seeds, logged to OUT/sweep.h5 and OUT/sweep.csv and resumed. "
+      "The --json dict plus 'results', the table's columns (numpy).");
+  const granlab::compare::CompareOptions c;
+  m.def(
+      "compare",
+      [](const std::filesystem::path& out, const gp::Sets& overrides, int seeds,
+         const std::optional<std::string>& large_cracks, int paper_max_crack, bool reuse_large, bool large_continuum,
+         bool griffith) {
+        granlab::compare::CompareOptions o;
+        o.out = out.string();
+        o.sets = overrides;
+        o.seeds = seeds;
+        o.paper_max_crack = paper_max_crack;
+        o.reuse_large = reuse_large;
+        o.large_continuum = large_continuum;
+        o.griffith = griffith;
+        return gp::compare(o, large_cracks);
+      },
+      py::arg("out"), py::arg("overrides") = gp::Sets{}, py::kw_only(), py::arg("seeds") = c.seeds,
+      py::arg("large_cracks") = py::none(), py::arg("paper_max_crack") = c.paper_max_crack,
+      py::arg("reuse_large") = c.reuse_large, py::arg("large_continuum") = c.large_continuum,
+      py::arg("griffith") = c.griffith,
+      "`granlab compare`: DEM against continuum; writes its report folder OUT. The --json dict.");
 }
 
 }  // namespace
@@ -124,4 +195,5 @@ PYBIND11_MODULE(granlab, m) {
   m.def("inverse", &gp::inverse, py::arg("study"), py::arg("log") = py::none(), py::kw_only(),
         py::arg("fresh") = false, py::arg("verify") = false, py::arg("predict_table1") = false,
         "`granlab inverse`: the --json dict. The log defaults to ./STEM.inverse.h5, as for the command.");
+  register_studies(m);
 }

@@ -35,3 +35,13 @@ def cli_error(*args):
 
 def sets_args(sets):
     return [a for s in sets for a in ("--set", s)]
+
+
+def timeless(j):
+    """A --json document less its wall times and dates, at any depth (Table 1's cases keep each
+    wave test's wall_s, compare's laws their provenance's date_utc)."""
+    if isinstance(j, dict):
+        return {k: timeless(v) for k, v in j.items() if k not in ("wall_s", "date_utc")}
+    if isinstance(j, list):
+        return [timeless(v) for v in j]
+    return j
