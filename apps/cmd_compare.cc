@@ -24,7 +24,8 @@ void register_compare(CLI::App& app) {
       ->check(CLI::Range(1, 57));
   cmd->add_option("--set", opt->sets,
                   "override a key of the wave sample's scene (data/scenes/paper_wave.toml), dotted.key=value; "
-                  "steps 1-4 run on that sample");
+                  "steps 1-4 run on that sample (by default its deposit cut to sample.deposit.trim=top, "
+                  "which a --set of that key replaces)");
   cmd->add_flag("--reuse-large", opt->reuse_large, "reuse DIR/griffith_large_flat.csv from an earlier run");
   cmd->add_flag("--no-large-continuum", [opt](std::int64_t) { opt->large_continuum = false; },
                 "skip the continuum on the large geometry");

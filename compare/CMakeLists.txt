@@ -9,7 +9,8 @@ add_library(granlab_compare
   static_check.cc
   strength_check.cc
   report.cc
-  demo.cc)
+  demo.cc
+  demo_report.cc)
 target_include_directories(granlab_compare PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(granlab_compare PUBLIC granlab_core granlab_analysis granlab_dem_scene granlab_dem_labs granlab_plot granlab_lab
   granlab_continuum granlab_calibrate nlohmann_json::nlohmann_json)

@@ -72,17 +72,29 @@ std::vector<int> parse_large_cracks(const std::string& option, const std::string
   return lab::parse_crack_list(option, list, dem::large_spec(kLargeSampleScale).columns - 2, kFewestLargeCracks);
 }
 
+std::vector<std::string> sample_sets(const CompareOptions& opt) {
+  return with_sets({"sample.deposit.trim=" + opt.trim}, opt.sets);
+}
+
+std::string sample_trim(const CompareOptions& opt) {
+  return dem::load_scene(data_path("scenes/paper_wave.toml"), sample_sets(opt)).deposit.trim;
+}
+
 json run_compare(const CompareOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string scene = data_path("scenes/paper_wave.toml");
+  const std::vector<std::string> sets = sample_sets(opt);
   // Read first, so that a bad --set stops the run before anything is written.
-  const double drive_s = dem::load_scene(scene, opt.sets).drives.at(0).until_s;
+  const double drive_s = dem::load_scene(scene, sets).drives.at(0).until_s;
+  const std::string trim = sample_trim(opt);
   std::filesystem::create_directories(opt.out);
   json j;
   if (!opt.sets.empty()) j["scene_overrides"] = opt.sets;
+  j["sample_trim"] = trim;
 
-  std::fprintf(stderr, "[compare 1/6] E, nu from the paper's wave sample, %d packings, through the continuum\n", opt.seeds);
-  const WaveFit wf = fit_wave_law(scene, opt.sets, opt.out, opt.seeds, drive_s);
+  std::fprintf(stderr, "[compare 1/6] E, nu from the paper's wave sample (deposit trim %s), %d packings, through the continuum\n",
+               trim.c_str(), opt.seeds);
+  const WaveFit wf = fit_wave_law(scene, sets, opt.out, opt.seeds, drive_s);
   put_wave_fit(wf, j);
   const WaveLaws laws{wf.law, wf.arrival_law, wf.plane_law};
 
@@ -90,7 +102,7 @@ json run_compare(const CompareOptions& opt) {
   j["wave"] = compare_wave(laws, wf.seed1, drive_s, opt.out, "", "same sample (seed 1)");
 
   std::fprintf(stderr, "[compare 3/6] unseen: twice-as-tall samples (540 disks, same box), %d packings\n", opt.seeds);
-  compare_tall_waves(laws, scene, opt.sets, opt.seeds, drive_s, opt.out, j);
+  compare_tall_waves(laws, scene, sets, opt.seeds, drive_s, opt.out, j);
 
   std::fprintf(stderr, "[compare 4/6] unseen: quasi-static uniaxial stiffness of the wave sample\n");
   j["static_stiffness"] = compare_static(laws, wf.orthotropic_law, wf.seed1);

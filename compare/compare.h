@@ -29,8 +29,23 @@ struct CompareOptions {
   bool reuse_large = false;            // read out/griffith_large_flat.csv if it is there
   bool large_continuum = true;         // continuum on the large geometry too (slowest part)
   bool griffith = true;                // the square array's laws and strengths (steps 5-6)
+  // The wave sample of steps 1-4 is the deposit with its rough free surface cut off
+  // (sample.deposit.trim, dem/trim.h). Untrimmed, the turned sample's grips and base reach
+  // into the surface's column and the across-the-deposition tests contradict each other
+  // (docs/studies/end_to_end.md); every check of one report runs on this one sample, so the
+  // fits, the wave tests, the tall samples and both static tests share the cut. A
+  // sample.deposit.trim in `sets` wins.
+  std::string trim = "top";
   std::vector<std::string> sets;       // overrides of the wave sample's scene (steps 1-4), key=value
 };
+
+// The overrides steps 1-4 apply to the wave sample's scene: opt.trim, then opt.sets (a later
+// override wins, so the user's own trim does).
+std::vector<std::string> sample_sets(const CompareOptions& opt);
+
+// The trim the wave sample of steps 1-4 is cut with (none | top | bulk): compare.json's
+// "sample_trim". Reads the scene with sample_sets(opt), so a bad --set throws InputError here.
+std::string sample_trim(const CompareOptions& opt);
 
 // The large-sample sweep named by an option ("1:4,6,9", lab/crack_list.h): each crack within
 // the large sample compare sweeps, and at least the 3 lengths the K_Ic, a0 fit needs.

@@ -100,6 +100,24 @@ std::string wave_section(const json& j) {
   return r;
 }
 
+// Whether the DEM's waves and its static test say the same across / along. In uniaxial stress
+// E_across / E_along = C11 / C22 whatever C12, so an orthotropic law carries both only when
+// they agree; within kAcrossAgreement of each other (the scatter of one seed's static ratio is
+// about 0.1, docs/studies/end_to_end.md) they are taken to.
+constexpr double kAcrossAgreement = 0.10;
+
+std::string across_agreement(double waves, double statics) {
+  const std::string both = "the waves C11 / C22 = " + num(waves, "%.3f") + ", the static test across / along " +
+                           num(statics, "%.3f") + " (grip to grip)";
+  if (std::abs(statics / waves - 1) <= kAcrossAgreement && (waves - 1) * (statics - 1) >= 0)
+    return "The DEM's two tests across agree: " + both;
+  return "The DEM's two tests across disagree: " + both +
+         ". No orthotropic law carries both: in uniaxial stress E_across / E_along = (C11 - C12^2 / C22) / "
+         "(C22 - C12^2 / C11) = C11 / C22, whatever C12. On the untrimmed deposit the turned sample's grips and base "
+         "reach into the rough surface's column and short-circuit it (docs/studies/end_to_end.md); the check's default "
+         "sample has that surface cut off (sample.deposit.trim = \"top\")";
+}
+
 // The orthotropic law's stiffness along and across, and why no orthotropic law carries both
 // of the DEM's readings across.
 std::string orthotropic_paragraph(const json& j) {
@@ -114,14 +132,8 @@ std::string orthotropic_paragraph(const json& j) {
        "across the deposition: c_l " + num(fo["dem"]["c_l_across_m_s"]) + ", c_s " + num(fo["dem"]["c_s_across_m_s"]) +
        " m/s. It predicts the static stiffness along " + pct(st["orthotropic_law"]["relative_error"]);
   if (st.contains("horizontal") && st["horizontal"].contains("orthotropic_law"))
-    r += " and across " + pct(st["horizontal"]["orthotropic_law"]["relative_error"]) +
-         ". The DEM's two tests across disagree with each other. Its waves, by spectrum and by arrival alike, say the "
-         "sample is softer across (C11 / C22 = " + num(o.value("C11", NAN) / o.value("C22", NAN), "%.2f") +
-         "). Its static test says stiffer. No orthotropic law carries both: in uniaxial stress "
-         "E_across / E_along = (C11 - C12^2 / C22) / (C22 - C12^2 / C11) = C11 / C22, whatever C12. It is not the "
-         "grips: the gauge below, free of them, says the same. The waves carry something the static test does not: "
-         "the mass of the weakly bonded disks of the deposit's rough free surface, which in the turned sample runs "
-         "along the whole column. That is untested";
+    r += " and across " + pct(st["horizontal"]["orthotropic_law"]["relative_error"]) + ". " +
+         across_agreement(o.value("C11", NAN) / o.value("C22", NAN), st["horizontal"]["dem_horizontal_over_vertical"]);
   r += ".\n\n";
   return r;
 }
@@ -160,10 +172,9 @@ std::string static_section(const json& j) {
     const json& h = st["horizontal"];
     r += "Across the deposition direction (the sample turned by 90 degrees, gripped at its side columns): DEM " +
          num(h["dem_Pa"], "%.4g") + " Pa, continuum " + num(h["continuum_Pa"], "%.4g") + " Pa (" + pct(h["relative_error"]) +
-         "). The DEM is " + num(h["dem_horizontal_over_vertical"], "%.3f") +
-         " times stiffer across the deposition than along it. The isotropic law, on the same two block shapes, "
-         "predicts " + num(h["continuum_Pa"].get<double>() / st["continuum_Pa"].get<double>(), "%.3f") +
-         ".\n\n";
+         "). The DEM's stiffness across / along is " + num(h["dem_horizontal_over_vertical"], "%.3f") +
+         "; the isotropic law, on the same two block shapes, predicts " +
+         num(h["continuum_Pa"].get<double>() / st["continuum_Pa"].get<double>(), "%.3f") + ".\n\n";
   }
   if (j["laws"].contains("wave_orthotropic") && st.contains("orthotropic_law")) r += orthotropic_paragraph(j);
   if (st.contains("gauge")) r += gauge_paragraph(j);
@@ -241,6 +252,9 @@ std::string targets_section(const json& j) {
 
 std::string compare_report(const json& j) {
   std::string r = "# DEM against continuum (granlab compare)\n\n";
+  if (j.contains("sample_trim"))
+    r += "Wave sample: data/scenes/paper_wave.toml, deposit trim `" + j["sample_trim"].get<std::string>() +
+         "` (sample.deposit.trim; every check of steps 1-4 runs on it).\n\n";
   r += laws_section(j) + wave_section(j) + static_section(j);
   if (j.contains("griffith")) r += strength_section(j);
   return r + targets_section(j);

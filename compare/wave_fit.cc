@@ -43,7 +43,7 @@ Packings run_packings(const std::string& scene, const std::vector<std::string>& 
   const std::string head = "c_l_m_s,c_s_m_s,rho_bulk_kg_m3,seed\n";
   // The overrides go into the readings' header, and so into the laws' provenance (its hash).
   std::string of = "data/scenes/paper_wave.toml";
-  for (std::size_t i = 0; i < sets.size(); ++i) of += (i ? ", " : " with --set ") + sets[i];
+  for (std::size_t i = 0; i < sets.size(); ++i) of += (i ? ", " : " with ") + sets[i];
   k.csv = "# DEM wave tests of " + of + ", physical (arrival) speeds, front moving with the drive\n" + head;
   k.csv_spectrum = "# DEM wave tests of " + of + ", physical speeds 4 L / T (spectrum)\n" + head;
   // The packings' runs side by side on the threads (each is small), read in seed order below.

@@ -80,6 +80,48 @@ TEST(CompareReport, LeavesOutTheSquareArrayWhenTheRunHadNone) {
   EXPECT_EQ(r.find("Across the deposition direction"), std::string::npos);
 }
 
+// The wave sample of steps 1-4 is the top-trimmed deposit unless the user says otherwise:
+// untrimmed, its turned grips reach into the rough surface and the across test contradicts
+// the waves (docs/studies/end_to_end.md). The trim goes first, so a --set of it wins; the
+// trim in force is what compare.json's "sample_trim" says.
+TEST(CompareOptions, TheWaveSampleIsTopTrimmedUnlessTheUserSetsATrim) {
+  const CompareOptions def;
+  EXPECT_EQ(sample_trim(def), "top");
+  const std::vector<std::string> sets = sample_sets(def);
+  ASSERT_FALSE(sets.empty());
+  EXPECT_EQ(sets.front(), "sample.deposit.trim=top");
+  CompareOptions own;
+  own.sets = {"sample.deposit.trim=none", "sample.deposit.seed=2"};
+  EXPECT_EQ(sample_trim(own), "none");
+  EXPECT_EQ(sample_sets(own).back(), "sample.deposit.seed=2");
+  own.sets = {"sample.deposit.trim=bulk"};
+  EXPECT_EQ(sample_trim(own), "bulk");
+  own.sets = {"sample.deposit.trim=walls"};
+  EXPECT_THROW(sample_trim(own), InputError);
+}
+
+TEST(CompareReport, NamesTheSampleAndWhetherTheTestsAcrossAgree) {
+  json j = wave_only_result();
+  j["sample_trim"] = "top";
+  j["laws"]["wave_orthotropic"] = {{"C_Pa", {{"C11", 3.3e10}, {"C22", 4.0e10}, {"C12", 1.0e10}, {"C66", 1.5e10}}}};
+  j["wave_fit_orthotropic"] = {{"dem", {{"c_l_across_m_s", 4600.0}, {"c_s_across_m_s", 1700.0}}}};
+  json& st = j["static_stiffness"];
+  st["orthotropic_law"] = {{"continuum_Pa", 4.0e10}, {"relative_error", -0.04}};
+  st["horizontal"] = {{"dem_Pa", 3.4e10}, {"continuum_Pa", 3.8e10}, {"relative_error", 0.12},
+                      {"orthotropic_law", {{"continuum_Pa", 3.2e10}, {"relative_error", -0.06}}},
+                      {"dem_horizontal_over_vertical", 0.829}};
+  std::string r = compare_report(j);
+  EXPECT_NE(r.find("deposit trim `top`"), std::string::npos) << r;
+  // C11 / C22 = 0.825 against the static 0.829: they agree.
+  EXPECT_NE(r.find("The DEM's two tests across agree: the waves C11 / C22 = 0.825, the static test across / along 0.829"),
+            std::string::npos) << r;
+  EXPECT_EQ(r.find("disagree"), std::string::npos) << r;
+  st["horizontal"]["dem_horizontal_over_vertical"] = 1.098;  // the untrimmed deposit's grips
+  r = compare_report(j);
+  EXPECT_NE(r.find("The DEM's two tests across disagree"), std::string::npos) << r;
+  EXPECT_NE(r.find("The DEM's stiffness across / along is 1.098"), std::string::npos) << r;
+}
+
 // The large-sample sweep: at least three lengths (the fits need them), each inside the sample.
 TEST(CompareOptions, LargeCracksNeedThreeLengthsInsideTheSample) {
   EXPECT_EQ(parse_large_cracks("--large-cracks", "1:3,9"), (std::vector<int>{1, 2, 3, 9}));
