@@ -39,7 +39,7 @@ void lattice(int rows, int cols, Particles& p, Bonds& b) {
   auto bond = [&](int i, int j, double angle) {
     b.i.push_back(i), b.j.push_back(j), b.d0.push_back(1.0), b.theta0.push_back(angle), b.theta.push_back(angle);
     b.ux.push_back(std::cos(angle)), b.uy.push_back(std::sin(angle));
-    b.b.push_back(0.4 * r), b.c.push_back(0.0);
+    b.b.push_back(0.4 * r), b.c.push_back(0.0), b.c0.push_back(0.0);
     b.kn.push_back(1e6), b.ks.push_back(4e5), b.kr.push_back(1e2), b.broken.push_back(0);
   };
   for (int y = 0; y < rows; ++y)

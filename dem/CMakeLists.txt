@@ -10,6 +10,7 @@ add_library(granlab_dem
   # the sample's state and the bond and contact laws
   state.cc
   bond_stiffness.cc
+  bond_geometry.cc
   bond_kernel.cc
   bond_kernel_vector.cc
   integrator_vector.cc

@@ -55,7 +55,8 @@ void for_each_bond_field(F&& f, B&... b) {
   f(Field{"theta", "rad", "current bond-line angle, unwrapped", kRestart}, b.theta...);
   f(Field{"ux", "1", "bond-line direction at the last force evaluation, x", kRestart}, b.ux...);
   f(Field{"uy", "1", "bond-line direction at the last force evaluation, y", kRestart}, b.uy...);
-  f(Field{"half_width", "m", "bond half-width b (docs/physics.md section 2)", kOutput}, b.b...);
+  f(Field{"half_width", "m", "bond half-width b (docs/physics.md section 2)", kOutput | kFrame}, b.b...);
+  f(Field{"crack_half_width_initial", "m", "micro-crack half-width at bonding, c0 (as drawn)", kOutput | kFrame}, b.c0...);
   f(Field{"crack_half_width", "m", "micro-crack half-width c inside the bond", kRestart | kOutput | kFrame}, b.c...);
   f(Field{"kn", "Pa", "tension stiffness, N/m per m of thickness", kRestart | kOutput | kFrame}, b.kn...);
   f(Field{"ks", "Pa", "shearing-torsion stiffness, N/m per m of thickness", kRestart | kOutput | kFrame}, b.ks...);

@@ -25,8 +25,9 @@ struct Particles {
   void add(double px, double py, double radius, double density_kg_m3);
 };
 
-// A bond's geometry is fixed when it is made (d0, theta0, half-width b); its crack
-// half-width c only grows, and the stiffnesses follow c (docs/physics.md sections 2 and 4).
+// A bond's geometry is fixed when it is made (d0, theta0, half-width b, initial crack c0, each
+// bond's own when the scene draws them: dem/bond_geometry.h); its crack half-width c only
+// grows, and the stiffnesses follow c (docs/physics.md sections 2 and 4).
 struct Bonds {
   std::vector<std::int32_t> i, j;
   std::vector<double> d0;        // centre distance at bonding (m)
@@ -34,6 +35,7 @@ struct Bonds {
   std::vector<double> theta;     // current bond-line angle, unwrapped (rad)
   std::vector<double> ux, uy;    // bond-line direction at the last force evaluation
   std::vector<double> b, c;      // bond half-width and crack half-width (m)
+  std::vector<double> c0;        // crack half-width at bonding (m): the drawn initial crack
   std::vector<double> kn, ks, kr;  // tension, shearing-torsion, rolling-torsion stiffness
   std::vector<std::uint8_t> broken;
 

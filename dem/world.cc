@@ -38,6 +38,7 @@ void add_bond(World& w, int i, int j) {
   b.uy.push_back(std::sin(ang));
   b.b.push_back(w.material.alpha * rmin);
   b.c.push_back(w.material.beta * rmin);
+  b.c0.push_back(b.c.back());
   b.kn.push_back(0);
   b.ks.push_back(0);
   b.kr.push_back(0);

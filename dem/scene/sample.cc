@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "dem/bond_geometry.h"
 #include "dem/deposit.h"
 #include "dem/scene/deposit_cache.h"
 #include "dem/reorder.h"
@@ -74,8 +75,10 @@ void build_sample(World& w, const Scene& sc) {
   w.material = sc.bond;
   if (sc.source == Source::kLattice) lattice_sample(w, sc);
   else deposited_sample(w, sc);
-  // The severed pairs before the reordering, which renumbers the particles; the groups
-  // after it, since they are chosen by position.
+  // Each bond's own geometry, drawn in the generator's bond order (the trimmed sample's); the
+  // severed pairs before the reordering, which renumbers the particles; the groups after it,
+  // since they are chosen by position.
+  draw_bond_geometry(w, sc.bond_spread);
   sever_pairs(w, sc);
   order_memory(w, sc);
 }

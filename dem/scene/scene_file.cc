@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <tuple>
 
 #include "core/input_file.h"
 #include "core/toml_input.h"
@@ -79,6 +80,21 @@ void read_sever(TableReader& r, Scene& sc) {
   }
 }
 
+// Each bond's own alpha and beta (dem/bond_geometry.h): a distribution and its coefficient of
+// variation about the mean bond.alpha, bond.beta, and the draws' seed.
+void read_spread(TableReader& r, GeometrySpread& g) {
+  g.alpha = r.choice_of("alpha_distribution", Spread::kNone, kSpreadNames);
+  g.alpha_cv = r.real("alpha_cv", 0.0, 0.0, 3.0);
+  g.beta = r.choice_of("beta_distribution", Spread::kNone, kSpreadNames);
+  g.beta_cv = r.real("beta_cv", 0.0, 0.0, 3.0);
+  g.seed = std::uint64_t(r.integer("geometry_seed", 1, 0, INT64_MAX));
+  for (const auto& [name, kind, cv] : {std::tuple<const char*, Spread, double>{"alpha", g.alpha, g.alpha_cv},
+                                       {"beta", g.beta, g.beta_cv}})
+    if (kind == Spread::kNone && cv > 0)
+      r.fail(std::string(name) + "_cv", "value " + std::to_string(cv) + " needs bond." + name +
+                                            "_distribution; allowed: uniform, lognormal, weibull (or cv = 0)");
+}
+
 void read_bond(TableReader& top, Scene& sc) {
   if (!top.table("bond"))
     top.fail("bond", "missing; a scene needs a [bond] table (E_Pa, nu, alpha, beta): the bond material is never "
@@ -94,6 +110,7 @@ void read_bond(TableReader& top, Scene& sc) {
       << " (the crack lies inside the bond); allowed: [0, alpha)";
     r.fail("beta", s.str());
   }
+  read_spread(r, sc.bond_spread);
   sc.bond.K_Ic_Pa_sqrt_m = r.real("K_Ic_Pa_sqrt_m", 1e6, 0, 1e12, true);
   sc.bonding_gap_m = r.real("bonding_gap_m", 0.25e-3, 0, 1, true);
   sc.crack_growth = r.boolean("crack_growth", false);

@@ -12,6 +12,7 @@
 #include "core/size_limits.h"
 #include "dem/energy_ledger.h"
 #include "dem/stable_step.h"
+#include "dem/bond_geometry.h"
 #include "dem/world.h"
 
 namespace granlab::dem {
@@ -37,6 +38,7 @@ struct Scene {
   LatticeSpec lattice;
   DepositSpec deposit;
   BondMaterial bond;
+  GeometrySpread bond_spread;  // each bond's own alpha and beta (dem/bond_geometry.h)
   double bonding_gap_m = 0.25e-3;
   std::vector<std::array<int, 2>> sever;  // bonds severed before the run, by particle pair
   // time
