@@ -7,10 +7,7 @@ namespace granlab::results {
 nlohmann::json to_json(const dem::RunSummary& s) {
   nlohmann::json j;
   dem::for_each_entry(s, [&](const char* name, const auto& value) {
-    std::string pointer = std::string("/") + name;
-    for (char& c : pointer)
-      if (c == '.') c = '/';
-    j[nlohmann::json::json_pointer(pointer)] = value;
+    j[nlohmann::json::json_pointer(dem::entry_pointer(name))] = value;
   });
   return j;
 }

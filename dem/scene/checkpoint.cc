@@ -150,22 +150,9 @@ void write_result(hid_t f, const RunResult& result) {
   });
 }
 
-void write_breaks(hid_t f, const CrackLog& breaks) {
+void write_break_log(hid_t f, const CrackLog& breaks) {
   h5::Group g{h5::make_group(f, "breaks")};
-  std::vector<double> t, x, y;
-  std::vector<std::uint64_t> bond;
-  std::vector<std::uint8_t> mode;
-  for (const BreakEvent& e : breaks.breaks) {
-    t.push_back(e.time_s), x.push_back(e.x_m), y.push_back(e.y_m);
-    bond.push_back(e.bond);
-    mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
-  }
-  h5::write(g.id, "time_s", t, {"s", "time of each break"});
-  h5::write(g.id, "bond", bond, {"1", "the bond that broke"});
-  h5::write(g.id, "x_m", x, {"m", "bond centre, x"});
-  h5::write(g.id, "y_m", y, {"m", "bond centre, y"});
-  h5::write(g.id, "mode", mode, {"1", "0: tension, 1: mixed"});
-  h5::write_attr(g.id, "growth_events", double(breaks.growth_events));
+  write_breaks(g.id, breaks, FlagType::AsStored);
 }
 
 }  // namespace
@@ -184,7 +171,7 @@ void write_checkpoint(const std::string& path, const Scene& scene, const World& 
     write_state(f, w, loop);
     write_contacts(f, loop.contacts);
     write_result(f, result);
-    if (breaks) write_breaks(f, *breaks);
+    if (breaks) write_break_log(f, *breaks);
   });
 }
 

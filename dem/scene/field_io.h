@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/h5_util.h"
+#include "dem/crack_growth.h"
 #include "dem/fields.h"
 
 namespace granlab::dem {
@@ -45,6 +46,35 @@ void read_fields(hid_t g, S& s, unsigned use) {
     using T = typename std::decay_t<decltype(v)>::value_type;
     if (f.use & use) v = h5::read<T>(g, f.name);
   });
+}
+
+// The break log as the group g of the run's HDF5 file or of a checkpoint: one row per break
+// (time, bond, centre, mode) and the number of growth events. The checkpoint keeps the bond
+// index as uint64 and the mode as uint8 (AsStored); the run's file, for other readers, int32.
+inline void write_breaks(hid_t g, const CrackLog& log, FlagType types) {
+  std::vector<double> t, x, y;
+  std::vector<std::uint64_t> bond;
+  std::vector<std::uint8_t> mode;
+  for (const BreakEvent& e : log.breaks) {
+    t.push_back(e.time_s), x.push_back(e.x_m), y.push_back(e.y_m);
+    bond.push_back(e.bond);
+    mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
+  }
+  h5::write(g, "time_s", t, {"s", "time of each break"});
+  const h5::Meaning bond_meaning{"1", "the bond that broke (index into bonds)"}, mode_meaning{"1", "0: tension, 1: mixed mode"};
+  if (types == FlagType::Int32) {
+    h5::write(g, "bond", std::vector<std::int32_t>(bond.begin(), bond.end()), bond_meaning);
+  } else {
+    h5::write(g, "bond", bond, bond_meaning);
+  }
+  h5::write(g, "x_m", x, {"m", "bond centre at the break, x"});
+  h5::write(g, "y_m", y, {"m", "bond centre at the break, y"});
+  if (types == FlagType::Int32) {
+    h5::write(g, "mode", std::vector<std::int32_t>(mode.begin(), mode.end()), mode_meaning);
+  } else {
+    h5::write(g, "mode", mode, mode_meaning);
+  }
+  h5::write_attr(g, "growth_events", double(log.growth_events));
 }
 
 }  // namespace granlab::dem

@@ -57,21 +57,7 @@ void write_run_h5(const std::string& path, const World& initial, const World& fi
     }
     if (breaks) {
       h5::Group g{h5::make_group(f, "breaks")};
-      std::vector<double> t, x, y;
-      std::vector<std::int32_t> bond, mode;
-      for (const BreakEvent& e : breaks->breaks) {
-        t.push_back(e.time_s);
-        x.push_back(e.x_m);
-        y.push_back(e.y_m);
-        bond.push_back(std::int32_t(e.bond));
-        mode.push_back(e.mode == BreakMode::Tension ? 0 : 1);
-      }
-      h5::write(g.id, "time_s", t, {"s", "time of each break"});
-      h5::write(g.id, "bond", bond, {"1", "the bond that broke (index into bonds)"});
-      h5::write(g.id, "x_m", x, {"m", "bond centre at the break, x"});
-      h5::write(g.id, "y_m", y, {"m", "bond centre at the break, y"});
-      h5::write(g.id, "mode", mode, {"1", "0: tension, 1: mixed mode"});
-      write_attr(g.id, "growth_events", double(breaks->growth_events));
+      write_breaks(g.id, *breaks, FlagType::Int32);
     }
     for (const auto& [name, w] : {std::pair<const char*, const World*>{"initial", &initial}, {"final", &final}}) {
       h5::Group g{h5::make_group(f, name)};

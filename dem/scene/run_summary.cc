@@ -39,12 +39,9 @@ RunSummary run_summary(const Scene& sc, const World& w, const StableStep& st, co
 void check_finite(const RunSummary& s) {
   for_each_entry(s, [](const char* name, const auto& v) {
     if constexpr (std::is_floating_point_v<std::decay_t<decltype(v)>>)
-      if (!std::isfinite(v)) {
-        std::string at = std::string("/") + name;
-        for (char& c : at)
-          if (c == '.') c = '/';
-        throw ResultError("run: the result " + at + " is " + short_number(v) + ", not a finite number; nothing is reported");
-      }
+      if (!std::isfinite(v))
+        throw ResultError("run: the result " + entry_pointer(name) + " is " + short_number(v) +
+                          ", not a finite number; nothing is reported");
   });
 }
 

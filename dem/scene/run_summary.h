@@ -70,6 +70,14 @@ void for_each_entry(const RunSummary& s, F&& f) {
   }
 }
 
+// An entry's dotted name as a JSON pointer: "stable_step.dt_s" -> "/stable_step/dt_s".
+inline std::string entry_pointer(const char* name) {
+  std::string at = std::string("/") + name;
+  for (char& c : at)
+    if (c == '.') c = '/';
+  return at;
+}
+
 // ResultError naming the entry when a number of the summary is not finite.
 void check_finite(const RunSummary& s);
 
